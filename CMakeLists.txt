@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(officebot VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(OFFICEBOT_WERROR "Treat warnings as errors" OFF)
+option(OFFICEBOT_BUILD_TESTS "Build the test suite" ON)
+option(OFFICEBOT_BUILD_BENCH "Build the benchmarks" ON)
+
+# Warnings and reproducible floating point (no fused multiply-add contraction), for every target.
+add_library(officebot_options INTERFACE)
+target_compile_options(officebot_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off
+  $<$<BOOL:${OFFICEBOT_WERROR}>:-Werror>)
+
+# Dependencies: every one from Debian, found the ordinary way.
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Bullet REQUIRED)                       # CMake's FindBullet (Debian's config file is broken)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)   # lighter than assimp's config (needs draco)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Bullet as an imported target, so that its include path and libraries travel together.
+add_library(officebot_bullet INTERFACE)
+target_include_directories(officebot_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(officebot_bullet INTERFACE ${BULLET_LIBRARIES})
+target_compile_definitions(officebot_bullet INTERFACE ${BULLET_DEFINITIONS})
+add_library(officebot::bullet ALIAS officebot_bullet)
+
+add_subdirectory(engine)
+foreach(dir render app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(OFFICEBOT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

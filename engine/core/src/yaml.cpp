@@ -1,0 +1,180 @@
+#include "officebot/core/yaml.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace officebot {
+namespace {
+
+SourceMark mark_of(const std::string& file, const YAML::Mark& m) {
+  if (m.is_null()) return {file, 0, 0};
+  return {file, m.line + 1, m.column + 1};
+}
+
+std::string key_list(std::initializer_list<std::string_view> keys) {
+  std::string out;
+  for (auto k : keys) {
+    if (!out.empty()) out += ", ";
+    out += k;
+  }
+  return out;
+}
+
+}  // namespace
+
+YamlDoc YamlDoc::load(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError({path.string(), 0, 0}, "cannot read the file (missing or not readable)");
+  if (std::filesystem::is_directory(path)) throw LoadError({path.string(), 0, 0}, "is a folder, expected a YAML file");
+  std::stringstream text;
+  text << in.rdbuf();
+  YamlDoc doc = parse(text.str(), path.string());
+  doc.folder_ = path.parent_path();
+  return doc;
+}
+
+YamlDoc YamlDoc::parse(const std::string& text, std::string name) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root.IsMap()) {
+      throw LoadError(mark_of(name, root.Mark()), "expected a YAML map at the top of the file");
+    }
+    return YamlDoc(root, std::move(name), {});
+  } catch (const YAML::Exception& e) {
+    throw LoadError(mark_of(name, e.mark), "malformed YAML: " + e.msg);
+  }
+}
+
+SourceMark YamlDoc::mark(const YAML::Node& node) const { return mark_of(file_, node.Mark()); }
+
+void YamlDoc::fail(const YAML::Node& node, const std::string& message) const { throw LoadError(mark(node), message); }
+
+void YamlDoc::expect_map(const YAML::Node& node, std::initializer_list<std::string_view> allowed) const {
+  if (!node.IsMap()) fail(node, "expected a map with keys: " + key_list(allowed));
+  for (const auto& kv : node) {
+    const auto key = kv.first.as<std::string>();
+    bool known = false;
+    for (auto a : allowed) known = known || key == a;
+    if (!known) fail(kv.first, "unknown key '" + key + "' (expected one of: " + key_list(allowed) + ")");
+  }
+}
+
+void YamlDoc::expect_sequence(const YAML::Node& node, std::string_view what) const {
+  if (!node.IsSequence()) fail(node, "expected a list of " + std::string(what));
+}
+
+YAML::Node YamlDoc::child(const YAML::Node& map, std::string_view key) const {
+  if (!map.IsMap()) fail(map, "expected a map holding '" + std::string(key) + "'");
+  YAML::Node v = map[std::string(key)];
+  if (!v.IsDefined() || v.IsNull()) fail(map, "missing required key '" + std::string(key) + "'");
+  return v;
+}
+
+double YamlDoc::as_number(const YAML::Node& node, std::string_view what) const {
+  if (!node.IsScalar()) fail(node, "expected a number for " + std::string(what));
+  double v = 0;
+  try {
+    v = node.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(node, "expected a number for " + std::string(what) + ", got '" + node.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) fail(node, "expected a finite number for " + std::string(what) + ", got '" + node.Scalar() + "'");
+  return v;
+}
+
+std::string YamlDoc::as_string(const YAML::Node& node, std::string_view what) const {
+  if (!node.IsScalar()) fail(node, "expected a string for " + std::string(what));
+  return node.Scalar();
+}
+
+double YamlDoc::number(const YAML::Node& map, std::string_view key) const { return as_number(child(map, key), key); }
+
+double YamlDoc::number_or(const YAML::Node& map, std::string_view key, double fallback) const {
+  YAML::Node v = map[std::string(key)];
+  return (v.IsDefined() && !v.IsNull()) ? as_number(v, key) : fallback;
+}
+
+double YamlDoc::number_in(const YAML::Node& map, std::string_view key, double lo, double hi) const {
+  const double v = number(map, key);
+  if (v < lo || v > hi) {
+    std::ostringstream os;
+    os << "'" << key << "' = " << v << " is out of range: expected a number in [" << lo << ", " << hi << "]";
+    fail(child(map, key), os.str());
+  }
+  return v;
+}
+
+double YamlDoc::number_in_or(const YAML::Node& map, std::string_view key, double lo, double hi, double fallback) const {
+  YAML::Node v = map[std::string(key)];
+  return (v.IsDefined() && !v.IsNull()) ? number_in(map, key, lo, hi) : fallback;
+}
+
+long YamlDoc::integer(const YAML::Node& map, std::string_view key) const {
+  YAML::Node v = child(map, key);
+  if (!v.IsScalar()) fail(v, "expected an integer for " + std::string(key));
+  try {
+    return v.as<long>();
+  } catch (const YAML::Exception&) {
+    fail(v, "expected an integer for " + std::string(key) + ", got '" + v.Scalar() + "'");
+  }
+}
+
+long YamlDoc::integer_or(const YAML::Node& map, std::string_view key, long fallback) const {
+  YAML::Node v = map[std::string(key)];
+  return (v.IsDefined() && !v.IsNull()) ? integer(map, key) : fallback;
+}
+
+std::string YamlDoc::string(const YAML::Node& map, std::string_view key) const { return as_string(child(map, key), key); }
+
+std::string YamlDoc::string_or(const YAML::Node& map, std::string_view key, std::string fallback) const {
+  YAML::Node v = map[std::string(key)];
+  return (v.IsDefined() && !v.IsNull()) ? as_string(v, key) : fallback;
+}
+
+bool YamlDoc::boolean(const YAML::Node& map, std::string_view key) const {
+  YAML::Node v = child(map, key);
+  if (!v.IsScalar()) fail(v, "expected true or false for " + std::string(key));
+  try {
+    return v.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(v, "expected true or false for " + std::string(key) + ", got '" + v.Scalar() + "'");
+  }
+}
+
+bool YamlDoc::boolean_or(const YAML::Node& map, std::string_view key, bool fallback) const {
+  YAML::Node v = map[std::string(key)];
+  return (v.IsDefined() && !v.IsNull()) ? boolean(map, key) : fallback;
+}
+
+std::vector<double> YamlDoc::numbers(const YAML::Node& node, std::size_t n, std::string_view what) const {
+  if (!node.IsSequence() || (n != 0 && node.size() != n)) {
+    fail(node, "expected a list of " + (n ? std::to_string(n) + " " : std::string()) + "numbers for " + std::string(what));
+  }
+  std::vector<double> out;
+  out.reserve(node.size());
+  for (const auto& v : node) out.push_back(as_number(v, what));
+  return out;
+}
+
+std::vector<double> YamlDoc::numbers(const YAML::Node& map, std::string_view key, std::size_t n) const {
+  return numbers(child(map, key), n, key);
+}
+
+void YamlDoc::expect_format(std::string_view expected, int major) const {
+  const YAML::Node f = child(root_, "format");
+  const std::string s = as_string(f, "format");
+  const std::string want = std::string(expected) + "/";
+  if (s.rfind(want, 0) != 0) fail(f, "expected 'format: " + want + std::to_string(major) + "', got '" + s + "'");
+  int v = 0;
+  try {
+    v = std::stoi(s.substr(want.size()));
+  } catch (const std::exception&) {
+    fail(f, "expected a version number after '" + want + "', got '" + s + "'");
+  }
+  if (v != major) {
+    fail(f, "format version " + std::to_string(v) + " is not supported (this build reads version " + std::to_string(major) + ")");
+  }
+}
+
+}  // namespace officebot

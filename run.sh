@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# officebot's one entry point for a fresh Debian 12 machine: installs what is missing
+# (the packages listed in debian-packages.txt), configures, builds, then runs a job.
+#
+#   ./run.sh main [ARGS...]   the main job (writes its outputs under out/)
+#   ./run.sh test             builds the whole test suite and runs it with ctest
+#   ./run.sh build PRESET     only configure and build (dev, release, asan, ci)
+set -euo pipefail
+cd "$(dirname "$0")"
+
+die() { echo "run.sh: $*" >&2; exit 2; }
+
+install_packages() {
+  local wanted=() missing=()
+  mapfile -t wanted < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' debian-packages.txt | grep -v '^$')
+  for p in "${wanted[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "run.sh: installing ${missing[*]}" >&2
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || die "missing packages (${missing[*]}): run as root or install sudo"
+    sudo=(sudo)
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+build() {
+  local preset=$1
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset" -j "$(nproc)"
+}
+
+job=${1:-}
+[ -n "$job" ] || die "usage: ./run.sh main|test|build PRESET"
+shift
+case "$job" in
+  main)
+    install_packages
+    build release
+    exec build/release/app/officebot drive --out out/drive "$@"
+    ;;
+  test)
+    install_packages
+    build ci
+    exec ctest --preset ci -j "$(nproc)" "$@"
+    ;;
+  build)
+    install_packages
+    build "${1:-release}"
+    ;;
+  *) die "unknown job '$job' (expected main, test or build)" ;;
+esac
