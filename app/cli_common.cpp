@@ -1,0 +1,58 @@
+#include "cli_common.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace officebot::app {
+
+std::filesystem::path assets_dir() {
+  if (const char* env = std::getenv("OFFICEBOT_ASSETS"); env != nullptr && *env != '\0') return env;
+  return OFFICEBOT_DEFAULT_ASSETS;
+}
+
+robot::Pose2 parse_pose(const std::string& text, const world::OfficeModel& office) {
+  if (const auto* start = office.start(text)) return {start->pose.x(), start->pose.y(), start->pose.z()};
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      v.clear();
+      break;
+    }
+  }
+  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
+    std::string names;
+    for (const auto& s : office.starts) names += (names.empty() ? "" : ", ") + s.name;
+    throw CLI::ValidationError("pose", "'" + text + "': expected x,y,heading (metres, metres, degrees) or a start pose of the office (" + names + ")");
+  }
+  return {v[0], v[1], v[2] * std::numbers::pi / 180.0};
+}
+
+void write_atomically(const std::filesystem::path& path, const std::string& text) {
+  const auto tmp = path.parent_path() / ("." + path.filename().string() + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+void prepare_out_dir(const std::filesystem::path& dir) {
+  if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir)) {
+    throw std::runtime_error("--out " + dir.string() + " exists and is not a folder");
+  }
+  std::filesystem::create_directories(dir);
+}
+
+}  // namespace officebot::app

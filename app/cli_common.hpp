@@ -1,0 +1,28 @@
+#pragma once
+// Shared by the subcommands: default asset paths, pose parsing, atomic file output.
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "officebot/robot/robot.hpp"
+#include "officebot/world/office.hpp"
+
+namespace officebot::app {
+
+/// The folder of the shipped assets: $OFFICEBOT_ASSETS, else the source tree's assets/.
+std::filesystem::path assets_dir();
+
+/// "x,y,deg" (metres, degrees) or the name of one of the office's start poses.
+robot::Pose2 parse_pose(const std::string& text, const world::OfficeModel& office);
+
+/// Writes text to a temporary file beside `path`, then renames it over `path`.
+void write_atomically(const std::filesystem::path& path, const std::string& text);
+
+/// Makes (if needed) the output folder; refuses a path that exists and is not a folder.
+void prepare_out_dir(const std::filesystem::path& dir);
+
+void add_render_command(CLI::App& app);
+void add_drive_command(CLI::App& app);
+
+}  // namespace officebot::app

@@ -1,0 +1,30 @@
+// officebot: the command line. Each subcommand lives in its own cmd_*.cpp.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "cli_common.hpp"
+#include "officebot/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"officebot " OFFICEBOT_VERSION
+               " - a headless experiment workstation for office delivery robots (Yoon & Cho, ICINCO 2012)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", OFFICEBOT_VERSION);
+  officebot::app::add_render_command(app);
+  officebot::app::add_drive_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const officebot::LoadError& e) {
+    std::fprintf(stderr, "officebot: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "officebot: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

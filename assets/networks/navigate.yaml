@@ -1,0 +1,41 @@
+# Common module "navigate" (paper Fig. 2): leave a room that is not the wanted one, travel the
+# corridor following its walls, and scan for the wanted door's colour. It serves the task
+# module that delegates to it (go-to-room's find-door) or that selects nothing.
+format: officebot-network/1
+kind: module
+name: navigate
+doc: Travel the corridor and look for the wanted door.
+variant: paper
+paper: {environment: 1.0, goal: 1.5, predecessor: 0.5, successor: 0.5, conflictor: 0.5, rounds: 2, carry_over: 0.0}
+maes: {pi: 20, phi: 20, gamma: 70, delta: 50}
+selection:
+  paper: {threshold: 0.5, reduction: 0.1, max_reductions: 100}
+  maes: {threshold: 45, reduction: 0.1, max_reductions: 1}
+goal: [door-seen]
+behaviours:
+  - name: leave-room
+    doc: In a room that is not the wanted one, keep its wall on the right until out of the door.
+    preconditions: [in-other-room]
+    add: [in-corridor]
+    delete: [in-other-room]
+    action: {primitive: follow_wall, side: right, distance: 0.03, speed: 4, gain: 150}
+  - name: follow-right-wall
+    doc: Travel the corridor along its right wall.
+    preconditions: [in-corridor, wall-right]
+    add: [door-seen]
+    action: {primitive: follow_wall, side: right, distance: 0.04, speed: 6, gain: 150}
+  - name: follow-left-wall
+    doc: Travel the corridor along its left wall.
+    preconditions: [in-corridor, wall-left]
+    add: [door-seen]
+    action: {primitive: follow_wall, side: left, distance: 0.04, speed: 6, gain: 150}
+  - name: travel-corridor
+    doc: No wall in range; drive straight on.
+    preconditions: [in-corridor, path-clear]
+    add: [door-seen]
+    action: {primitive: forward, speed: 6}
+  - name: scan-for-door
+    doc: Turn on the spot looking for the wanted colour (when nothing better applies).
+    preconditions: [in-corridor]
+    add: [door-seen]
+    action: {primitive: turn, speed: 3}

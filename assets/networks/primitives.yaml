@@ -1,0 +1,62 @@
+# The motor primitives behaviours may drive (implemented by engine/sim), with their parameters.
+# Speeds are wheel angular speeds in rad/s, as Webots' Khepera II motors take them
+# (10 rad/s ≈ 75 mm/s with the 7.5 mm wheels; reference/khepera2.md). Signs: positive turns
+# are counter-clockwise seen from above (to the robot's left). docs/networks.md explains each.
+format: officebot-network/1
+kind: primitives
+doc: Motor primitives of the Khepera II-class robot.
+primitives:
+  - name: stop
+    doc: Both wheels at rest.
+
+  - name: forward
+    doc: Both wheels at the same speed (straight ahead; negative speed backs up).
+    parameters:
+      - {name: speed, unit: rad/s, min: -10, max: 10, default: 5, doc: wheel speed}
+
+  - name: turn
+    doc: Spin on the spot; left wheel at -speed, right wheel at +speed.
+    parameters:
+      - {name: speed, unit: rad/s, min: -10, max: 10, default: 3, doc: "wheel speed; > 0 turns left (counter-clockwise)"}
+
+  - name: follow_wall
+    doc: >-
+      Keep a wall on one side at a set distance (read by that side's IR sensors) while moving on:
+      the wheel speeds differ by gain times the distance error. With no wall in range, curve
+      gently towards that side to find it again.
+    parameters:
+      - {name: side, values: [left, right], default: right, doc: which side the wall is kept on}
+      - {name: distance, unit: m, min: 0.005, max: 0.1, default: 0.03, doc: wanted gap between the body and the wall}
+      - {name: speed, unit: rad/s, min: 0, max: 10, default: 5, doc: mean wheel speed}
+      - {name: gain, unit: rad/s per m, min: 0, max: 2000, default: 150, doc: wheel speed difference per metre of error}
+
+  - name: approach_bearing
+    doc: >-
+      Steer to the bearing perception reports for a target (the wanted door's colour blob, the
+      object, the brightest light): the wheel speeds differ by gain times the bearing error.
+      speed 0 turns on the spot to face it. Without a bearing (target out of view) turn on the
+      spot towards the side it was last seen, at `speed` (or 2 rad/s when speed is 0).
+    parameters:
+      - {name: target, values: [door, object, light], default: door, doc: whose bearing to steer to}
+      - {name: speed, unit: rad/s, min: 0, max: 10, default: 4, doc: mean wheel speed}
+      - {name: gain, unit: rad/s per rad, min: 0, max: 100, default: 6, doc: wheel speed difference per radian of bearing error}
+
+  - name: follow_light
+    doc: >-
+      Phototaxis with the light sensors: the wheel speeds differ by gain times the normalised
+      left-right difference of the light readings ((L - R) / (L + R), in [-1, 1]).
+    parameters:
+      - {name: speed, unit: rad/s, min: 0, max: 10, default: 4, doc: mean wheel speed (0 turns on the spot towards the light)}
+      - {name: gain, unit: rad/s, min: 0, max: 20, default: 5, doc: wheel speed difference at a full left-right imbalance}
+
+  - name: arm_down
+    doc: Lower the gripper arm, fingers open; wheels stopped.
+
+  - name: arm_up
+    doc: Raise the gripper arm; wheels stopped.
+
+  - name: grip
+    doc: Close the fingers on what is between them, then raise the arm; wheels stopped.
+
+  - name: release
+    doc: Lower the arm, then open the fingers; wheels stopped.

@@ -1,0 +1,46 @@
+#pragma once
+/// \file Loading module files (`format: officebot-network/1`, docs/networks.md) from a file or
+/// from a string. Every problem throws officebot::LoadError naming file, line and column.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "officebot/behaviour/module_set.hpp"
+#include "officebot/behaviour/network.hpp"
+#include "officebot/behaviour/vocabulary.hpp"
+
+namespace officebot::behaviour {
+
+/// The format string every network file declares (with `kind:` saying which file it is).
+inline constexpr const char* kNetworkFormat = "officebot-network";
+inline constexpr int kNetworkFormatVersion = 1;
+
+/// A propositions file (`kind: propositions`) and a primitives file (`kind: primitives`).
+[[nodiscard]] std::shared_ptr<const Vocabulary> load_vocabulary(const std::filesystem::path& propositions,
+                                                                const std::filesystem::path& primitives);
+/// The same from text; the names stand for the files in messages.
+[[nodiscard]] std::shared_ptr<const Vocabulary> parse_vocabulary(const std::string& propositions_text,
+                                                                 const std::string& primitives_text,
+                                                                 const std::string& propositions_name = "propositions",
+                                                                 const std::string& primitives_name = "primitives");
+
+/// A module file (`kind: module`) over a vocabulary. The role is Task unless a module set says
+/// otherwise. `variant` overrides the file's `variant:` when given.
+[[nodiscard]] Module load_module(const std::filesystem::path& file, std::shared_ptr<const Vocabulary> vocabulary,
+                                 std::optional<Variant> variant = std::nullopt);
+/// From text; `name` stands for the file in messages, `folder` resolves `merge:` paths.
+[[nodiscard]] Module parse_module(const std::string& text, const std::string& name,
+                                  std::shared_ptr<const Vocabulary> vocabulary,
+                                  const std::filesystem::path& folder = {},
+                                  std::optional<Variant> variant = std::nullopt);
+
+/// A module-set file (`kind: module-set`): its vocabulary, modules and arbitration rules.
+/// `variant` overrides the set's and every module's `variant:` when given (for experiments).
+[[nodiscard]] ModuleSet load_module_set(const std::filesystem::path& file, std::optional<Variant> variant = std::nullopt);
+/// From text; relative paths inside resolve against `folder`.
+[[nodiscard]] ModuleSet parse_module_set(const std::string& text, const std::string& name,
+                                         const std::filesystem::path& folder = {},
+                                         std::optional<Variant> variant = std::nullopt);
+
+}  // namespace officebot::behaviour

@@ -1,0 +1,93 @@
+#include "officebot/planner/abstract_episode.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace officebot::planner {
+
+AbstractLog run_abstract_episode(Planner& planner, const TaskFile& tasks, const AbstractWorld& world) {
+  AbstractLog log;
+  const std::vector<ScheduledEvent> timeline = tasks.timeline();
+  std::size_t next = 0;
+  std::map<int, bool> door_open;  // absent: open
+  std::map<int, int> objects;     // objects to fetch per room
+
+  int room = world.start_room;
+  // The running module's outcome: at `due`, report `event` and (go-to-room) arrive in `arrive`.
+  struct Pending {
+    long due = -1;
+    PlannerEvent event;
+    int arrive = -1;
+    int take_from = -1;
+  };
+  std::optional<Pending> pending;
+
+  for (long step = 0; step <= world.max_steps; ++step) {
+    CheckInput in{step, room, {}};
+    // The module's report first, then the scripted events of this step.
+    if (pending && pending->due == step) {
+      if (pending->arrive >= 0) room = pending->arrive;
+      if (pending->take_from >= 0) --objects[pending->take_from];
+      in.events.push_back(pending->event);
+      pending.reset();
+    }
+    for (; next < timeline.size() && timeline[next].step == step; ++next) {
+      const ScriptEvent& e = timeline[next].event;
+      if (const auto* d = std::get_if<DoorChange>(&e)) door_open[d->room] = d->open;
+      if (const auto* m = std::get_if<ObjectMoved>(&e); m && objects[m->from] > 0) {
+        --objects[m->from];
+        if (m->to != kCorridor) ++objects[m->to];
+      }
+      if (const auto* c = std::get_if<NewCommand>(&e)) ++objects[c->command.departure];
+      if (auto pe = to_planner_event(e)) in.events.push_back(std::move(*pe));
+    }
+    in.room = room;
+
+    PlannerDecision d = planner.check(in);
+    for (auto& r : d.records) {
+      if (r.kind == RecordKind::Done) log.completed.push_back(r.task);
+      if (r.kind == RecordKind::Failed) log.failed.push_back(r.task);
+      log.records.push_back(std::move(r));
+    }
+    if (d.module_changed) {
+      pending.reset();
+      if (d.module) {
+        const ModuleActivation& m = *d.module;
+        const TaskId task = *d.active_task;
+        if (std::find(log.started.begin(), log.started.end(), task) == log.started.end()) log.started.push_back(task);
+        log.activations.push_back(std::to_string(step) + " t" + std::to_string(task) + " " + to_string(m));
+        if (m.module == Module::GoToRoom) {
+          const long cost = world.travel.at(static_cast<std::size_t>(room)).at(static_cast<std::size_t>(m.room));
+          const auto door = door_open.find(m.room);
+          const bool closed_halfway = [&] {
+            // The door's state at the halfway step decides; scripted changes before then count.
+            bool open = door == door_open.end() || door->second;
+            for (std::size_t k = next; k < timeline.size() && timeline[k].step <= step + cost / 2; ++k) {
+              if (const auto* dc = std::get_if<DoorChange>(&timeline[k].event); dc && dc->room == m.room) open = dc->open;
+            }
+            return !open;
+          }();
+          if (cost > 0) room = kCorridor;
+          if (closed_halfway) {
+            pending = Pending{step + std::max(1L, cost / 2), DoorFoundClosed{m.room}, kCorridor, -1};
+          } else {
+            pending = Pending{step + std::max(1L, cost), SubGoalAchieved{}, m.room, -1};
+          }
+        } else if (m.mode == FindMode::Deliver) {
+          pending = Pending{step + world.deliver_steps, SubGoalAchieved{}, -1, -1};
+        } else if (objects[m.room] > 0) {
+          pending = Pending{step + world.fetch_steps, SubGoalAchieved{}, -1, m.room};
+        }  // else: never found; the planner's find-objects budget ends it
+      }
+    }
+    if (planner.finished() && next >= timeline.size()) {
+      log.steps = step;
+      log.finished = true;
+      return log;
+    }
+  }
+  log.steps = world.max_steps;
+  return log;
+}
+
+}  // namespace officebot::planner

@@ -1,0 +1,28 @@
+# officebot::render — OSMesa context, GL scene drawing, the robot camera (robot::CameraPort) and
+# the top-down figure. Every pixel is made by OSMesa (llvmpipe); OpenCV only rasterises the glyph
+# atlas and writes PNG files. Links OSMesa only for GL: never libGL / OpenGL::OpenGL
+# (reference/platform-notes.md: with libGL first on the link line, GL calls silently do nothing).
+add_library(officebot_render
+  src/context.cpp
+  src/gl_objects.cpp
+  src/scene_renderer.cpp
+  src/camera.cpp
+  src/glyphs.cpp
+  src/top_down.cpp
+  src/png.cpp)
+add_library(officebot::render ALIAS officebot_render)
+target_include_directories(officebot_render PUBLIC include)
+
+# The camera port's header: from the robot target when the lead's engine/robot defines one,
+# otherwise straight from its include folder (camera.hpp is header-only).
+if(TARGET officebot::robot)
+  set(officebot_render_robot officebot::robot)
+else()
+  set(officebot_render_robot "")
+  target_include_directories(officebot_render PUBLIC ${PROJECT_SOURCE_DIR}/engine/robot/include)
+endif()
+
+target_link_libraries(officebot_render
+  PUBLIC officebot::world ${officebot_render_robot} Eigen3::Eigen PkgConfig::OSMESA
+  PRIVATE ${OpenCV_LIBS} officebot_options)
+target_include_directories(officebot_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

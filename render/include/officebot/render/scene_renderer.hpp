@@ -1,0 +1,78 @@
+#pragma once
+/// \file Draws an office (OfficeModel + SceneState) with GL: the one renderer behind the camera
+/// and the top-down figure.
+#include <cstddef>
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "officebot/world/office.hpp"
+#include "officebot/world/scene.hpp"
+
+namespace officebot::render {
+
+/// The lighting model (docs/rendering.md). Every term multiplies the material colour by a grey
+/// factor, so a surface keeps its hue; a colour brighter than 1 is scaled down as a whole
+/// (hue-preserving clamp) rather than clipped per channel.
+///
+///   colour = albedo * (ambient + overhead * (0.5 + 0.5 n.d)
+///                      + sum_lights lamp_gain * intensity * max(n.l, 0) / (1 + (dist / lamp_radius)^2))
+///
+/// Surfaces are faceted (one normal per face, as the mesh gives it); the lamp term is evaluated
+/// per vertex and interpolated (per-fragment point lights cost 3x a frame under llvmpipe).
+struct Lighting {
+  float ambient = 0.55f;   ///< light on every surface, whatever its facing
+  float overhead = 0.45f;  ///< soft (half-Lambert) light from overhead_direction: floors get all
+                           ///< of it, walls about half
+  Eigen::Vector3f overhead_direction{0.25f, 0.15f, 1.0f};  ///< towards the light; normalised on use
+  float lamp_gain = 0.35f;    ///< an office light of intensity 1, at zero distance, facing it
+  float lamp_radius = 0.12f;  ///< metres; at this distance a lamp gives half its gain
+  float lamp_emission = 1.0f; ///< a lit lamp's body: its colour times this, unshaded
+  float lamp_off = 0.35f;     ///< a dark lamp's body: shaded like a surface, albedo times this
+  world::Rgb background{0.30f, 0.30f, 0.32f};  ///< seen above the walls (the office has no ceiling)
+  bool cull_back_faces = true;  ///< meshes are closed, counter-clockwise seen from outside
+  /// For figures: Static geometry higher than this (walls, furniture) is drawn in raised_colour,
+  /// so that walls read as dark outlines from above. Negative: off (the camera's default).
+  float raised_height = -1.0f;
+  world::Rgb raised_colour{0.30f, 0.30f, 0.30f};
+
+  /// Unshaded material colours (ambient 1, nothing else): what figures use, so that a floor
+  /// shows exactly its room colour.
+  [[nodiscard]] static Lighting flat();
+};
+
+/// Holds an office's meshes in GL buffers (uploaded once) and draws a SceneState:
+///  - Static parts in their material colour;
+///  - a door's frame in its colour while the door is open, black while it is closed;
+///  - a door's panel (black) only while the door is closed;
+///  - lamps emissive while their light is on;
+///  - objects moved by SceneState::object_motion.
+/// Two draw calls per frame (everything fixed, then the objects). Needs a current GL context at
+/// construction, for every call and at destruction: the owner keeps both together.
+class SceneRenderer {
+ public:
+  explicit SceneRenderer(const world::OfficeModel& office, const Lighting& lighting = {});
+  ~SceneRenderer();
+  SceneRenderer(SceneRenderer&&) noexcept;
+  SceneRenderer& operator=(SceneRenderer&&) noexcept;
+
+  /// Clears the bound framebuffer (background colour, depth) and draws `scene` through
+  /// `view_projection` (world -> GL clip coordinates). States missing from `scene` (shorter
+  /// vectors) take the model's start state: door as loaded, object unmoved, light on.
+  /// Projections here put the image's top row at GL row 0, so faces front-facing in the image
+  /// are clockwise in GL: `mirrored` = true for those (all of this project's), false for a
+  /// conventional GL projection.
+  void draw(const world::SceneState& scene, const Eigen::Matrix4f& view_projection, bool mirrored = true) const;
+
+  [[nodiscard]] const Lighting& lighting() const noexcept;
+  void set_lighting(const Lighting& lighting);
+  /// The model's start state: doors as loaded, objects unmoved, lights on.
+  [[nodiscard]] world::SceneState start_state() const;
+  [[nodiscard]] std::size_t triangle_count() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace officebot::render

@@ -1,0 +1,461 @@
+#include "officebot/render/top_down.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <stdexcept>
+
+#include "glyphs.hpp"
+#include "officebot/render/gl_api.hpp"
+#include "officebot/render/gl_objects.hpp"
+#include "officebot/render/scene_renderer.hpp"
+
+namespace officebot::render {
+namespace {
+
+using Eigen::Vector2d;
+
+struct Rgba {
+  std::uint8_t r = 0, g = 0, b = 0, a = 255;
+  friend bool operator==(const Rgba&, const Rgba&) = default;
+};
+
+Rgba rgba(const world::Rgb& c, float alpha = 1.0f) {
+  auto byte = [](float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
+  return {byte(c.r), byte(c.g), byte(c.b), byte(alpha)};
+}
+
+const Rgba kOutline{25, 25, 25, 255};
+const Rgba kLabel{45, 45, 45, 255};
+const Rgba kLegendFrame{150, 150, 150, 255};
+const Rgba kLegendFill{255, 255, 255, 235};
+const Rgba kLightMark{200, 150, 20, 255};
+
+// Overlay vertices are in figure pixels (y down); u, v address the glyph atlas.
+struct OverlayVertex {
+  float x, y, u, v;
+  std::uint8_t colour[4];
+};
+static_assert(sizeof(OverlayVertex) == 20);
+
+constexpr const char* kOverlayVertexShader = R"(#version 330 core
+layout(location = 0) in vec2 a_pixel;
+layout(location = 1) in vec2 a_uv;
+layout(location = 2) in vec4 a_colour;
+uniform vec2 u_size;
+out vec2 v_uv;
+out vec4 v_colour;
+void main() {
+  // Figure row 0 is GL row 0 (read back top row first), so y is not flipped.
+  gl_Position = vec4(2.0 * a_pixel.x / u_size.x - 1.0, 2.0 * a_pixel.y / u_size.y - 1.0, 0.0, 1.0);
+  v_uv = a_uv;
+  v_colour = a_colour;
+}
+)";
+
+constexpr const char* kOverlayFragmentShader = R"(#version 330 core
+in vec2 v_uv;
+in vec4 v_colour;
+uniform sampler2D u_glyphs;
+uniform int u_textured;
+out vec4 o_colour;
+void main() {
+  float coverage = u_textured != 0 ? texture(u_glyphs, v_uv).r : 1.0;
+  o_colour = vec4(v_colour.rgb, v_colour.a * coverage);
+}
+)";
+
+// 2D geometry in draw order: batches of triangles, triangle strips or glyph quads.
+class Canvas {
+ public:
+  struct Batch {
+    GLenum mode;
+    int atlas;  // -1: untextured
+    GLint first;
+    GLsizei count;
+  };
+  std::vector<OverlayVertex> vertices;
+  std::vector<Batch> batches;
+
+  void triangle(const Vector2d& a, const Vector2d& b, const Vector2d& c, Rgba colour) {
+    open(GL_TRIANGLES, -1);
+    push(a, colour);
+    push(b, colour);
+    push(c, colour);
+    close();
+  }
+  void rect(const Vector2d& lo, const Vector2d& hi, Rgba colour) {
+    triangle(lo, {hi.x(), lo.y()}, hi, colour);
+    triangle(lo, hi, {lo.x(), hi.y()}, colour);
+  }
+  void rect_outline(const Vector2d& lo, const Vector2d& hi, double w, Rgba colour) {
+    rect(lo, {hi.x(), lo.y() + w}, colour);
+    rect({lo.x(), hi.y() - w}, hi, colour);
+    rect({lo.x(), lo.y() + w}, {lo.x() + w, hi.y() - w}, colour);
+    rect({hi.x() - w, lo.y() + w}, {hi.x(), hi.y() - w}, colour);
+  }
+  void disc(const Vector2d& centre, double radius, Rgba colour) {
+    const int sides = std::clamp(static_cast<int>(radius * 2.5), 12, 64);
+    for (int i = 0; i < sides; ++i) {
+      const double a0 = 2 * std::numbers::pi * i / sides, a1 = 2 * std::numbers::pi * (i + 1) / sides;
+      triangle(centre, centre + radius * Vector2d(std::cos(a0), std::sin(a0)),
+               centre + radius * Vector2d(std::cos(a1), std::sin(a1)), colour);
+    }
+  }
+
+  void ring(const Vector2d& centre, double inner, double outer, Rgba colour) {
+    const int sides = std::clamp(static_cast<int>(outer * 2.5), 16, 96);
+    for (int i = 0; i < sides; ++i) {
+      const Vector2d d0(std::cos(2 * std::numbers::pi * i / sides), std::sin(2 * std::numbers::pi * i / sides));
+      const Vector2d d1(std::cos(2 * std::numbers::pi * (i + 1) / sides), std::sin(2 * std::numbers::pi * (i + 1) / sides));
+      triangle(centre + inner * d0, centre + outer * d0, centre + outer * d1, colour);
+      triangle(centre + inner * d0, centre + outer * d1, centre + inner * d1, colour);
+    }
+  }
+
+  // A thick polyline as triangle strips with mitred joins; turns sharper than 120 degrees end
+  // the strip and get a round join. colours[i] is segment i's (points[i] -> points[i+1]).
+  void polyline(const std::vector<Vector2d>& points, const std::vector<Rgba>& colours, double width) {
+    std::vector<Vector2d> p;
+    std::vector<Rgba> c;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (p.empty()) {
+        p.push_back(points[i]);
+      } else if ((points[i] - p.back()).norm() >= 0.25) {  // drop repeats (turning on the spot)
+        c.push_back(colours[i - 1]);
+        p.push_back(points[i]);
+      }
+    }
+    if (p.size() < 2) return;
+    const double h = 0.5 * width;
+    auto perp = [](const Vector2d& a, const Vector2d& b) {
+      const Vector2d d = (b - a).normalized();
+      return Vector2d(-d.y(), d.x());
+    };
+    Vector2d n = perp(p[0], p[1]);
+    begin_strip();
+    pair(p[0], n * h, c[0]);
+    for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+      const Vector2d n_in = perp(p[i - 1], p[i]), n_out = perp(p[i], p[i + 1]);
+      const Vector2d sum = n_in + n_out;
+      const double cos_half = sum.norm() > 1e-9 ? sum.normalized().dot(n_in) : 0.0;
+      if (cos_half < 0.5) {
+        pair(p[i], n_in * h, c[i - 1]);
+        end_strip();
+        disc(p[i], h, c[i - 1]);
+        begin_strip();
+        pair(p[i], n_out * h, c[i]);
+      } else {
+        const Vector2d offset = sum.normalized() * (h / cos_half);
+        pair(p[i], offset, c[i - 1]);
+        if (!(c[i] == c[i - 1])) pair(p[i], offset, c[i]);
+      }
+    }
+    n = perp(p[p.size() - 2], p.back());
+    pair(p.back(), n * h, c.back());
+    end_strip();
+  }
+
+  // Text with its baseline starting at `pen` (pixels), in atlas `which`.
+  void text(const detail::GlyphAtlas& atlas, int which, Vector2d pen, const std::string& s, Rgba colour) {
+    open(GL_TRIANGLES, which);
+    double x = std::round(pen.x());
+    const double y = std::round(pen.y());
+    for (char ch : s) {
+      const auto& g = atlas.glyph(ch);
+      if (ch != ' ') {
+        const double x0 = x - g.origin_x, y0 = y - g.origin_y;
+        const float u0 = static_cast<float>(g.x) / atlas.width, v0 = static_cast<float>(g.y) / atlas.height;
+        const float u1 = static_cast<float>(g.x + g.w) / atlas.width, v1 = static_cast<float>(g.y + g.h) / atlas.height;
+        const OverlayVertex a = vertex({x0, y0}, colour, u0, v0), b = vertex({x0 + g.w, y0}, colour, u1, v0),
+                            cc = vertex({x0 + g.w, y0 + g.h}, colour, u1, v1), d = vertex({x0, y0 + g.h}, colour, u0, v1);
+        for (const auto& v : {a, b, cc, a, cc, d}) vertices.push_back(v);
+      }
+      x += g.advance;
+    }
+    close();
+  }
+
+ private:
+  static OverlayVertex vertex(const Vector2d& p, Rgba colour, float u = 0, float v = 0) {
+    return {static_cast<float>(p.x()), static_cast<float>(p.y()), u, v, {colour.r, colour.g, colour.b, colour.a}};
+  }
+  void push(const Vector2d& p, Rgba colour) { vertices.push_back(vertex(p, colour)); }
+  void pair(const Vector2d& at, const Vector2d& offset, Rgba colour) {
+    push(at + offset, colour);
+    push(at - offset, colour);
+  }
+  // Triangles with the same texture merge into the previous batch.
+  void open(GLenum mode, int atlas) {
+    if (mode == GL_TRIANGLES && !batches.empty() && batches.back().mode == mode && batches.back().atlas == atlas)
+      return;
+    batches.push_back({mode, atlas, static_cast<GLint>(vertices.size()), 0});
+  }
+  void close() { batches.back().count = static_cast<GLsizei>(vertices.size()) - batches.back().first; }
+  void begin_strip() { batches.push_back({GL_TRIANGLE_STRIP, -1, static_cast<GLint>(vertices.size()), 0}); }
+  void end_strip() { close(); }
+};
+
+}  // namespace
+
+// --- TopDownView -------------------------------------------------------------------------------
+
+TopDownView::TopDownView(const Eigen::AlignedBox2d& region, const TopDownOptions& options)
+    : region_(region), scale_(options.pixels_per_metre), margin_(options.margin) {
+  if (!(scale_ > 0)) throw std::invalid_argument("TopDownOptions: pixels_per_metre must be positive");
+  // The region comes from float bounds: a size a hair above a whole pixel count is that count.
+  const Vector2d size = region.sizes() * scale_;
+  width_ = 2 * margin_ + static_cast<int>(std::ceil(size.x() - 1e-3)) + std::max(options.legend_width, 0);
+  height_ = 2 * margin_ + static_cast<int>(std::ceil(size.y() - 1e-3));
+}
+
+Vector2d TopDownView::to_pixel(const Vector2d& world) const {
+  return {margin_ + (world.x() - region_.min().x()) * scale_, margin_ + (region_.max().y() - world.y()) * scale_};
+}
+
+Vector2d TopDownView::to_world(const Vector2d& pixel) const {
+  return {region_.min().x() + (pixel.x() - margin_) / scale_, region_.max().y() - (pixel.y() - margin_) / scale_};
+}
+
+Eigen::AlignedBox2d TopDownView::map_pixels() const {
+  const Vector2d a = to_pixel({region_.min().x(), region_.max().y()});
+  const Vector2d b = to_pixel({region_.max().x(), region_.min().y()});
+  return {a, b};
+}
+
+// --- TopDownFigure -----------------------------------------------------------------------------
+
+struct TopDownFigure::Impl {
+  GlContext context;
+  SceneRenderer renderer;
+  TopDownOptions options;
+  TopDownView view;
+  float z_low = 0, z_high = 1;
+  struct RoomLabel {
+    std::string text;
+    Vector2d centre;  // pixels
+  };
+  std::vector<RoomLabel> labels;
+  std::vector<Vector2d> light_marks;  // pixels
+  RenderTarget target;
+  Program overlay;
+  GLint u_size = -1, u_textured = -1, u_glyphs = -1;
+  VertexArray vao;
+  Buffer vbo;
+  std::array<detail::GlyphAtlas, 2> atlases;  // 0: legend and scale, 1: room labels and title
+  std::array<Texture, 2> glyph_textures;
+
+  static Lighting figure_lighting(const TopDownOptions& o) {
+    Lighting l = Lighting::flat();
+    l.background = o.background;
+    l.raised_height = 0.005f;  // above the floor
+    l.raised_colour = o.wall_colour;
+    return l;
+  }
+
+  Impl(const world::OfficeModel& office, const TopDownOptions& o)
+      : context(), renderer(office, figure_lighting(o)), options(o) {
+    Eigen::AlignedBox2d region;
+    if (!office.bounds.isEmpty()) {
+      region.extend(office.bounds.min().head<2>().cast<double>());
+      region.extend(office.bounds.max().head<2>().cast<double>());
+      z_low = office.bounds.min().z();
+      z_high = office.bounds.max().z();
+    }
+    for (const auto& room : office.rooms) region.extend(room.region);
+    if (region.isEmpty()) region = Eigen::AlignedBox2d(Vector2d(0, 0), Vector2d(1, 1));
+    view = TopDownView(region, o);
+    for (const auto& room : office.rooms) {
+      const Vector2d c = room.region.center();
+      // Above the room's centre (which shows the bare floor colour).
+      const Vector2d at(c.x(), c.y() + 0.3 * room.region.sizes().y());
+      labels.push_back({room.name.empty() ? "room " + std::to_string(room.id) : room.name, view.to_pixel(at)});
+    }
+    for (const auto& light : office.lights) light_marks.push_back(view.to_pixel(light.position.head<2>()));
+    target = RenderTarget(view.width(), view.height(), o.samples);
+    overlay = build_program("top-down overlay", kOverlayVertexShader, kOverlayFragmentShader);
+    u_size = glGetUniformLocation(overlay.id(), "u_size");
+    u_textured = glGetUniformLocation(overlay.id(), "u_textured");
+    u_glyphs = glGetUniformLocation(overlay.id(), "u_glyphs");
+    vao = VertexArray::create();
+    vbo = Buffer::create();
+    glBindVertexArray(vao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
+    const auto stride = static_cast<GLsizei>(sizeof(OverlayVertex));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(OverlayVertex, x)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(OverlayVertex, u)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                          reinterpret_cast<const void*>(offsetof(OverlayVertex, colour)));
+    glBindVertexArray(0);
+    atlases[0] = detail::GlyphAtlas::build(0.5, 1);
+    atlases[1] = detail::GlyphAtlas::build(0.75, 2);
+    for (std::size_t i = 0; i < atlases.size(); ++i) {
+      glyph_textures[i] = Texture::create();
+      glBindTexture(GL_TEXTURE_2D, glyph_textures[i].id());
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlases[i].width, atlases[i].height, 0, GL_RED, GL_UNSIGNED_BYTE,
+                   atlases[i].coverage.data());
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+
+  ~Impl() {
+    if (!context.is_current()) {
+      try {
+        context.make_current();
+      } catch (...) {
+      }
+    }
+  }
+
+  // World -> clip: x, y through the view's pixel mapping; higher z nearer.
+  [[nodiscard]] Eigen::Matrix4f scene_projection() const {
+    const double w = view.width(), h = view.height(), s = view.pixels_per_metre();
+    const Vector2d origin = view.to_pixel({0.0, 0.0});
+    const double z0 = z_low - 0.01, z1 = z_high + 0.01;
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    // pixel x = origin.x + s x ; pixel y = origin.y - s y ; ndc = 2 pixel / size - 1
+    m(0, 0) = 2.0 * s / w;
+    m(0, 3) = 2.0 * origin.x() / w - 1.0;
+    m(1, 1) = -2.0 * s / h;
+    m(1, 3) = 2.0 * origin.y() / h - 1.0;
+    m(2, 2) = -2.0 / (z1 - z0);
+    m(2, 3) = 1.0 + 2.0 * z0 / (z1 - z0);
+    return m.cast<float>();
+  }
+
+  void build_overlay(Canvas& canvas, const std::vector<Trajectory>& trajectories, const std::string& title) const {
+    const auto& small = atlases[0];
+    const auto& large = atlases[1];
+    if (options.room_labels) {
+      for (const auto& label : labels) {
+        const double w = large.text_width(label.text);
+        canvas.text(large, 1, label.centre + Vector2d(-0.5 * w, 0.5 * large.ascent), label.text, kLabel);
+      }
+    }
+    if (options.light_marks) {
+      const double r = 0.018 * view.pixels_per_metre();
+      for (const auto& c : light_marks) canvas.ring(c, r, r + 2.0, kLightMark);
+    }
+    const Eigen::AlignedBox2d map = view.map_pixels();
+    if (!title.empty())
+      canvas.text(large, 1, Vector2d(map.min().x(), map.min().y() - 0.35 * options.margin), title, kLabel);
+    if (options.scale_bar) {
+      const double bar = 0.1 * view.pixels_per_metre();
+      const Vector2d lo(map.min().x(), map.max().y() + 0.35 * options.margin);
+      canvas.rect(lo, lo + Vector2d(bar, 4.0), kLabel);
+      canvas.text(small, 0, lo + Vector2d(bar + 8.0, 5.0), "10 cm", kLabel);
+    }
+    const double m = options.marker_size;
+    for (const auto& t : trajectories) {
+      if (t.points.empty()) continue;
+      std::vector<Vector2d> pixels;
+      pixels.reserve(t.points.size());
+      for (const auto& p : t.points) pixels.push_back(view.to_pixel(p));
+      std::vector<Rgba> colours(t.points.size() > 1 ? t.points.size() - 1 : 0, rgba(t.colour));
+      for (std::size_t i = 0; i < t.segment_colours.size(); ++i) colours[i] = rgba(t.segment_colours[i]);
+      canvas.polyline(pixels, colours, options.line_width);
+      // End square under the start circle, so a closed loop still shows where it began.
+      const Vector2d e = pixels.back();
+      canvas.rect(e - Vector2d(0.5 * m + 1.5, 0.5 * m + 1.5), e + Vector2d(0.5 * m + 1.5, 0.5 * m + 1.5), kOutline);
+      canvas.rect(e - Vector2d(0.5 * m, 0.5 * m), e + Vector2d(0.5 * m, 0.5 * m), rgba(t.colour));
+      canvas.disc(pixels.front(), 0.5 * m + 1.5, kOutline);
+      canvas.disc(pixels.front(), 0.5 * m, rgba(t.colour));
+    }
+    if (options.legend_width > 0 && !trajectories.empty()) {
+      const double x0 = map.max().x() + 0.5 * options.margin, x1 = view.width() - 0.5 * options.margin;
+      const double row = small.ascent + small.descent + 10.0;
+      const double y0 = map.min().y();
+      const double y1 = y0 + 10.0 + row * static_cast<double>(trajectories.size() + 2) + 4.0;
+      canvas.rect({x0, y0}, {x1, y1}, kLegendFill);
+      canvas.rect_outline({x0, y0}, {x1, y1}, 1.0, kLegendFrame);
+      double y = y0 + 10.0 + 0.5 * row;
+      const double sample = 30.0;
+      auto entry = [&](const std::string& text) {
+        canvas.text(small, 0, Vector2d(x0 + 18.0 + sample, y + 0.5 * small.ascent), text, kLabel);
+        y += row;
+      };
+      for (const auto& t : trajectories) {
+        canvas.polyline({Vector2d(x0 + 10.0, y), Vector2d(x0 + 10.0 + sample, y)}, {rgba(t.colour)},
+                        options.line_width);
+        entry(t.label);
+      }
+      const double r = std::min(0.5 * m, 0.4 * row);
+      const Vector2d c(x0 + 10.0 + 0.5 * sample, y);
+      canvas.disc(c, r + 1.5, kOutline);
+      canvas.disc(c, r, {255, 255, 255, 255});
+      entry("start");
+      const Vector2d s(x0 + 10.0 + 0.5 * sample, y);
+      canvas.rect(s - Vector2d(r + 1.5, r + 1.5), s + Vector2d(r + 1.5, r + 1.5), kOutline);
+      canvas.rect(s - Vector2d(r, r), s + Vector2d(r, r), {255, 255, 255, 255});
+      entry("end");
+    }
+  }
+
+  Image render(const std::vector<Trajectory>& trajectories, const world::SceneState& scene, const std::string& title) {
+    for (const auto& t : trajectories) {
+      if (!t.segment_colours.empty() && t.segment_colours.size() + 1 != t.points.size())
+        throw std::invalid_argument("TopDownFigure: trajectory '" + t.label + "' has " +
+                                    std::to_string(t.segment_colours.size()) + " segment colours for " +
+                                    std::to_string(t.points.size()) + " points (expected points - 1, or none)");
+    }
+    context.make_current();
+    target.bind();
+    renderer.draw(scene, scene_projection(), true);
+
+    Canvas canvas;
+    build_overlay(canvas, trajectories, title);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glUseProgram(overlay.id());
+    glUniform2f(u_size, static_cast<float>(view.width()), static_cast<float>(view.height()));
+    glUniform1i(u_glyphs, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(vao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(canvas.vertices.size() * sizeof(OverlayVertex)),
+                 canvas.vertices.data(), GL_STREAM_DRAW);
+    for (const auto& batch : canvas.batches) {
+      if (batch.count <= 0) continue;
+      glUniform1i(u_textured, batch.atlas >= 0 ? 1 : 0);
+      if (batch.atlas >= 0) glBindTexture(GL_TEXTURE_2D, glyph_textures[static_cast<std::size_t>(batch.atlas)].id());
+      glDrawArrays(batch.mode, batch.first, batch.count);
+    }
+    glBindVertexArray(0);
+    glDisable(GL_BLEND);
+    Image image(view.width(), view.height());
+    target.read_rgb(image.rgb.data());
+    return image;
+  }
+};
+
+TopDownFigure::TopDownFigure(const world::OfficeModel& office, const TopDownOptions& options)
+    : impl_(std::make_unique<Impl>(office, options)) {}
+TopDownFigure::~TopDownFigure() = default;
+TopDownFigure::TopDownFigure(TopDownFigure&&) noexcept = default;
+TopDownFigure& TopDownFigure::operator=(TopDownFigure&&) noexcept = default;
+
+const TopDownView& TopDownFigure::view() const noexcept { return impl_->view; }
+GlContext& TopDownFigure::context() noexcept { return impl_->context; }
+
+Image TopDownFigure::render(const std::vector<Trajectory>& trajectories, const std::string& title) {
+  impl_->context.make_current();
+  return impl_->render(trajectories, impl_->renderer.start_state(), title);
+}
+
+Image TopDownFigure::render(const std::vector<Trajectory>& trajectories, const world::SceneState& scene,
+                            const std::string& title) {
+  return impl_->render(trajectories, scene, title);
+}
+
+}  // namespace officebot::render

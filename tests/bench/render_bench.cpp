@@ -1,0 +1,227 @@
+// Rendering speed: the robot camera (OsmesaCamera::capture_into) at 80x60, 160x120 and 320x240,
+// each beside a bare OSMesa frame of the same meshes at the same size (its own context drawing
+// into the OSMesa buffer, a minimal shader, one draw call, depth test and back-face culling like
+// the camera, glReadPixels in RGBA), and the top-down figure. At the end, a table of
+// camera / bare ratios (the camera's target: within 1.1x).
+//
+//   ./officebot_bench_render [--benchmark_filter=...] [--benchmark_min_time=0.5]
+// Run it with LP_NUM_THREADS=0 (the render library sets it when unset) on an idle core.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "officebot/render/camera.hpp"
+#include "officebot/render/gl_api.hpp"
+#include "officebot/render/gl_objects.hpp"
+#include "officebot/render/png.hpp"
+#include "officebot/render/top_down.hpp"
+#include "officebot/world/office.hpp"
+
+namespace {
+
+using namespace officebot;
+
+const world::OfficeModel& office() {
+  static const world::OfficeModel model =
+      world::load_office(std::filesystem::path(OFFICEBOT_SOURCE_DIR) / "assets/office/office.yaml");
+  return model;
+}
+
+// A typical camera view: the corridor from its west part looking east (doors 1, 2, 4 in view).
+Eigen::Isometry3d corridor_pose() {
+  const double heading = 8.0 * M_PI / 180.0;
+  Eigen::Matrix3d r;
+  r.col(0) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+  r.col(2) = Eigen::Vector3d::UnitZ();
+  r.col(1) = r.col(2).cross(r.col(0));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = r;
+  pose.translation() = Eigen::Vector3d(0.35, 0.58, 0.03);
+  return pose;
+}
+
+robot::CameraIntrinsics intrinsics(int width) {
+  robot::CameraIntrinsics i;
+  i.width = width;
+  i.height = width * 3 / 4;
+  return i;
+}
+
+// The bare baseline: raw OSMesa, every part's triangles in one buffer, one draw call.
+class BareOsmesa {
+ public:
+  explicit BareOsmesa(int width) : width_(width), height_(width * 3 / 4) {
+    if (!std::getenv("LP_NUM_THREADS")) ::setenv("LP_NUM_THREADS", "0", 0);
+    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    buffer_.resize(static_cast<std::size_t>(width_) * height_ * 4);
+    pixels_.resize(buffer_.size());
+    make_current();
+    std::vector<float> positions;
+    for (const auto& part : office().parts)
+      for (std::uint32_t i : part.indices)
+        for (int k = 0; k < 3; ++k) positions.push_back(part.positions[i][k]);
+    vertex_count_ = static_cast<GLsizei>(positions.size() / 3);
+    program_ = render::build_program("bare", R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_view_projection;
+void main() { gl_Position = u_view_projection * vec4(a_position, 1.0); })",
+                                     R"(#version 330 core
+out vec4 o_colour;
+void main() { o_colour = vec4(0.8, 0.3, 0.2, 1.0); })");
+    vao_ = render::VertexArray::create();
+    vbo_ = render::Buffer::create();
+    glBindVertexArray(vao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions.size() * sizeof(float)), positions.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glUseProgram(program_.id());
+    // The camera's projection is mirrored (top row first): front faces are clockwise.
+    const Eigen::Matrix4f vp = render::camera_view_projection(corridor_pose(), intrinsics(width_));
+    glUniformMatrix4fv(glGetUniformLocation(program_.id(), "u_view_projection"), 1, GL_FALSE, vp.data());
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glFrontFace(GL_CW);
+    glViewport(0, 0, width_, height_);
+  }
+  ~BareOsmesa() {
+    make_current();
+    program_.reset();
+    vao_.reset();
+    vbo_.reset();
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    OSMesaDestroyContext(context_);
+  }
+  void make_current() { OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_); }
+  void frame() {
+    glClearColor(0.3f, 0.3f, 0.32f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
+  }
+  [[nodiscard]] const std::vector<std::uint8_t>& pixels() const { return pixels_; }
+
+ private:
+  int width_, height_;
+  OSMesaContext context_ = nullptr;
+  std::vector<std::uint8_t> buffer_, pixels_;
+  render::Program program_;
+  render::VertexArray vao_;
+  render::Buffer vbo_;
+  GLsizei vertex_count_ = 0;
+};
+
+void BM_BareOsmesa(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  BareOsmesa bare(width);
+  for (int i = 0; i < 20; ++i) bare.frame();  // shader variants are compiled on first use
+  for (auto _ : state) {
+    bare.frame();
+    benchmark::DoNotOptimize(bare.pixels().data());
+  }
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BareOsmesa)->Arg(80)->Arg(160)->Arg(320)->Unit(benchmark::kMicrosecond);
+
+void BM_Camera(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  static render::OsmesaCamera camera(office());
+  const world::SceneState scene = camera.renderer().start_state();
+  const auto pose = corridor_pose();
+  const auto in = intrinsics(width);
+  Image image;
+  for (int i = 0; i < 20; ++i) camera.capture_into(scene, pose, in, image);
+  for (auto _ : state) {
+    camera.capture_into(scene, pose, in, image);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Camera)->Arg(80)->Arg(160)->Arg(320)->Unit(benchmark::kMicrosecond);
+
+// Through the port: a new Image each frame (what robot::CameraPort callers get).
+void BM_CameraCapturePort(benchmark::State& state) {
+  static render::OsmesaCamera camera(office());
+  robot::CameraPort& port = camera;
+  const world::SceneState scene = camera.renderer().start_state();
+  const auto pose = corridor_pose();
+  const auto in = intrinsics(160);
+  for (auto _ : state) {
+    Image image = port.capture(scene, pose, in);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+}
+BENCHMARK(BM_CameraCapturePort)->Unit(benchmark::kMicrosecond);
+
+// Two trajectories of 2,000 points each (an episode's worth at one point per step).
+std::vector<render::Trajectory> episode_trajectories() {
+  std::vector<render::Trajectory> out(2);
+  out[0].label = "room 2 -> room 1";
+  out[0].colour = {0.8f, 0.1f, 0.45f};
+  out[1].label = "room 4 -> room 3";
+  out[1].colour = {0.1f, 0.35f, 0.8f};
+  for (int i = 0; i < 2000; ++i) {
+    const double t = i / 1999.0;
+    out[0].points.emplace_back(1.2 - 0.8 * t, 0.6 + 0.35 * std::sin(M_PI * t) + 0.005 * std::sin(40 * t));
+    out[1].points.emplace_back(1.3 - 0.9 * t, 0.6 - 0.35 * std::sin(M_PI * t) + 0.005 * std::cos(40 * t));
+  }
+  return out;
+}
+
+void BM_TopDownFigure(benchmark::State& state) {
+  static render::TopDownFigure figure(office());
+  const auto trajectories = episode_trajectories();
+  for (auto _ : state) {
+    Image image = figure.render(trajectories, "Fig. 4");
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+}
+BENCHMARK(BM_TopDownFigure)->Unit(benchmark::kMillisecond);
+
+void BM_TopDownFigureToPng(benchmark::State& state) {
+  static render::TopDownFigure figure(office());
+  const auto trajectories = episode_trajectories();
+  const auto path = std::filesystem::temp_directory_path() / "officebot-bench-top-down.png";
+  for (auto _ : state) render::write_png(figure.render(trajectories, "Fig. 4"), path);
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_TopDownFigureToPng)->Unit(benchmark::kMillisecond);
+
+// Console output as usual, and the real time per iteration of each run kept for the ratios.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> seconds;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& run : runs)
+      if (run.run_type == Run::RT_Iteration && run.iterations > 0)
+        seconds[run.benchmark_name()] = run.real_accumulated_time / static_cast<double>(run.iterations);
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\n%-10s %12s %12s %8s\n", "size", "camera us", "bare us", "ratio");
+  for (int w : {80, 160, 320}) {
+    const auto c = reporter.seconds.find("BM_Camera/" + std::to_string(w));
+    const auto b = reporter.seconds.find("BM_BareOsmesa/" + std::to_string(w));
+    if (c == reporter.seconds.end() || b == reporter.seconds.end()) continue;
+    std::printf("%4dx%-5d %12.1f %12.1f %8.3f\n", w, w * 3 / 4, c->second * 1e6, b->second * 1e6, c->second / b->second);
+  }
+  benchmark::Shutdown();
+  return 0;
+}

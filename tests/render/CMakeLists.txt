@@ -1,0 +1,7 @@
+officebot_add_test(officebot_render_test
+  SOURCES camera_test.cpp scene_renderer_test.cpp top_down_test.cpp golden_test.cpp context_test.cpp
+  LIBS officebot::render)
+target_include_directories(officebot_render_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# Regenerating the golden image: OFFICEBOT_REGENERATE_GOLDEN=1 ./officebot_render_test (docs/rendering.md).
+target_compile_definitions(officebot_render_test PRIVATE
+  OFFICEBOT_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/data/golden")
