@@ -1,7 +1,6 @@
 #include "officebot/render/scene_renderer.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -15,84 +14,30 @@
 namespace officebot::render {
 namespace {
 
-// Limits of the uniform arrays below; an office beyond them is refused at construction.
-constexpr int kMaxDoors = 64;
-constexpr int kMaxPointLights = 16;
-constexpr int kObjectBatch = 32;  // objects per draw call (one call for the built-in office)
+// Why the shading is done here on the CPU and not in a shader: under llvmpipe a vertex shader
+// that lights, indexes uniform arrays by door/object and branches per kind made a 160x120 frame
+// 1.45x a bare draw of the same meshes. What the shading depends on (doors, lights, object
+// poses, lighting) changes rarely, so each vertex's colour is computed when it changes and the
+// GPU side is exactly a bare draw plus one colour attribute: one call, a two-line shader.
 
-// What a vertex belongs to: decides its colour and whether it is drawn (vertex shader).
-enum Kind : std::int16_t { kStatic = 0, kDoorFrame = 1, kDoorPanel = 2, kLamp = 3, kObject = 4 };
+// What a vertex belongs to: decides its colour and whether it is drawn.
+enum class Kind : std::uint8_t { Static, DoorFrame, DoorPanel, Lamp, Object };
 
-// 32 bytes per vertex: position, normal, albedo (RGBA8), kind and owner (two int16).
-struct Vertex {
+// 16 bytes per vertex on the GL side: final position and final colour.
+struct GpuVertex {
   float position[3];
-  float normal[3];
-  std::uint8_t albedo[4];
-  std::int16_t kind, owner;
+  std::uint8_t colour[4];
 };
-static_assert(sizeof(Vertex) == 32);
+static_assert(sizeof(GpuVertex) == 16);
 
-// Per-vertex lighting; colour is interpolated, the fragment stage only writes it.
 constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec4 a_albedo;
-layout(location = 3) in ivec2 a_kind_owner;
+layout(location = 1) in vec4 a_colour;
 uniform mat4 u_view_projection;
-uniform mat4 u_object[32];
-uniform int u_object_base;
-uniform int u_door_open[64];
-uniform int u_lamp_on[16];
-uniform float u_ambient;
-uniform float u_overhead;
-uniform vec3 u_overhead_direction;
-uniform int u_light_count;
-uniform vec4 u_light[16];          // xyz: position; w: gain * intensity, 0 when off
-uniform float u_inv_radius2;
-uniform float u_lamp_emission;
-uniform float u_lamp_off;
-uniform float u_raised_height;
-uniform vec3 u_raised_colour;
 out vec3 v_colour;
-
 void main() {
-  int kind = a_kind_owner.x;
-  int owner = a_kind_owner.y;
-  vec3 p = a_position;
-  vec3 n = a_normal;
-  if (kind == 4) {
-    mat4 m = u_object[owner - u_object_base];
-    p = (m * vec4(p, 1.0)).xyz;
-    n = mat3(m) * n;
-  }
-  bool closed = (kind == 1 || kind == 2) && u_door_open[owner] == 0;
-  if (kind == 2 && !closed) {
-    // An open door's panel is not there: collapse it outside the clip volume.
-    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
-    v_colour = vec3(0.0);
-    return;
-  }
-  gl_Position = u_view_projection * vec4(p, 1.0);
-  vec3 albedo = a_albedo.rgb;
-  if (kind == 0 && u_raised_height >= 0.0 && p.z > u_raised_height) albedo = u_raised_colour;
-  if (closed) {
-    v_colour = vec3(0.0);   // closed doors are black: frame and panel
-    return;
-  }
-  if (kind == 3 && u_lamp_on[owner] != 0) {
-    v_colour = albedo * u_lamp_emission;
-  } else {
-    if (kind == 3) albedo *= u_lamp_off;
-    float light = u_ambient + u_overhead * (0.5 + 0.5 * dot(n, u_overhead_direction));
-    for (int i = 0; i < u_light_count; ++i) {
-      vec3 d = u_light[i].xyz - p;
-      float d2 = dot(d, d);
-      light += u_light[i].w * max(dot(n, d), 0.0) * inversesqrt(max(d2, 1e-8)) / (1.0 + d2 * u_inv_radius2);
-    }
-    v_colour = albedo * light;
-  }
-  // Hue-preserving clamp: scale the whole colour down instead of clipping a channel.
-  v_colour /= max(1.0, max(v_colour.r, max(v_colour.g, v_colour.b)));
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+  v_colour = a_colour.rgb;
 }
 )";
 
@@ -102,85 +47,33 @@ out vec4 o_colour;
 void main() { o_colour = vec4(v_colour, 1.0); }
 )";
 
-std::uint8_t to_byte(float v) {
-  return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
-}
+std::uint8_t to_byte(float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
 Kind kind_of(world::PartRole role) {
   switch (role) {
-    case world::PartRole::Static: return kStatic;
-    case world::PartRole::DoorFrame: return kDoorFrame;
-    case world::PartRole::DoorPanel: return kDoorPanel;
-    case world::PartRole::Lamp: return kLamp;
-    case world::PartRole::Object: return kObject;
+    case world::PartRole::Static: return Kind::Static;
+    case world::PartRole::DoorFrame: return Kind::DoorFrame;
+    case world::PartRole::DoorPanel: return Kind::DoorPanel;
+    case world::PartRole::Lamp: return Kind::Lamp;
+    case world::PartRole::Object: return Kind::Object;
   }
-  return kStatic;
+  return Kind::Static;
 }
 
-// Appends a part's triangles; normals are computed (area-weighted, per vertex) when the part
-// has none.
-void append_part(const world::MeshPart& part, Kind kind, std::vector<Vertex>& vertices,
-                 std::vector<std::uint32_t>& indices) {
-  const auto base = static_cast<std::uint32_t>(vertices.size());
-  std::vector<Eigen::Vector3f> normals = part.normals;
-  if (normals.size() != part.positions.size()) {
-    normals.assign(part.positions.size(), Eigen::Vector3f::Zero());
-    for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3) {
-      const auto &a = part.positions[part.indices[t]], &b = part.positions[part.indices[t + 1]],
-                 &c = part.positions[part.indices[t + 2]];
-      const Eigen::Vector3f n = (b - a).cross(c - a);
-      for (int k = 0; k < 3; ++k) normals[part.indices[t + k]] += n;
-    }
-  }
-  const std::uint8_t r = to_byte(part.colour.r), g = to_byte(part.colour.g), b = to_byte(part.colour.b);
-  const auto owner = static_cast<std::int16_t>(std::max(part.owner, 0));
-  for (std::size_t i = 0; i < part.positions.size(); ++i) {
-    Vertex v{};
-    const Eigen::Vector3f n = normals[i].normalized();
-    for (int k = 0; k < 3; ++k) {
-      v.position[k] = part.positions[i][k];
-      v.normal[k] = std::isfinite(n[k]) ? n[k] : 0.0f;
-    }
-    v.albedo[0] = r;
-    v.albedo[1] = g;
-    v.albedo[2] = b;
-    v.albedo[3] = 255;
-    v.kind = kind;
-    v.owner = owner;
-    vertices.push_back(v);
-  }
-  for (std::uint32_t index : part.indices) indices.push_back(base + index);
-}
+// One mesh part's vertices and indices in the shared buffers.
+struct Range {
+  Kind kind = Kind::Static;
+  int owner = -1;
+  world::Rgb albedo;
+  std::uint32_t first_vertex = 0, vertex_count = 0;
+  std::vector<std::uint32_t> indices;  // into the shared vertex buffer
+};
 
-// One vertex array with its buffers.
-struct Mesh {
-  VertexArray vao;
-  Buffer vertices, indices;
-  GLsizei index_count = 0;
-
-  void upload(const std::vector<Vertex>& v, const std::vector<std::uint32_t>& i) {
-    index_count = static_cast<GLsizei>(i.size());
-    if (i.empty()) return;
-    vao = VertexArray::create();
-    vertices = Buffer::create();
-    indices = Buffer::create();
-    glBindVertexArray(vao.id());
-    glBindBuffer(GL_ARRAY_BUFFER, vertices.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(), GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(i.size() * sizeof(std::uint32_t)), i.data(),
-                 GL_STATIC_DRAW);
-    const auto stride = static_cast<GLsizei>(sizeof(Vertex));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, position)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, normal)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(offsetof(Vertex, albedo)));
-    glEnableVertexAttribArray(3);
-    glVertexAttribIPointer(3, 2, GL_SHORT, stride, reinterpret_cast<const void*>(offsetof(Vertex, kind)));
-    glBindVertexArray(0);
-  }
+// The effective state of the scene as last drawn (SceneState with its gaps filled in).
+struct DrawnState {
+  std::vector<char> door_open;
+  std::vector<char> light_on;
+  std::vector<Eigen::Matrix4d> object_motion;
 };
 
 }  // namespace
@@ -195,96 +88,227 @@ Lighting Lighting::flat() {
 
 struct SceneRenderer::Impl {
   Lighting lighting;
-  Program program;
-  Mesh fixed;    // static parts, door frames and panels, lamps
-  Mesh objects;  // objects, sorted by object index
-  std::vector<GLsizei> object_first;  // per object: first index in `objects`
+  Eigen::Vector3f overhead_direction = Eigen::Vector3f::UnitZ();
+
+  // The model's geometry at rest (office frame), one entry per vertex.
+  std::vector<Eigen::Vector3f> rest_position, rest_normal;
+  std::vector<Range> ranges;
+  std::vector<std::vector<std::size_t>> object_ranges;  // per object: its ranges
+  std::vector<std::vector<std::size_t>> door_ranges;    // per door: its frame and panel ranges
+
+  std::vector<char> door_start_open;
+  std::vector<Eigen::Vector4f> lights;  // position, intensity
+
+  // CPU copies of what GL holds.
+  std::vector<GpuVertex> vertices;
+  std::vector<std::uint32_t> indices;  // always-drawn parts first, then closed doors' panels
+  std::size_t fixed_index_count = 0;
   std::size_t triangles = 0;
 
-  // Model facts kept for drawing (the model itself is not referenced after construction).
-  std::vector<bool> door_start_open;
-  std::vector<Eigen::Vector4f> lights;  // position, intensity
-  std::size_t object_count = 0;
+  DrawnState drawn;
+  bool all_dirty = true;
 
-  struct {
-    GLint view_projection, object, object_base, door_open, lamp_on, ambient, overhead,
-        overhead_direction, light_count, light, inv_radius2, lamp_emission, lamp_off, raised_height,
-        raised_colour;
-  } u{};
+  Program program;
+  GLint u_view_projection = -1;
+  VertexArray vao;
+  Buffer vertex_buffer, index_buffer;
+  GLsizei draw_count = 0;
 
-  // Per-frame uniform staging (kept to avoid allocation).
-  mutable std::array<GLint, kMaxDoors> door_open{};
-  mutable std::array<GLint, kMaxPointLights> lamp_on{};
-  mutable std::array<float, 4 * kMaxPointLights> light_uniform{};
-  mutable std::array<float, 16 * kObjectBatch> object_uniform{};
+  // Eq.: albedo * (ambient + overhead (0.5 + 0.5 n.d) + sum lamp_gain I max(n.l, 0) / (1 + d^2/r^2)),
+  // hue-preserving clamp (docs/rendering.md).
+  [[nodiscard]] world::Rgb shade(const Range& r, const Eigen::Vector3f& p, const Eigen::Vector3f& n) const {
+    world::Rgb albedo = r.albedo;
+    if (r.kind == Kind::Static && lighting.raised_height >= 0.0f && p.z() > lighting.raised_height)
+      albedo = lighting.raised_colour;
+    if (r.kind == Kind::DoorFrame || r.kind == Kind::DoorPanel) {
+      if (!drawn.door_open[static_cast<std::size_t>(r.owner)]) return {0, 0, 0};  // closed doors are black
+    }
+    float gain = 0;
+    if (r.kind == Kind::Lamp && drawn.light_on[static_cast<std::size_t>(r.owner)]) {
+      gain = lighting.lamp_emission;  // emissive, unshaded
+    } else {
+      if (r.kind == Kind::Lamp) albedo = {albedo.r * lighting.lamp_off, albedo.g * lighting.lamp_off, albedo.b * lighting.lamp_off};
+      gain = lighting.ambient + lighting.overhead * (0.5f + 0.5f * n.dot(overhead_direction));
+      if (lighting.lamp_gain > 0) {
+        const float inv_r2 = 1.0f / (lighting.lamp_radius * lighting.lamp_radius);
+        for (std::size_t i = 0; i < lights.size(); ++i) {
+          if (!drawn.light_on[i]) continue;
+          const Eigen::Vector3f d = lights[i].head<3>() - p;
+          const float d2 = std::max(d.squaredNorm(), 1e-8f);
+          gain += lighting.lamp_gain * lights[i].w() * std::max(n.dot(d), 0.0f) / std::sqrt(d2) / (1.0f + d2 * inv_r2);
+        }
+      }
+    }
+    world::Rgb c{albedo.r * gain, albedo.g * gain, albedo.b * gain};
+    const float peak = std::max({c.r, c.g, c.b, 1.0f});
+    return {c.r / peak, c.g / peak, c.b / peak};
+  }
+
+  // Recomputes one range's GL vertices (position moved by `motion`, colour shaded).
+  void update_range(const Range& r, const Eigen::Matrix4d* motion) {
+    const Eigen::Matrix3f rot = motion ? Eigen::Matrix3f(motion->topLeftCorner<3, 3>().cast<float>())
+                                       : Eigen::Matrix3f::Identity();
+    const Eigen::Vector3f shift = motion ? Eigen::Vector3f(motion->topRightCorner<3, 1>().cast<float>())
+                                         : Eigen::Vector3f::Zero();
+    for (std::uint32_t v = r.first_vertex; v < r.first_vertex + r.vertex_count; ++v) {
+      const Eigen::Vector3f p = motion ? Eigen::Vector3f(rot * rest_position[v] + shift) : rest_position[v];
+      const Eigen::Vector3f n = motion ? Eigen::Vector3f(rot * rest_normal[v]) : rest_normal[v];
+      const world::Rgb c = shade(r, p, n);
+      GpuVertex& g = vertices[v];
+      g.position[0] = p.x();
+      g.position[1] = p.y();
+      g.position[2] = p.z();
+      g.colour[0] = to_byte(c.r);
+      g.colour[1] = to_byte(c.g);
+      g.colour[2] = to_byte(c.b);
+      g.colour[3] = 255;
+    }
+  }
+
+  void upload_vertices(std::uint32_t first, std::uint32_t count) const {
+    glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * sizeof(GpuVertex)),
+                    static_cast<GLsizeiptr>(count * sizeof(GpuVertex)), vertices.data() + first);
+  }
+
+  // Closed doors' panels after the always-drawn indices.
+  void rebuild_panels() {
+    indices.resize(fixed_index_count);
+    for (std::size_t d = 0; d < door_ranges.size(); ++d) {
+      if (drawn.door_open[d]) continue;
+      for (std::size_t r : door_ranges[d])
+        if (ranges[r].kind == Kind::DoorPanel) indices.insert(indices.end(), ranges[r].indices.begin(), ranges[r].indices.end());
+    }
+    const std::size_t tail = indices.size() - fixed_index_count;
+    if (tail > 0) {
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer.id());
+      glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLintptr>(fixed_index_count * sizeof(std::uint32_t)),
+                      static_cast<GLsizeiptr>(tail * sizeof(std::uint32_t)), indices.data() + fixed_index_count);
+    }
+    draw_count = static_cast<GLsizei>(indices.size());
+  }
+
+  // Brings the GL buffers to `scene`, touching only what changed since the last draw.
+  void sync(const world::SceneState& scene) {
+    const std::size_t doors = door_start_open.size(), nlights = lights.size(), objects = object_ranges.size();
+    DrawnState want;
+    want.door_open.resize(doors);
+    for (std::size_t i = 0; i < doors; ++i)
+      want.door_open[i] = (i < scene.door_open.size() ? scene.door_open[i] : static_cast<bool>(door_start_open[i])) ? 1 : 0;
+    want.light_on.resize(nlights);
+    for (std::size_t i = 0; i < nlights; ++i) want.light_on[i] = (i < scene.light_on.size() ? scene.light_on[i] : true) ? 1 : 0;
+    want.object_motion.resize(objects);
+    for (std::size_t i = 0; i < objects; ++i)
+      want.object_motion[i] = i < scene.object_motion.size() ? scene.object_motion[i].matrix() : Eigen::Matrix4d::Identity();
+
+    if (all_dirty || want.light_on != drawn.light_on) {
+      // Lights shade everything: recompute every vertex.
+      drawn = std::move(want);
+      for (std::size_t r = 0; r < ranges.size(); ++r)
+        update_range(ranges[r], ranges[r].kind == Kind::Object ? &drawn.object_motion[static_cast<std::size_t>(ranges[r].owner)] : nullptr);
+      if (!vertices.empty()) upload_vertices(0, static_cast<std::uint32_t>(vertices.size()));
+      rebuild_panels();
+      all_dirty = false;
+      return;
+    }
+    bool panels_changed = false;
+    for (std::size_t d = 0; d < doors; ++d) {
+      if (want.door_open[d] == drawn.door_open[d]) continue;
+      drawn.door_open[d] = want.door_open[d];
+      panels_changed = true;
+      for (std::size_t r : door_ranges[d]) {
+        update_range(ranges[r], nullptr);
+        upload_vertices(ranges[r].first_vertex, ranges[r].vertex_count);
+      }
+    }
+    if (panels_changed) rebuild_panels();
+    for (std::size_t o = 0; o < objects; ++o) {
+      if (want.object_motion[o] == drawn.object_motion[o]) continue;
+      drawn.object_motion[o] = want.object_motion[o];
+      for (std::size_t r : object_ranges[o]) {
+        update_range(ranges[r], &drawn.object_motion[o]);
+        upload_vertices(ranges[r].first_vertex, ranges[r].vertex_count);
+      }
+    }
+  }
 };
 
 SceneRenderer::SceneRenderer(const world::OfficeModel& office, const Lighting& lighting)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  if (office.doors.size() > kMaxDoors)
-    throw std::invalid_argument("SceneRenderer: the office has " + std::to_string(office.doors.size()) +
-                                " doors; at most " + std::to_string(kMaxDoors) + " are drawn");
-  if (office.lights.size() > kMaxPointLights)
-    throw std::invalid_argument("SceneRenderer: the office has " + std::to_string(office.lights.size()) +
-                                " lights; at most " + std::to_string(kMaxPointLights) + " are lit");
-  for (const auto& door : office.doors) m.door_start_open.push_back(door.open);
+  for (const auto& door : office.doors) m.door_start_open.push_back(door.open ? 1 : 0);
   for (const auto& light : office.lights)
     m.lights.emplace_back(static_cast<float>(light.position.x()), static_cast<float>(light.position.y()),
                           static_cast<float>(light.position.z()), static_cast<float>(light.intensity));
-  m.object_count = office.objects.size();
+  m.door_ranges.resize(office.doors.size());
+  m.object_ranges.resize(office.objects.size());
 
-  std::vector<Vertex> vertices, object_vertices;
-  std::vector<std::uint32_t> indices, object_indices;
-  std::vector<const world::MeshPart*> object_parts;
   for (const auto& part : office.parts) {
-    const Kind kind = kind_of(part.role);
-    const bool owned = kind == kDoorFrame || kind == kDoorPanel || kind == kLamp || kind == kObject;
-    const std::size_t limit = kind == kObject ? office.objects.size()
-                              : kind == kLamp ? office.lights.size()
-                                              : office.doors.size();
-    if (owned && (part.owner < 0 || static_cast<std::size_t>(part.owner) >= limit)) {
-      // A part claiming an owner that does not exist is drawn as plain static geometry.
-      append_part(part, kStatic, vertices, indices);
-    } else if (kind == kObject) {
-      object_parts.push_back(&part);
-    } else {
-      append_part(part, kind, vertices, indices);
+    Range r;
+    r.kind = kind_of(part.role);
+    r.owner = part.owner;
+    r.albedo = part.colour;
+    const std::size_t owners = r.kind == Kind::Object ? office.objects.size()
+                               : r.kind == Kind::Lamp ? office.lights.size()
+                                                      : office.doors.size();
+    // A part claiming an owner that does not exist is drawn as plain static geometry.
+    if (r.kind != Kind::Static && (r.owner < 0 || static_cast<std::size_t>(r.owner) >= owners)) r.kind = Kind::Static;
+    r.first_vertex = static_cast<std::uint32_t>(m.rest_position.size());
+    r.vertex_count = static_cast<std::uint32_t>(part.positions.size());
+    m.rest_position.insert(m.rest_position.end(), part.positions.begin(), part.positions.end());
+    std::vector<Eigen::Vector3f> normals = part.normals;
+    if (normals.size() != part.positions.size()) {
+      // No normals in the mesh: area-weighted vertex normals from the faces.
+      normals.assign(part.positions.size(), Eigen::Vector3f::Zero());
+      for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3) {
+        const auto &a = part.positions[part.indices[t]], &b = part.positions[part.indices[t + 1]],
+                   &c = part.positions[part.indices[t + 2]];
+        const Eigen::Vector3f n = (b - a).cross(c - a);
+        for (int k = 0; k < 3; ++k) normals[part.indices[t + k]] += n;
+      }
     }
+    for (auto& n : normals) {
+      const float len = n.norm();
+      m.rest_normal.push_back(len > 0 ? Eigen::Vector3f(n / len) : Eigen::Vector3f::UnitZ());
+    }
+    for (std::uint32_t i : part.indices) {
+      if (i >= r.vertex_count)
+        throw std::invalid_argument("SceneRenderer: part '" + part.node + "' has an index out of range");
+      r.indices.push_back(r.first_vertex + i);
+    }
+    const std::size_t index = m.ranges.size();
+    if (r.kind == Kind::DoorFrame || r.kind == Kind::DoorPanel) m.door_ranges[static_cast<std::size_t>(r.owner)].push_back(index);
+    if (r.kind == Kind::Object) m.object_ranges[static_cast<std::size_t>(r.owner)].push_back(index);
+    m.ranges.push_back(std::move(r));
   }
-  std::stable_sort(object_parts.begin(), object_parts.end(),
-                   [](const auto* a, const auto* b) { return a->owner < b->owner; });
-  // object_first[k]: where object k's indices start; object_first[count]: their end.
-  m.object_first.assign(m.object_count + 1, 0);
-  std::size_t next = 0;
-  for (std::size_t k = 0; k < m.object_count; ++k) {
-    m.object_first[k] = static_cast<GLsizei>(object_indices.size());
-    for (; next < object_parts.size() && static_cast<std::size_t>(object_parts[next]->owner) == k; ++next)
-      append_part(*object_parts[next], kObject, object_vertices, object_indices);
+  std::size_t all_indices = 0;
+  for (const auto& r : m.ranges) {
+    all_indices += r.indices.size();
+    if (r.kind != Kind::DoorPanel) m.indices.insert(m.indices.end(), r.indices.begin(), r.indices.end());
   }
-  m.object_first[m.object_count] = static_cast<GLsizei>(object_indices.size());
-  m.triangles = (indices.size() + object_indices.size()) / 3;
+  m.fixed_index_count = m.indices.size();
+  m.triangles = all_indices / 3;
+  m.vertices.resize(m.rest_position.size());
 
   m.program = build_program("scene", kVertexShader, kFragmentShader);
-  const GLuint p = m.program.id();
-  m.u.view_projection = glGetUniformLocation(p, "u_view_projection");
-  m.u.object = glGetUniformLocation(p, "u_object");
-  m.u.object_base = glGetUniformLocation(p, "u_object_base");
-  m.u.door_open = glGetUniformLocation(p, "u_door_open");
-  m.u.lamp_on = glGetUniformLocation(p, "u_lamp_on");
-  m.u.ambient = glGetUniformLocation(p, "u_ambient");
-  m.u.overhead = glGetUniformLocation(p, "u_overhead");
-  m.u.overhead_direction = glGetUniformLocation(p, "u_overhead_direction");
-  m.u.light_count = glGetUniformLocation(p, "u_light_count");
-  m.u.light = glGetUniformLocation(p, "u_light");
-  m.u.inv_radius2 = glGetUniformLocation(p, "u_inv_radius2");
-  m.u.lamp_emission = glGetUniformLocation(p, "u_lamp_emission");
-  m.u.lamp_off = glGetUniformLocation(p, "u_lamp_off");
-  m.u.raised_height = glGetUniformLocation(p, "u_raised_height");
-  m.u.raised_colour = glGetUniformLocation(p, "u_raised_colour");
-
-  m.fixed.upload(vertices, indices);
-  m.objects.upload(object_vertices, object_indices);
+  m.u_view_projection = glGetUniformLocation(m.program.id(), "u_view_projection");
+  m.vao = VertexArray::create();
+  m.vertex_buffer = Buffer::create();
+  m.index_buffer = Buffer::create();
+  glBindVertexArray(m.vao.id());
+  glBindBuffer(GL_ARRAY_BUFFER, m.vertex_buffer.id());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(GpuVertex)), nullptr, GL_DYNAMIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.index_buffer.id());
+  std::vector<std::uint32_t> room(all_indices);
+  std::copy(m.indices.begin(), m.indices.end(), room.begin());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(room.size() * sizeof(std::uint32_t)), room.data(),
+               GL_DYNAMIC_DRAW);
+  const auto stride = static_cast<GLsizei>(sizeof(GpuVertex));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, colour)));
+  glBindVertexArray(0);
   set_lighting(lighting);
 }
 
@@ -297,32 +321,24 @@ const Lighting& SceneRenderer::lighting() const noexcept { return impl_->lightin
 void SceneRenderer::set_lighting(const Lighting& lighting) {
   Impl& m = *impl_;
   m.lighting = lighting;
-  glUseProgram(m.program.id());
-  Eigen::Vector3f d = lighting.overhead_direction;
-  d = d.norm() > 0 ? d.normalized() : Eigen::Vector3f::UnitZ();
-  glUniform1f(m.u.ambient, lighting.ambient);
-  glUniform1f(m.u.overhead, lighting.overhead);
-  glUniform3f(m.u.overhead_direction, d.x(), d.y(), d.z());
-  glUniform1f(m.u.inv_radius2, 1.0f / (lighting.lamp_radius * lighting.lamp_radius));
-  glUniform1f(m.u.lamp_emission, lighting.lamp_emission);
-  glUniform1f(m.u.lamp_off, lighting.lamp_off);
-  glUniform1f(m.u.raised_height, lighting.raised_height);
-  glUniform3f(m.u.raised_colour, lighting.raised_colour.r, lighting.raised_colour.g, lighting.raised_colour.b);
-  glUseProgram(0);
+  const Eigen::Vector3f d = lighting.overhead_direction;
+  m.overhead_direction = d.norm() > 0 ? Eigen::Vector3f(d.normalized()) : Eigen::Vector3f::UnitZ();
+  m.all_dirty = true;
 }
 
 world::SceneState SceneRenderer::start_state() const {
   world::SceneState s;
-  s.door_open = impl_->door_start_open;
-  s.object_motion.assign(impl_->object_count, Eigen::Isometry3d::Identity());
+  for (char open : impl_->door_start_open) s.door_open.push_back(open != 0);
+  s.object_motion.assign(impl_->object_ranges.size(), Eigen::Isometry3d::Identity());
   s.light_on.assign(impl_->lights.size(), true);
   return s;
 }
 
 std::size_t SceneRenderer::triangle_count() const noexcept { return impl_->triangles; }
 
-void SceneRenderer::draw(const world::SceneState& scene, const Eigen::Matrix4f& view_projection, bool mirrored) const {
-  const Impl& m = *impl_;
+void SceneRenderer::draw(const world::SceneState& scene, const Eigen::Matrix4f& view_projection, bool mirrored) {
+  Impl& m = *impl_;
+  m.sync(scene);
   const Lighting& l = m.lighting;
   glClearColor(l.background.r, l.background.g, l.background.b, 1.0f);
   glClearDepth(1.0);
@@ -337,50 +353,13 @@ void SceneRenderer::draw(const world::SceneState& scene, const Eigen::Matrix4f& 
   } else {
     glDisable(GL_CULL_FACE);
   }
-
   glUseProgram(m.program.id());
-  glUniformMatrix4fv(m.u.view_projection, 1, GL_FALSE, view_projection.data());
-
-  const std::size_t doors = m.door_start_open.size();
-  for (std::size_t i = 0; i < doors; ++i)
-    m.door_open[i] = (i < scene.door_open.size() ? scene.door_open[i] : m.door_start_open[i]) ? 1 : 0;
-  if (doors > 0) glUniform1iv(m.u.door_open, static_cast<GLsizei>(doors), m.door_open.data());
-
-  const std::size_t lights = m.lights.size();
-  for (std::size_t i = 0; i < lights; ++i) {
-    const bool on = i < scene.light_on.size() ? scene.light_on[i] : true;
-    m.lamp_on[i] = on ? 1 : 0;
-    for (int k = 0; k < 3; ++k) m.light_uniform[4 * i + k] = m.lights[i][k];
-    m.light_uniform[4 * i + 3] = on ? l.lamp_gain * m.lights[i][3] : 0.0f;
+  glUniformMatrix4fv(m.u_view_projection, 1, GL_FALSE, view_projection.data());
+  if (m.draw_count > 0) {
+    glBindVertexArray(m.vao.id());
+    glDrawElements(GL_TRIANGLES, m.draw_count, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
   }
-  glUniform1i(m.u.light_count, l.lamp_gain > 0 ? static_cast<GLint>(lights) : 0);
-  if (lights > 0) {
-    glUniform4fv(m.u.light, static_cast<GLsizei>(lights), m.light_uniform.data());
-    glUniform1iv(m.u.lamp_on, static_cast<GLsizei>(lights), m.lamp_on.data());
-  }
-
-  if (m.fixed.index_count > 0) {
-    glBindVertexArray(m.fixed.vao.id());
-    glDrawElements(GL_TRIANGLES, m.fixed.index_count, GL_UNSIGNED_INT, nullptr);
-  }
-  if (m.objects.index_count > 0) {
-    glBindVertexArray(m.objects.vao.id());
-    for (std::size_t base = 0; base < m.object_count; base += kObjectBatch) {
-      const std::size_t end = std::min(m.object_count, base + kObjectBatch);
-      for (std::size_t k = base; k < end; ++k) {
-        Eigen::Matrix4f t = Eigen::Matrix4f::Identity();
-        if (k < scene.object_motion.size()) t = scene.object_motion[k].matrix().cast<float>();
-        std::copy(t.data(), t.data() + 16, m.object_uniform.begin() + static_cast<std::ptrdiff_t>(16 * (k - base)));
-      }
-      glUniform1i(m.u.object_base, static_cast<GLint>(base));
-      glUniformMatrix4fv(m.u.object, static_cast<GLsizei>(end - base), GL_FALSE, m.object_uniform.data());
-      const GLsizei first = m.object_first[base], last = m.object_first[end];
-      if (last > first)
-        glDrawElements(GL_TRIANGLES, last - first, GL_UNSIGNED_INT,
-                       reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * sizeof(std::uint32_t)));
-    }
-  }
-  glBindVertexArray(0);
 }
 
 }  // namespace officebot::render

@@ -1,7 +1,10 @@
 // Tests of engine/behaviour/src/maes.cpp: Maes' (1989) update against numbers worked by hand.
 #include <gtest/gtest.h>
 
+#include <numeric>
+
 #include "fixtures.hpp"
+#include "officebot/behaviour/module_set.hpp"
 #include "officebot/behaviour/network.hpp"
 
 namespace officebot::behaviour {
@@ -114,6 +117,32 @@ TEST(MaesStep, InhibitionIsCappedByTheInhibitedActivation) {
   EXPECT_NEAR(r.behaviours[1].parts.conflictors, -1.0, 1e-9);
   EXPECT_NEAR(r.behaviours[0].activation, 120.0 * 20.0 / 130.0, 1e-9);
   EXPECT_NEAR(r.behaviours[1].activation, 10.0 * 20.0 / 130.0, 1e-9);
+}
+
+// The shipped modules under Maes: after every step go-to-room's and navigate's mean activation
+// is π (20); avoid-obstacles, with no obstacle, has no input at all and stays at 0 (nothing to
+// scale). With θ = 45 and one 10 % lowering per step the go-to-room module, facing a door it
+// sees, selects centre-door once θ has come down far enough.
+TEST(MaesStep, ShippedModulesKeepTheirMeanAtPi) {
+  ModuleSet set = load_module_set(test::networks_dir() / "paper.yaml", Variant::Maes);
+  set.activate("go-to-room", {{"room", "2"}});
+  const auto truth = set.vocabulary().propositions.table({"in-corridor", "door-seen"});
+  const std::size_t go = *set.find("go-to-room");
+  int steps = 0;
+  for (; steps < 50 && !set.report(go).selected; ++steps) {
+    set.step(truth);
+    for (const char* name : {"go-to-room", "navigate"}) {
+      const auto& bs = set.report(*set.find(name)).behaviours;
+      const double mean = std::accumulate(bs.begin(), bs.end(), 0.0,
+                                          [](double a, const BehaviourReport& b) { return a + b.activation; }) /
+                          static_cast<double>(bs.size());
+      EXPECT_NEAR(mean, 20.0, 1e-9) << name;
+    }
+    for (const BehaviourReport& b : set.report(*set.find("avoid-obstacles")).behaviours) EXPECT_EQ(b.activation, 0.0);
+  }
+  ASSERT_TRUE(set.report(go).selected);
+  EXPECT_EQ(set.module(go).network.behaviour(*set.report(go).selected).name, "centre-door");
+  EXPECT_GT(steps, 1);  // θ = 45 is above any go-to-room activation at first
 }
 
 }  // namespace

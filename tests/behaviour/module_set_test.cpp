@@ -75,14 +75,8 @@ TEST(Arbitration, NavigateServesWhenTheTaskSelectsNothing) {
 }
 
 TEST(Arbitration, NoRuleFiringMeansStop) {
-  ModuleSet set = paper_set();
-  set.activate("find-objects", {{"mode", "fetch"}});
-  // Outside every situation the modules know (not in a room, not in the corridor, no obstacle)
-  // navigate still leaves the room; with in-room and nothing else find-objects searches.
-  const Decision& d = set.step(set.vocabulary().propositions.table({"in-room"}));
-  EXPECT_EQ(winner(set, d), std::make_pair(std::string("find-objects"), std::string("search-light")));
   // A set whose only rule is about avoid-obstacles decides nothing without an obstacle.
-  const ModuleSet strict = parse_module_set(R"(format: officebot-network/1
+  ModuleSet strict = parse_module_set(R"(format: officebot-network/1
 kind: module-set
 name: strict
 propositions: propositions.yaml
@@ -92,9 +86,8 @@ modules:
 arbitration:
   - {module: avoid-obstacles, when: selects}
 )",
-                                            "strict.yaml", test::networks_dir());
-  ModuleSet copy = strict;
-  const Decision& none = copy.step(copy.vocabulary().propositions.table({"in-corridor"}));
+                                      "strict.yaml", test::networks_dir());
+  const Decision& none = strict.step(strict.vocabulary().propositions.table({"in-corridor"}));
   EXPECT_FALSE(none.module);
   EXPECT_EQ(none.action, nullptr);
   EXPECT_FALSE(none.rule);

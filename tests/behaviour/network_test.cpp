@@ -13,6 +13,13 @@ namespace {
 
 constexpr PropositionId P = 0, Q = 1, R = 2, S = 3, G = 4;
 
+// prefix + k, appended rather than with operator+ (which trips GCC 12's -Wrestrict at -O3).
+std::string numbered(const char* prefix, int k) {
+  std::string s(prefix);
+  s.append(std::to_string(k));
+  return s;
+}
+
 Behaviour make(std::string name, PropositionList pre, PropositionList add, PropositionList del) {
   Behaviour b;
   b.name = std::move(name);
@@ -71,11 +78,11 @@ TEST(NetworkLinks, SparseChainOfAThousandHasOneLinkPerStep) {
   // A chain b_k: pre {x_k} add {x_{k+1}} over a vocabulary of 1,001 propositions: 999 successor
   // links, not n² entries.
   auto vocab = std::make_shared<Vocabulary>();
-  for (int k = 0; k <= 1000; ++k) vocab->propositions.add(Proposition{"x" + std::to_string(k), "", "", {}, {}});
+  for (int k = 0; k <= 1000; ++k) vocab->propositions.add(Proposition{numbered("x", k), "", "", {}, {}});
   vocab->primitives.add(Primitive{"idle", "", {}});
   std::vector<Behaviour> chain;
   for (PropositionId k = 0; k < 1000; ++k) {
-    Behaviour b = make("b" + std::to_string(k), {k}, {static_cast<PropositionId>(k + 1)}, {});
+    Behaviour b = make(numbered("b", k), {k}, {static_cast<PropositionId>(k + 1)}, {});
     b.action.primitive = 0;
     chain.push_back(std::move(b));
   }
@@ -252,7 +259,7 @@ TEST(NetworkSelection, TiesGoToTheBehaviourDeclaredFirst) {
 // random states, in both variants, with carry-over and several rounds.
 TEST(NetworkReport, PartsSumToTheActivation) {
   auto vocab = std::make_shared<Vocabulary>();
-  for (int k = 0; k < 40; ++k) vocab->propositions.add(Proposition{"x" + std::to_string(k), "", "", {}, {}});
+  for (int k = 0; k < 40; ++k) vocab->propositions.add(Proposition{numbered("x", k), "", "", {}, {}});
   vocab->primitives.add(Primitive{"idle", "", {}});
   Rng rng(20120101);
   const auto pick = [&](int count) {
@@ -265,7 +272,7 @@ TEST(NetworkReport, PartsSumToTheActivation) {
   };
   std::vector<Behaviour> bs;
   for (int i = 0; i < 60; ++i) {
-    Behaviour b = make("b" + std::to_string(i), pick(1 + static_cast<int>(rng.next() % 3)),
+    Behaviour b = make(numbered("b", i), pick(1 + static_cast<int>(rng.next() % 3)),
                        pick(1 + static_cast<int>(rng.next() % 3)), pick(static_cast<int>(rng.next() % 3)));
     b.action.primitive = 0;
     bs.push_back(std::move(b));

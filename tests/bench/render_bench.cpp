@@ -196,14 +196,21 @@ void BM_TopDownFigureToPng(benchmark::State& state) {
 }
 BENCHMARK(BM_TopDownFigureToPng)->Unit(benchmark::kMillisecond);
 
-// Console output as usual, and the real time per iteration of each run kept for the ratios.
+// Console output as usual; the fastest repetition of each benchmark (real and CPU time per
+// iteration) kept for the ratios.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
-  std::map<std::string, double> seconds;
+  struct Times {
+    double real = 1e30, cpu = 1e30;
+  };
+  std::map<std::string, Times> best;
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& run : runs)
-      if (run.run_type == Run::RT_Iteration && run.iterations > 0)
-        seconds[run.benchmark_name()] = run.real_accumulated_time / static_cast<double>(run.iterations);
+    for (const auto& run : runs) {
+      if (run.run_type != Run::RT_Iteration || run.iterations <= 0) continue;
+      Times& t = best[run.run_name.str()];
+      t.real = std::min(t.real, run.real_accumulated_time / static_cast<double>(run.iterations));
+      t.cpu = std::min(t.cpu, run.cpu_accumulated_time / static_cast<double>(run.iterations));
+    }
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -215,12 +222,18 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\n%-10s %12s %12s %8s\n", "size", "camera us", "bare us", "ratio");
+  // CPU time is the thread's own (all rasterising happens in it with LP_NUM_THREADS=0), so it
+  // holds up on a shared machine; real time includes waiting for a core.
+  std::printf("\nCamera vs bare OSMesa (fastest repetition; --benchmark_repetitions=5 on a busy machine)\n");
+  std::printf("%-9s %11s %11s %7s   %11s %11s %7s\n", "size", "camera cpu", "bare cpu", "ratio", "camera real",
+              "bare real", "ratio");
   for (int w : {80, 160, 320}) {
-    const auto c = reporter.seconds.find("BM_Camera/" + std::to_string(w));
-    const auto b = reporter.seconds.find("BM_BareOsmesa/" + std::to_string(w));
-    if (c == reporter.seconds.end() || b == reporter.seconds.end()) continue;
-    std::printf("%4dx%-5d %12.1f %12.1f %8.3f\n", w, w * 3 / 4, c->second * 1e6, b->second * 1e6, c->second / b->second);
+    const auto c = reporter.best.find("BM_Camera/" + std::to_string(w));
+    const auto b = reporter.best.find("BM_BareOsmesa/" + std::to_string(w));
+    if (c == reporter.best.end() || b == reporter.best.end()) continue;
+    std::printf("%4dx%-4d %9.1fus %9.1fus %7.3f   %9.1fus %9.1fus %7.3f\n", w, w * 3 / 4, c->second.cpu * 1e6,
+                b->second.cpu * 1e6, c->second.cpu / b->second.cpu, c->second.real * 1e6, b->second.real * 1e6,
+                c->second.real / b->second.real);
   }
   benchmark::Shutdown();
   return 0;

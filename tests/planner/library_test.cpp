@@ -88,27 +88,33 @@ commands:
 
 TEST(Library, OtherErrorsNameTheirLines) {
   auto parse = [](const std::string& body) {
-    return [body] { (void)BehaviourLibrary::parse("format: officebot-library/1\nversion: 1\ncommands:\n" + body, "l.yaml"); };
+    return [body] {
+      (void)BehaviourLibrary::parse("format: officebot-library/1\nversion: 1\ncommands:\n" + body, "l.yaml");
+    };
   };
   auto [l1, m1] = load_error(parse("  a:\n    subtasks:\n      - use: fetch\n"));
   EXPECT_EQ(l1, 6);
   EXPECT_EQ(m1, "command type 'a' uses 'fetch', which is not in the library");
-  auto [l2, m2] = load_error(parse("  a:\n    subtasks:\n      - name: s\n        modules:\n"
-                                   "          - {module: find-objects, mode: fetch, room: departure}\n"));
+  auto [l2, m2] =
+      load_error(parse("  a:\n    subtasks:\n      - name: s\n        modules:\n"
+                       "          - {module: find-objects, mode: fetch, room: departure}\n"));
   EXPECT_EQ(l2, 8);
   EXPECT_EQ(m2, "find-objects in departure must come after go-to-room departure in the same sub-task");
-  auto [l3, m3] = load_error(parse("  a:\n    subtasks:\n      - name: s\n        modules:\n"
-                                   "          - {module: find-objects, mode: grab, room: departure}\n"));
+  auto [l3, m3] =
+      load_error(parse("  a:\n    subtasks:\n      - name: s\n        modules:\n"
+                       "          - {module: find-objects, mode: grab, room: departure}\n"));
   EXPECT_EQ(l3, 8);
   EXPECT_EQ(m3, "unknown find-objects mode 'grab' (expected fetch or deliver)");
-  auto [l4, m4] = load_error(parse("  a:\n    subtasks:\n      - name: s\n        modules:\n"
-                                   "          - {module: go-to-room, room: kitchen}\n"));
+  auto [l4, m4] =
+      load_error(parse("  a:\n    subtasks:\n      - name: s\n        modules:\n"
+                       "          - {module: go-to-room, room: kitchen}\n"));
   EXPECT_EQ(l4, 8);
   EXPECT_EQ(m4, "unknown room reference 'kitchen' (expected departure or destination)");
   auto [l5, m5] = load_error(parse("  a:\n    subtasks: []\n"));
   EXPECT_EQ(l5, 5);
   EXPECT_EQ(m5, "command type 'a' has no sub-tasks");
-  auto [l6, m6] = load_error([] { (void)BehaviourLibrary::parse("format: officebot-library/2\nversion: 1\n", "v.yaml"); });
+  auto [l6, m6] =
+      load_error([] { (void)BehaviourLibrary::parse("format: officebot-library/2\nversion: 1\n", "v.yaml"); });
   EXPECT_EQ(l6, 1);
   EXPECT_EQ(m6, "format version 2 is not supported (this build reads version 1)");
 }

@@ -191,7 +191,8 @@ tasks:
   {
     // Taught at step 200: go to the departure, then the destination (no object).
     Planner p(s, shipped_library(), kRooms);
-    const AbstractLog log = run_abstract_episode(p, TaskFile::parse(head + R"(events:
+    const AbstractLog log = run_abstract_episode(p,
+                                                 TaskFile::parse(head + R"(events:
   - step: 200
     teach:
       user: ann
@@ -200,7 +201,7 @@ tasks:
         - name: water
           modules: [{module: go-to-room, room: departure}, {module: go-to-room, room: destination}]
 )",
-                                                                    "taught.yaml"),
+                                                                 "taught.yaml"),
                                                  office());
     // Task 1 ends at 400 in room 2; task 2: go 3 (+250 = 650), go 4 (+200 = 850).
     EXPECT_EQ(log.completed, (std::vector<TaskId>{1, 2}));
@@ -225,7 +226,8 @@ TEST(Refusal, EachBadCommandIsRefusedWithItsReason) {
   EXPECT_EQ(p.queue().size(), 7u);
 
   Planner q(shipped_settings(), shipped_library(), kRooms);
-  d = q.check({0, 0,
+  d = q.check({0,
+               0,
                {NewCommand{deliver(1, 1, 9, 2)}, NewCommand{deliver(2, 1, 2, 2)}, NewCommand{deliver(3, -1, 1, 2)},
                 NewCommand{deliver(4, 1, 1, 2)}, NewCommand{deliver(4, 2, 3, 4)}}});
   const std::vector<std::string> want{"task 1 refused: unknown room 9 (valid rooms: 1, 2, 3, 4)",
@@ -358,8 +360,8 @@ TEST(Eq5, InterruptedTaskResumesFromItsCheckPoint) {
                        "Eq. (5): task 2 starts in room 3 and task 1 has slack 2910 > 500: switch; task 1 resumes "
                        "later from its check point (sub-task 1 'fetch' done)"));
   EXPECT_TRUE(p.queue().find(1)->carrying);
-  p.check({140, 3, {SubGoalAchieved{}}});  // t2 fetched
-  p.check({340, 4, {SubGoalAchieved{}}});  // t2 in room 4
+  p.check({140, 3, {SubGoalAchieved{}}});      // t2 fetched
+  p.check({340, 4, {SubGoalAchieved{}}});      // t2 in room 4
   d = p.check({390, 4, {SubGoalAchieved{}}});  // t2 delivered
   EXPECT_EQ(p.completed(), (std::vector<TaskId>{2}));
   EXPECT_EQ(d.active_task, 1);

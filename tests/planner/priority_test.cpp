@@ -1,7 +1,8 @@
 // Eq. (3)-(4): priorities of Table 1's seven tasks against values worked out by hand.
+#include "officebot/planner/priority.hpp"
+
 #include <gtest/gtest.h>
 
-#include "officebot/planner/priority.hpp"
 #include "support.hpp"
 
 namespace officebot::planner::test {

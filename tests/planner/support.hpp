@@ -18,8 +18,9 @@ inline TaskFile table1() { return TaskFile::load(repo("experiments/paper/tasks/t
 inline const std::vector<int> kRooms{1, 2, 3, 4};
 
 /// The abstract office used for the worked examples: rooms 1, 2 north and 3, 4 south of the
-/// corridor (docs/office.md layout). Steps of go-to-room b from a; 0 = corridor.
-///           to:   0    1    2    3    4
+/// corridor, as in assets/office/generate_office.py. travel[a][b] = steps of go-to-room b from
+/// room a (row = from, column = to; 0 = corridor): across the corridor 150, along it 200,
+/// diagonally 250, corridor to any room 100.
 inline AbstractWorld office() {
   AbstractWorld w;
   w.travel = {{0, 100, 100, 100, 100},

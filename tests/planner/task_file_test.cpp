@@ -82,12 +82,14 @@ TEST(TaskFile, ErrorsNameTheirLines) {
             std::make_pair(3, std::string("unknown feedback 'urgent' (expected wait, critical or minor)")));
   EXPECT_EQ(error("events:\n  - {step: 5, door: {room: 1, state: ajar}}\n"),
             std::make_pair(3, std::string("door state must be open or closed, got 'ajar'")));
-  EXPECT_EQ(error("events:\n  - {step: 5}\n"),
-            std::make_pair(3, std::string("an event needs one of: door, object_moved, command, feedback, release, teach")));
+  EXPECT_EQ(
+      error("events:\n  - {step: 5}\n"),
+      std::make_pair(3, std::string("an event needs one of: door, object_moved, command, feedback, release, teach")));
   EXPECT_EQ(error("tasks:\n  - {id: 1, deadline: 1, departure: 1, destination: 2}\n"
                   "  - {id: 1, deadline: 1, departure: 2, destination: 3}\n"),
             std::make_pair(4, std::string("task id 1 is used twice")));
-  EXPECT_EQ(error("events:\n  - {step: 5, teach: {type: t, subtasks: [{name: s, modules: [{module: fly, room: departure}]}]}}\n")
+  EXPECT_EQ(error("events:\n  - {step: 5, teach: {type: t, subtasks: [{name: s, modules: [{module: fly, room: "
+                  "departure}]}]}}\n")
                 .second,
             "unknown module 'fly' (the planner schedules: go-to-room, find-objects)");
 }

@@ -8,6 +8,7 @@
 #include "officebot/render/camera.hpp"
 #include "officebot/render/context.hpp"
 #include "officebot/render/gl_objects.hpp"
+#include "officebot/render/top_down.hpp"
 #include "render/render_support.hpp"
 
 namespace officebot::render {
@@ -95,6 +96,22 @@ TEST(GlContext, OneContextPerThreadRendersIdentically) {
   EXPECT_EQ(a.rgb, here.rgb);
   // Not trivially equal: the frame has content (door 1's red among the greys).
   EXPECT_GT(test::dominant_saturated_hue(a).saturated_fraction, 0.01);
+}
+
+// Several contexts take turns in one thread: a camera, a figure, the camera again.
+TEST(GlContext, ContextsTakeTurnsInOneThread) {
+  const auto& office = test::builtin_office();
+  const Eigen::Isometry3d pose = test::camera_pose({0.30, 0.62, 0.03}, {1.0, 0.15});
+  OsmesaCamera camera(office);
+  const Image before = camera.capture(camera.renderer().start_state(), pose, {});
+  TopDownFigure figure(office);
+  EXPECT_TRUE(figure.context().is_current());
+  const Image map = figure.render({});
+  EXPECT_FALSE(camera.context().is_current());
+  const Image after = camera.capture(camera.renderer().start_state(), pose, {});
+  EXPECT_TRUE(camera.context().is_current());
+  EXPECT_EQ(before.rgb, after.rgb);
+  EXPECT_EQ(map.width, figure.view().width());
 }
 
 }  // namespace

@@ -165,5 +165,31 @@ TEST(SceneRenderer, ObjectsFollowTheirMotion) {
   EXPECT_EQ(camera.renderer().triangle_count(), 2u + 4 * 12u);
 }
 
+// The renderer recomputes only what changed between frames: going back to a state gives the
+// same bytes as before, and a state reached through changes the same bytes as a fresh renderer.
+TEST(SceneRenderer, StateChangesAreExactlyUndone) {
+  const world::OfficeModel office = tiny_office();
+  world::SceneState a, b;
+  a.door_open = {true};
+  b.door_open = {false};
+  b.light_on = {false};
+  b.object_motion = {Eigen::Isometry3d(Eigen::Translation3d(-0.3, -0.1, 0.0) * Eigen::AngleAxisd(0.4, Vector3d::UnitZ()))};
+  OsmesaCamera camera(office);
+  const Image a1 = camera.capture(a, kAbove, kIntrinsics);
+  const Image b1 = camera.capture(b, kAbove, kIntrinsics);
+  const Image a2 = camera.capture(a, kAbove, kIntrinsics);
+  OsmesaCamera fresh(office);
+  const Image b2 = fresh.capture(b, kAbove, kIntrinsics);
+  EXPECT_NE(a1.rgb, b1.rgb);
+  EXPECT_EQ(a1.rgb, a2.rgb);
+  EXPECT_EQ(b1.rgb, b2.rgb);
+  // Only the object moves: one object's vertices are recomputed, the rest stays as it was.
+  world::SceneState c = a;
+  c.object_motion = b.object_motion;
+  const Image c1 = camera.capture(c, kAbove, kIntrinsics);
+  const Image c2 = OsmesaCamera(office).capture(c, kAbove, kIntrinsics);
+  EXPECT_EQ(c1.rgb, c2.rgb);
+}
+
 }  // namespace
 }  // namespace officebot::render

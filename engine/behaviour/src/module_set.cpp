@@ -19,8 +19,6 @@ const char* to_string(RuleCondition condition) {
   return "?";
 }
 
-const char* to_string(Variant variant) { return variant == Variant::Maes ? "maes" : "paper"; }
-
 ModuleSet::ModuleSet(std::shared_ptr<const Vocabulary> vocabulary, std::string name, std::vector<Module> modules,
                      std::vector<ArbitrationRule> rules)
     : vocabulary_(std::move(vocabulary)), name_(std::make_shared<const std::string>(std::move(name))) {

@@ -71,6 +71,8 @@ std::vector<Link> derive_links(const std::vector<Behaviour>& behaviours, Proposi
 
 }  // namespace
 
+const char* to_string(Variant variant) { return variant == Variant::Maes ? "maes" : "paper"; }
+
 SelectionParams default_selection(Variant variant) {
   if (variant == Variant::Maes) return SelectionParams{45.0, 0.1, 1};
   return SelectionParams{};

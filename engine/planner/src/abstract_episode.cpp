@@ -63,7 +63,8 @@ AbstractLog run_abstract_episode(Planner& planner, const TaskFile& tasks, const 
             // The door's state at the halfway step decides; scripted changes before then count.
             bool open = door == door_open.end() || door->second;
             for (std::size_t k = next; k < timeline.size() && timeline[k].step <= step + cost / 2; ++k) {
-              if (const auto* dc = std::get_if<DoorChange>(&timeline[k].event); dc && dc->room == m.room) open = dc->open;
+              if (const auto* dc = std::get_if<DoorChange>(&timeline[k].event); dc && dc->room == m.room)
+                open = dc->open;
             }
             return !open;
           }();

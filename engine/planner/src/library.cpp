@@ -18,8 +18,7 @@ long integer_in(const YamlDoc& doc, const YAML::Node& map, std::string_view key,
   return v;
 }
 
-long integer_in_or(const YamlDoc& doc, const YAML::Node& map, std::string_view key, long lo, long hi,
-                   long fallback) {
+long integer_in_or(const YamlDoc& doc, const YAML::Node& map, std::string_view key, long lo, long hi, long fallback) {
   const YAML::Node v = map[std::string(key)];
   return (v.IsDefined() && !v.IsNull()) ? integer_in(doc, map, key, lo, hi) : fallback;
 }
@@ -96,9 +95,8 @@ CommandTypeDef parse_command_type(const YamlDoc& doc, const YAML::Node& subtasks
 }  // namespace detail
 
 bool SubTask::picks() const {
-  return std::any_of(modules.begin(), modules.end(), [](const ModuleStep& s) {
-    return s.module == Module::FindObjects && s.mode == FindMode::Fetch;
-  });
+  return std::any_of(modules.begin(), modules.end(),
+                     [](const ModuleStep& s) { return s.module == Module::FindObjects && s.mode == FindMode::Fetch; });
 }
 
 bool SubTask::drops() const {

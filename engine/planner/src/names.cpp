@@ -11,9 +11,12 @@ std::string_view to_string(RoomRef r) { return r == RoomRef::Departure ? "depart
 
 std::string_view to_string(Feedback x) {
   switch (x) {
-    case Feedback::Wait: return "wait";
-    case Feedback::Critical: return "critical";
-    case Feedback::Minor: return "minor";
+    case Feedback::Wait:
+      return "wait";
+    case Feedback::Critical:
+      return "critical";
+    case Feedback::Minor:
+      return "minor";
   }
   return "?";
 }
@@ -45,31 +48,50 @@ std::optional<Feedback> feedback_from(std::string_view name) {
 
 std::string_view to_string(TaskState s) {
   switch (s) {
-    case TaskState::AwaitingFeedback: return "awaiting-feedback";
-    case TaskState::Queued: return "queued";
-    case TaskState::Active: return "active";
-    case TaskState::Held: return "held";
-    case TaskState::Deferred: return "deferred";
+    case TaskState::AwaitingFeedback:
+      return "awaiting-feedback";
+    case TaskState::Queued:
+      return "queued";
+    case TaskState::Active:
+      return "active";
+    case TaskState::Held:
+      return "held";
+    case TaskState::Deferred:
+      return "deferred";
   }
   return "?";
 }
 
 std::string_view to_string(RecordKind k) {
   switch (k) {
-    case RecordKind::Queue: return "queue";
-    case RecordKind::Accepted: return "accepted";
-    case RecordKind::Refused: return "refused";
-    case RecordKind::FeedbackRequest: return "feedback-request";
-    case RecordKind::Feedback: return "feedback";
-    case RecordKind::Library: return "library";
-    case RecordKind::Activate: return "activate";
-    case RecordKind::Switch: return "switch";
-    case RecordKind::CheckPoint: return "check-point";
-    case RecordKind::Done: return "done";
-    case RecordKind::Exception: return "exception";
-    case RecordKind::Failed: return "failed";
-    case RecordKind::Idle: return "idle";
-    case RecordKind::Note: return "note";
+    case RecordKind::Queue:
+      return "queue";
+    case RecordKind::Accepted:
+      return "accepted";
+    case RecordKind::Refused:
+      return "refused";
+    case RecordKind::FeedbackRequest:
+      return "feedback-request";
+    case RecordKind::Feedback:
+      return "feedback";
+    case RecordKind::Library:
+      return "library";
+    case RecordKind::Activate:
+      return "activate";
+    case RecordKind::Switch:
+      return "switch";
+    case RecordKind::CheckPoint:
+      return "check-point";
+    case RecordKind::Done:
+      return "done";
+    case RecordKind::Exception:
+      return "exception";
+    case RecordKind::Failed:
+      return "failed";
+    case RecordKind::Idle:
+      return "idle";
+    case RecordKind::Note:
+      return "note";
   }
   return "?";
 }

@@ -45,7 +45,9 @@ Planner::Planner(PlannerSettings settings, BehaviourLibrary library, std::vector
 
 // --- helpers ----------------------------------------------------------------------------------------
 
-void Planner::record(RecordKind k, TaskId task, std::string text) { out_.push_back({now_, k, task, std::move(text), {}}); }
+void Planner::record(RecordKind k, TaskId task, std::string text) {
+  out_.push_back({now_, k, task, std::move(text), {}});
+}
 
 QueueEntry* Planner::active() { return active_ ? queue_.find(*active_) : nullptr; }
 
@@ -105,8 +107,9 @@ void Planner::expand(QueueEntry& e) {
   }
   e.state = TaskState::Queued;
   record(RecordKind::Accepted, e.command.id,
-         task_name(e.command.id) + " accepted: " + e.command.type + " from room " + std::to_string(e.command.departure) +
-             " to room " + std::to_string(e.command.destination) + " for " + e.command.user + ", due at step " +
+         task_name(e.command.id) + " accepted: " + e.command.type + " from room " +
+             std::to_string(e.command.departure) + " to room " + std::to_string(e.command.destination) + " for " +
+             e.command.user + ", due at step " +
              std::to_string(e.arrival + e.command.deadline * settings_.deadline_unit_steps) + ", library version " +
              std::to_string(library_.version()) + ", sequence " + describe(e));
 }
@@ -142,7 +145,8 @@ void Planner::admit(const Command& c) {
   for (int r : {c.departure, c.destination}) {
     if (!valid_room(r)) return refuse("unknown room " + std::to_string(r) + " (valid rooms: " + room_list() + ")");
   }
-  if (c.departure == c.destination) return refuse("departure equals destination (room " + std::to_string(c.departure) + ")");
+  if (c.departure == c.destination)
+    return refuse("departure equals destination (room " + std::to_string(c.departure) + ")");
   if (c.deadline < 0) return refuse("negative deadline " + std::to_string(c.deadline));
   if (queue_.full()) {
     return refuse("the queue is full (max_queue " + std::to_string(queue_.max_length()) + "); the queue is unchanged");
@@ -217,8 +221,9 @@ void Planner::on_library_edit(const LibraryEdit& edit) {
     return record(RecordKind::Library, 0, "library change from " + edit.user + " refused: " + *why);
   }
   record(RecordKind::Library, 0,
-         "library version " + std::to_string(library_.version()) + ": " + edit.user + (existed ? " replaced" : " added") +
-             " command type '" + type + "' (commands already queued keep their sequence)");
+         "library version " + std::to_string(library_.version()) + ": " + edit.user +
+             (existed ? " replaced" : " added") + " command type '" + type +
+             "' (commands already queued keep their sequence)");
   for (auto& e : queue_.entries()) {
     if (e.state == TaskState::AwaitingFeedback && library_.contains(e.command.type)) expand(e);
   }
@@ -309,7 +314,8 @@ void Planner::check_budget() {
   if (!go && emitted_->mode == FindMode::Fetch) {
     on_exception("object not found in room " + room + " within " + std::to_string(budget) + " steps", kCorridor);
   } else {
-    on_exception(to_string(*emitted_) + ": sub-goal not reached within " + std::to_string(budget) + " steps", kCorridor);
+    on_exception(to_string(*emitted_) + ": sub-goal not reached within " + std::to_string(budget) + " steps",
+                 kCorridor);
   }
 }
 
@@ -317,8 +323,8 @@ void Planner::check_budget() {
 
 void Planner::complete_trivial_steps() {
   // A go-to-room to the room the robot is in is achieved already.
-  for (QueueEntry* a = active(); a && a->next_step().module == Module::GoToRoom &&
-                                 resolve(a->next_step().room, a->command) == room_;
+  for (QueueEntry* a = active();
+       a && a->next_step().module == Module::GoToRoom && resolve(a->next_step().room, a->command) == room_;
        a = active()) {
     record(RecordKind::Note, a->command.id,
            task_name(a->command.id) + ": go-to-room " + std::to_string(room_) +
@@ -329,8 +335,37 @@ void Planner::complete_trivial_steps() {
   }
 }
 
+QueueEntry* Planner::replacement(const QueueEntry& q, bool in_progress) {
+  if (!settings_.adjustment || room_ == kCorridor || q.from() == room_ || q.critical) return nullptr;
+  const std::string qn = task_name(q.command.id);
+  const std::string here = " starts in room " + std::to_string(room_);
+  QueueEntry* b = best(true);
+  if (!b) {
+    // Say why a task that starts here is not taken when only the gripper prevents it.
+    for (const auto& e : queue_.entries()) {
+      if (e.state == TaskState::Queued && e.from() == room_ && e.next_picks() &&
+          queue_.carried() >= settings_.carry_capacity) {
+        record(RecordKind::Note, e.command.id,
+               "Eq. (5): " + task_name(e.command.id) + here + " but the gripper is full: continue " + qn);
+        break;
+      }
+    }
+    return nullptr;
+  }
+  const long slack = remaining(q);
+  const std::string theta = std::to_string(settings_.switch_slack_steps);
+  const std::string where = "Eq. (5): " + task_name(b->command.id) + here + " and " +
+                            (in_progress ? qn : "the next task, " + qn + ",") + " has slack " + std::to_string(slack);
+  if (slack <= settings_.switch_slack_steps) {
+    record(RecordKind::Note, b->command.id, where + " <= " + theta + ": continue " + qn);
+    return nullptr;
+  }
+  record(RecordKind::Switch, b->command.id,
+         where + " > " + theta + ": " + (in_progress ? "switch; " + resumes(q) : task_name(b->command.id) + " first"));
+  return b;
+}
+
 void Planner::decide(bool subgoal, bool entered_room) {
-  const long theta = settings_.switch_slack_steps;
   QueueEntry* a = active();
 
   // Critical feedback: pre-empts the task in progress at its next check event.
@@ -341,64 +376,29 @@ void Planner::decide(bool subgoal, bool entered_room) {
     }
     if (c) {
       record(RecordKind::Switch, c->command.id,
-             task_name(c->command.id) + " (critical) pre-empts " + task_name(a->command.id) + " at its check event; " + resumes(*a));
+             task_name(c->command.id) + " (critical) pre-empts " + task_name(a->command.id) + " at its check event; " +
+                 resumes(*a));
       interrupt(*a, TaskState::Queued);
       activate(*c);
       a = c;
     }
   }
 
-  // Eq. (5): a queued task that starts in the robot's room replaces the task in progress if the
-  // latter has slack above the threshold.
-  if (settings_.adjustment && a && (subgoal || entered_room) && room_ != kCorridor && a->from() != room_ &&
-      !a->critical) {
-    if (QueueEntry* b = best(true)) {
-      const long slack = remaining(*a);
-      const std::string where = task_name(b->command.id) + " starts in room " + std::to_string(room_) + " and " +
-                                task_name(a->command.id) + " has slack " + std::to_string(slack);
-      if (slack > theta) {
-        record(RecordKind::Switch, b->command.id,
-               "Eq. (5): " + where + " > " + std::to_string(theta) + ": switch; " + resumes(*a));
-        interrupt(*a, TaskState::Queued);
-        activate(*b);
-      } else {
-        record(RecordKind::Note, b->command.id,
-               "Eq. (5): " + where + " <= " + std::to_string(theta) + ": continue " + task_name(a->command.id));
-      }
-    } else {
-      for (const auto& e : queue_.entries()) {
-        if (e.state == TaskState::Queued && e.from() == room_ && e.next_picks() &&
-            queue_.carried() >= settings_.carry_capacity) {
-          record(RecordKind::Note, e.command.id,
-                 "Eq. (5): " + task_name(e.command.id) + " starts in room " + std::to_string(room_) +
-                     " but the gripper is full: continue " + task_name(a->command.id));
-          break;
-        }
-      }
+  // Eq. (5) for the task in progress, at its sub-goal or when the robot enters a room.
+  if (a && (subgoal || entered_room)) {
+    if (QueueEntry* b = replacement(*a, true)) {
+      interrupt(*a, TaskState::Queued);
+      activate(*b);
     }
   }
 
-  // Nothing in progress: the highest priority (Eq. (4)), or by Eq. (5) a task that starts here.
+  // Nothing in progress: the highest priority (Eq. (4)), unless Eq. (5) puts a local task first.
   for (int guard = 0; guard < 1000; ++guard) {
     if (!active()) {
       QueueEntry* h = best(false);
-      if (h && settings_.adjustment && room_ != kCorridor && h->from() != room_ && !h->critical) {
-        if (QueueEntry* b = best(true)) {
-          const long slack = remaining(*h);
-          const std::string where = task_name(b->command.id) + " starts in room " + std::to_string(room_) +
-                                    " and the next task, " + task_name(h->command.id) + ", has slack " +
-                                    std::to_string(slack);
-          if (slack > theta) {
-            record(RecordKind::Switch, b->command.id,
-                   "Eq. (5): " + where + " > " + std::to_string(theta) + ": " + task_name(b->command.id) + " first");
-            h = b;
-          } else {
-            record(RecordKind::Note, b->command.id, "Eq. (5): " + where + " <= " + std::to_string(theta) + ": keep order");
-          }
-        }
-      }
       if (!h) break;
-      activate(*h);
+      QueueEntry* b = replacement(*h, false);
+      activate(b ? *b : *h);
     }
     const std::optional<TaskId> before = active_;
     complete_trivial_steps();
@@ -421,30 +421,30 @@ void Planner::decide(bool subgoal, bool entered_room) {
     const auto& sub = e.subtasks[static_cast<std::size_t>(e.current_subtask())];
     record(RecordKind::Activate, e.command.id,
            task_name(e.command.id) + ": " + to_string(*want) + " (sub-task " + std::to_string(e.current_subtask() + 1) +
-               "/" + std::to_string(e.subtasks.size()) + " '" + sub.name + "', module " +
-               std::to_string(e.module + 1) + "/" + std::to_string(sub.modules.size()) + ")");
+               "/" + std::to_string(e.subtasks.size()) + " '" + sub.name + "', module " + std::to_string(e.module + 1) +
+               "/" + std::to_string(sub.modules.size()) + ")");
   } else {
-    int held = 0, deferred = 0, waiting = 0, gripper = 0;
+    int held = 0, deferred = 0, waiting = 0, blocked = 0;
     for (const auto& e : queue_.entries()) {
       held += e.state == TaskState::Held;
       deferred += e.state == TaskState::Deferred;
       waiting += e.state == TaskState::AwaitingFeedback;
-      gripper += e.state == TaskState::Queued;
+      blocked += e.state == TaskState::Queued;  // queued yet not eligible
     }
     record(RecordKind::Idle, 0,
-           queue_.empty() ? std::string("idle: the queue is empty")
-                          : "idle: no queued task can start now (" + std::to_string(held) + " held, " +
-                                std::to_string(deferred) + " deferred, " + std::to_string(waiting) +
-                                " awaiting feedback, " + std::to_string(gripper) +
-                                " blocked by a closed door or a full gripper)");
+           queue_.empty()
+               ? std::string("idle: the queue is empty")
+               : "idle: no queued task can start now (" + std::to_string(held) + " held, " + std::to_string(deferred) +
+                     " deferred, " + std::to_string(waiting) + " awaiting feedback, " + std::to_string(blocked) +
+                     " blocked by a closed door or a full gripper)");
   }
 }
 
 std::vector<QueueRow> Planner::rows() const {
   std::vector<QueueRow> out;
   for (const auto& e : queue_.entries()) {
-    out.push_back({e.command.id, e.state, priority_of(e), remaining(e), queue_.order_rank(e), e.from(),
-                   e.check_point.subtask});
+    out.push_back(
+        {e.command.id, e.state, priority_of(e), remaining(e), queue_.order_rank(e), e.from(), e.check_point.subtask});
   }
   // Plan order: highest priority first, earlier arrival on ties.
   std::stable_sort(out.begin(), out.end(),
@@ -463,42 +463,43 @@ PlannerDecision Planner::check(const CheckInput& in) {
   run_timers();
   bool subgoal = false;
   for (const auto& ev : in.events) {
-    std::visit(Overloaded{
-                   [&](const SubGoalAchieved&) {
-                     subgoal = subgoal || active_.has_value();
-                     on_subgoal();
-                   },
-                   [&](const DoorFoundClosed& d) {
-                     const std::string door = "door of room " + std::to_string(d.room) + " closed";
-                     if (active() && emitted_ && emitted_->module == Module::GoToRoom && emitted_->room == d.room) {
-                       on_exception(door, d.room);
-                     } else {
-                       blocked_until_[d.room] = now_ + settings_.retry_delay_steps;
-                       record(RecordKind::Note, 0,
-                              door + " (seen on the way); tasks starting there wait until step " +
-                                  std::to_string(blocked_until_[d.room]));
-                     }
-                   },
-                   [&](const ObjectNotFound&) {
-                     if (active() && emitted_ && emitted_->module == Module::FindObjects) {
-                       on_exception("object not found in room " + std::to_string(emitted_->room), kCorridor);
-                     } else {
-                       record(RecordKind::Note, 0, "object-not-found reported while find-objects is not active: ignored");
-                     }
-                   },
-                   [&](const SubGoalTimeout&) {
-                     if (active() && emitted_) {
-                       on_exception(to_string(*emitted_) + ": sub-goal not reached (reported by the module)", kCorridor);
-                     } else {
-                       record(RecordKind::Note, 0, "sub-goal timeout reported while no task module is active: ignored");
-                     }
-                   },
-                   [&](const NewCommand& c) { admit(c.command); },
-                   [&](const UserFeedback& fb) { on_feedback(fb); },
-                   [&](const Release& r) { on_release(r); },
-                   [&](const LibraryEdit& e) { on_library_edit(e); },
-               },
-               ev);
+    std::visit(
+        Overloaded{
+            [&](const SubGoalAchieved&) {
+              subgoal = subgoal || active_.has_value();
+              on_subgoal();
+            },
+            [&](const DoorFoundClosed& d) {
+              const std::string door = "door of room " + std::to_string(d.room) + " closed";
+              if (active() && emitted_ && emitted_->module == Module::GoToRoom && emitted_->room == d.room) {
+                on_exception(door, d.room);
+              } else {
+                blocked_until_[d.room] = now_ + settings_.retry_delay_steps;
+                record(RecordKind::Note, 0,
+                       door + " (seen on the way); tasks starting there wait until step " +
+                           std::to_string(blocked_until_[d.room]));
+              }
+            },
+            [&](const ObjectNotFound&) {
+              if (active() && emitted_ && emitted_->module == Module::FindObjects) {
+                on_exception("object not found in room " + std::to_string(emitted_->room), kCorridor);
+              } else {
+                record(RecordKind::Note, 0, "object-not-found reported while find-objects is not active: ignored");
+              }
+            },
+            [&](const SubGoalTimeout&) {
+              if (active() && emitted_) {
+                on_exception(to_string(*emitted_) + ": sub-goal not reached (reported by the module)", kCorridor);
+              } else {
+                record(RecordKind::Note, 0, "sub-goal timeout reported while no task module is active: ignored");
+              }
+            },
+            [&](const NewCommand& c) { admit(c.command); },
+            [&](const UserFeedback& fb) { on_feedback(fb); },
+            [&](const Release& r) { on_release(r); },
+            [&](const LibraryEdit& e) { on_library_edit(e); },
+        },
+        ev);
   }
   if (!subgoal) check_budget();
   const bool event = !in.events.empty() || entered_room || !out_.empty();

@@ -16,9 +16,8 @@ int QueueEntry::from() const {
 bool QueueEntry::next_picks() const {
   if (subtasks.empty() || finished()) return false;
   const auto& steps = subtasks[static_cast<std::size_t>(current_subtask())].modules;
-  return std::any_of(steps.begin() + module, steps.end(), [](const ModuleStep& s) {
-    return s.module == Module::FindObjects && s.mode == FindMode::Fetch;
-  });
+  return std::any_of(steps.begin() + module, steps.end(),
+                     [](const ModuleStep& s) { return s.module == Module::FindObjects && s.mode == FindMode::Fetch; });
 }
 
 QueueEntry& CommandQueue::push(QueueEntry e) {
@@ -32,7 +31,10 @@ QueueEntry* CommandQueue::find(TaskId id) {
   return it == entries_.end() ? nullptr : &*it;
 }
 
-const QueueEntry* CommandQueue::find(TaskId id) const { return const_cast<CommandQueue*>(this)->find(id); }
+const QueueEntry* CommandQueue::find(TaskId id) const {
+  auto it = std::find_if(entries_.begin(), entries_.end(), [id](const QueueEntry& e) { return e.command.id == id; });
+  return it == entries_.end() ? nullptr : &*it;
+}
 
 void CommandQueue::erase(TaskId id) {
   std::erase_if(entries_, [id](const QueueEntry& e) { return e.command.id == id; });
@@ -44,7 +46,8 @@ int CommandQueue::order_rank(const QueueEntry& e) const {
 }
 
 int CommandQueue::carried() const {
-  return static_cast<int>(std::count_if(entries_.begin(), entries_.end(), [](const QueueEntry& e) { return e.carrying; }));
+  return static_cast<int>(
+      std::count_if(entries_.begin(), entries_.end(), [](const QueueEntry& e) { return e.carrying; }));
 }
 
 }  // namespace officebot::planner

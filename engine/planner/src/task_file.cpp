@@ -30,7 +30,10 @@ ScriptEvent parse_event(const YamlDoc& doc, const YAML::Node& node, TaskId& next
   std::string_view kind;
   for (auto k : kinds) {
     if (!node[std::string(k)].IsDefined()) continue;
-    if (!kind.empty()) doc.fail(node, "an event holds one of door, object_moved, command, feedback, release, teach; this one holds both '" + std::string(kind) + "' and '" + std::string(k) + "'");
+    if (!kind.empty())
+      doc.fail(node,
+               "an event holds one of door, object_moved, command, feedback, release, teach; this one holds both '" +
+                   std::string(kind) + "' and '" + std::string(k) + "'");
     kind = k;
   }
   if (kind.empty()) doc.fail(node, "an event needs one of: door, object_moved, command, feedback, release, teach");
@@ -78,7 +81,8 @@ TaskFile from(const YamlDoc& doc) {
   tf.name = doc.string_or(root, "name", std::filesystem::path(doc.file()).stem().string());
   std::vector<TaskId> ids;
   auto unique = [&](const YAML::Node& at, TaskId id) {
-    if (std::find(ids.begin(), ids.end(), id) != ids.end()) doc.fail(at, "task id " + std::to_string(id) + " is used twice");
+    if (std::find(ids.begin(), ids.end(), id) != ids.end())
+      doc.fail(at, "task id " + std::to_string(id) + " is used twice");
     ids.push_back(id);
   };
   TaskId next_id = 1;
@@ -98,7 +102,8 @@ TaskFile from(const YamlDoc& doc) {
         const auto key = kv.first.as<std::string>();
         if (key != "step" && key != "door" && key != "object_moved" && key != "command" && key != "feedback" &&
             key != "release" && key != "teach") {
-          doc.fail(kv.first, "unknown key '" + key + "' (expected step and one of: door, object_moved, command, feedback, release, teach)");
+          doc.fail(kv.first, "unknown key '" + key +
+                                 "' (expected step and one of: door, object_moved, command, feedback, release, teach)");
         }
       }
       ScheduledEvent se{step, parse_event(doc, e, next_id)};
@@ -118,13 +123,16 @@ std::vector<ScheduledEvent> TaskFile::timeline() const {
   out.reserve(tasks.size() + events.size());
   for (const auto& c : tasks) out.push_back({0, NewCommand{c}});
   out.insert(out.end(), events.begin(), events.end());
-  std::stable_sort(out.begin(), out.end(), [](const ScheduledEvent& a, const ScheduledEvent& b) { return a.step < b.step; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const ScheduledEvent& a, const ScheduledEvent& b) { return a.step < b.step; });
   return out;
 }
 
 TaskFile TaskFile::load(const std::filesystem::path& path) { return from(YamlDoc::load(path)); }
 
-TaskFile TaskFile::parse(const std::string& text, std::string name) { return from(YamlDoc::parse(text, std::move(name))); }
+TaskFile TaskFile::parse(const std::string& text, std::string name) {
+  return from(YamlDoc::parse(text, std::move(name)));
+}
 
 std::optional<PlannerEvent> to_planner_event(const ScriptEvent& e) {
   return std::visit(

@@ -124,8 +124,11 @@ SensorReadings Robot::read_light(Rng& noise) const {
       const Eigen::Vector3d at(xy.x(), xy.y(), model_->ir_height);
       const Eigen::Vector3d to_light = lp - at;
       const double d = to_light.norm();
-      const Eigen::Vector3d heading(std::cos(p.theta + s.heading), std::sin(p.theta + s.heading), 0);
-      const double c = heading.dot(to_light) / std::max(d, 1e-9);
+      // Angular sensitivity in the horizontal plane: the receivers face sideways with a wide
+      // vertical lobe, so a lamp hanging just above still reads as "ahead" of the sensor facing it.
+      const Eigen::Vector2d heading(std::cos(p.theta + s.heading), std::sin(p.theta + s.heading));
+      const Eigen::Vector2d flat = to_light.head<2>();
+      const double c = flat.norm() > 1e-9 ? heading.dot(flat) / flat.norm() : 1.0;
       if (c <= 0) continue;
       out[i] += lights[l].intensity * lookup(model_->light_table, d) * std::pow(c, model_->light_exponent);
     }

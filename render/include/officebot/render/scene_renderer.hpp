@@ -18,8 +18,9 @@ namespace officebot::render {
 ///   colour = albedo * (ambient + overhead * (0.5 + 0.5 n.d)
 ///                      + sum_lights lamp_gain * intensity * max(n.l, 0) / (1 + (dist / lamp_radius)^2))
 ///
-/// Surfaces are faceted (one normal per face, as the mesh gives it); the lamp term is evaluated
-/// per vertex and interpolated (per-fragment point lights cost 3x a frame under llvmpipe).
+/// Surfaces are faceted (one normal per face, as the mesh gives it); everything is evaluated per
+/// vertex, on the CPU when the scene state changes, and interpolated (per-fragment point lights
+/// cost 3x a frame under llvmpipe, and even per-vertex shading in a shader costs 1.4x).
 struct Lighting {
   float ambient = 0.55f;   ///< light on every surface, whatever its facing
   float overhead = 0.45f;  ///< soft (half-Lambert) light from overhead_direction: floors get all
@@ -47,8 +48,8 @@ struct Lighting {
 ///  - a door's panel (black) only while the door is closed;
 ///  - lamps emissive while their light is on;
 ///  - objects moved by SceneState::object_motion.
-/// Two draw calls per frame (everything fixed, then the objects). Needs a current GL context at
-/// construction, for every call and at destruction: the owner keeps both together.
+/// One draw call per frame. Needs a current GL context at construction, for every call and at
+/// destruction: the owner keeps both together.
 class SceneRenderer {
  public:
   explicit SceneRenderer(const world::OfficeModel& office, const Lighting& lighting = {});
@@ -62,7 +63,9 @@ class SceneRenderer {
   /// Projections here put the image's top row at GL row 0, so faces front-facing in the image
   /// are clockwise in GL: `mirrored` = true for those (all of this project's), false for a
   /// conventional GL projection.
-  void draw(const world::SceneState& scene, const Eigen::Matrix4f& view_projection, bool mirrored = true) const;
+  /// Only what changed since the last draw is recomputed and re-uploaded (a door's frame, an
+  /// object's vertices; every vertex when a light switches or the lighting changes).
+  void draw(const world::SceneState& scene, const Eigen::Matrix4f& view_projection, bool mirrored = true);
 
   [[nodiscard]] const Lighting& lighting() const noexcept;
   void set_lighting(const Lighting& lighting);

@@ -134,6 +134,5 @@ class ModuleSet {
 
 [[nodiscard]] const char* to_string(ModuleRole role);
 [[nodiscard]] const char* to_string(RuleCondition condition);
-[[nodiscard]] const char* to_string(Variant variant);
 
 }  // namespace officebot::behaviour

@@ -116,6 +116,8 @@ struct NetworkParams {
 
 /// The default selection parameters of a variant (the paper's or Maes').
 [[nodiscard]] SelectionParams default_selection(Variant variant);
+/// "paper" or "maes", as module files write it.
+[[nodiscard]] const char* to_string(Variant variant);
 
 /// A behaviour's activation split by where the energy came from; the parts sum to it.
 struct ActivationParts {

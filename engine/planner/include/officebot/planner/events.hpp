@@ -44,9 +44,8 @@ struct LibraryEdit {
   CommandTypeDef definition;
 };
 
-using PlannerEvent =
-    std::variant<SubGoalAchieved, DoorFoundClosed, ObjectNotFound, SubGoalTimeout, NewCommand, UserFeedback, Release,
-                 LibraryEdit>;
+using PlannerEvent = std::variant<SubGoalAchieved, DoorFoundClosed, ObjectNotFound, SubGoalTimeout, NewCommand,
+                                  UserFeedback, Release, LibraryEdit>;
 
 // --- about the world (applied by the sim to the office; the planner never sees them) -------------
 /// The door of `room` closes (turns black) or opens.

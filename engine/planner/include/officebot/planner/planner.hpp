@@ -133,8 +133,12 @@ class Planner {
   // Helpers.
   [[nodiscard]] Priority priority_of(const QueueEntry& e) const;
   [[nodiscard]] bool eligible(const QueueEntry& e) const;
-  [[nodiscard]] QueueEntry* best(bool only_here) ;
+  /// The eligible entry of highest P' (only those whose From(i) is the robot's room if only_here).
+  [[nodiscard]] QueueEntry* best(bool only_here);
   [[nodiscard]] long remaining(const QueueEntry& e) const;
+  /// Eq. (5) for task q (in progress, or next in line when none is): the task that starts in the
+  /// robot's room and takes its place, or nullptr. Records the decision either way.
+  [[nodiscard]] QueueEntry* replacement(const QueueEntry& q, bool in_progress);
   [[nodiscard]] QueueEntry* active();
   void activate(QueueEntry& e);
   void interrupt(QueueEntry& e, TaskState to);

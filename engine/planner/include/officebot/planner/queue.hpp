@@ -45,7 +45,8 @@ struct QueueEntry {
   /// expanded: later library changes do not alter it.
   std::vector<SubTask> subtasks;
   CheckPoint check_point;
-  /// Next module within the current sub-task (0 except while Active).
+  /// Next module within the current sub-task. An interrupted task keeps it, moved back to the
+  /// go-to-room before a pending find-objects (the robot may have left the room).
   int module = 0;
   TaskState state = TaskState::Queued;
   /// f(S) of Eq. (4) set by the last Critical or Minor feedback.

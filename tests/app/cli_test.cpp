@@ -1,0 +1,89 @@
+// Tests app/: the officebot command line, run as a process.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <sys/wait.h>
+
+#include "officebot/render/png.hpp"
+#include "support/paths.hpp"
+
+namespace officebot::app {
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome officebot(const std::string& args) {
+  const std::string cmd = std::string(OFFICEBOT_BIN) + " " + args + " 2>&1";
+  Outcome r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) r.output += buf;
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(Cli, TwoDrivesWithTheSameSeedWriteByteIdenticalTraces) {
+  const auto a = test::scratch("drive_a"), b = test::scratch("drive_b");
+  ASSERT_EQ(officebot("drive --steps 300 --seed 5 --frames-every 100 --out " + a.string()).code, 0);
+  ASSERT_EQ(officebot("drive --steps 300 --seed 5 --frames-every 100 --out " + b.string()).code, 0);
+  const std::string ta = test::read_file(a / "trace.csv");
+  EXPECT_EQ(std::count(ta.begin(), ta.end(), '\n'), 301);
+  EXPECT_EQ(ta, test::read_file(b / "trace.csv"));
+  EXPECT_EQ(test::read_file(a / "frames/frame_000201.png"), test::read_file(b / "frames/frame_000201.png"));
+  // Three frames (steps 1, 101, 201) of the robot camera's 160 x 120.
+  const Image f = render::read_png(a / "frames/frame_000101.png");
+  EXPECT_EQ(f.width, 160);
+  EXPECT_EQ(f.height, 120);
+  EXPECT_FALSE(std::filesystem::exists(a / "frames/frame_000301.png"));
+  const Image t = render::read_png(a / "trajectory.png");
+  EXPECT_GT(t.width, 800);
+  EXPECT_NE(test::read_file(a / "summary.json").find("\"steps\": 300"), std::string::npos);
+}
+
+TEST(Cli, BadOfficeIsRefusedWithFileAndLineAndNothingIsWritten) {
+  const auto dir = test::scratch("bad_office");
+  std::string text = test::read_file(test::asset("office/office.yaml"));
+  text.replace(text.find("file: office.obj"), 16, "file: " + test::asset("office/office.obj").string());
+  text.replace(text.find("frame: door2_frame"), 18, "frame: door9_frame");
+  const auto file = test::write_file(dir / "office.yaml", text);
+  const auto out = dir / "out";
+  const Outcome r = officebot("drive --office " + file.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find("door9_frame")), '\n');
+  EXPECT_NE(r.output.find(file.string() + ":" + std::to_string(line) + ":19: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown mesh node 'door9_frame'"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, BadPoseAndUnknownOptionExitTwo) {
+  Outcome r = officebot("render --pose 1,2 --out x.png");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("expected x,y,heading"), std::string::npos) << r.output;
+  r = officebot("drive --stepz 3");
+  EXPECT_EQ(r.code, 2);
+  r = officebot("render --help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("--top-down"), std::string::npos);
+}
+
+TEST(Cli, RenderWritesAFrameOfTheAskedSize) {
+  const auto dir = test::scratch("render_cli");
+  ASSERT_EQ(officebot("render --pose 0.55,0.55,90 --width 80 --height 60 --out " + (dir / "f.png").string()).code, 0);
+  const Image f = render::read_png(dir / "f.png");
+  ASSERT_EQ(f.width, 80);
+  ASSERT_EQ(f.height, 60);
+  // Facing door 1 (red) from 0.2 m: the left post fills the image's left edge.
+  const auto* px = f.at(2, 25);
+  EXPECT_GT(px[0], 120);
+  EXPECT_LT(px[1], 40);
+  EXPECT_LT(px[2], 40);
+}
+
+}  // namespace
+}  // namespace officebot::app
