@@ -13,7 +13,11 @@ option(OFFICEBOT_BUILD_BENCH "Build the benchmarks" ON)
 # Warnings and reproducible floating point (no fused multiply-add contraction), for every target.
 add_library(officebot_options INTERFACE)
 target_compile_options(officebot_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off
-  $<$<BOOL:${OFFICEBOT_WERROR}>:-Werror>)
+  $<$<BOOL:${OFFICEBOT_WERROR}>:-Werror>
+  # GCC 12 at -O3 reports false -Wrestrict overlaps inside std::string concatenation (GCC bug
+  # 105329) and false -Wmaybe-uninitialized inside std::variant's storage (GCC bug 107138); the
+  # warnings stay on for other compilers and versions.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict -Wno-maybe-uninitialized>)
 
 # Dependencies: every one from Debian, found the ordinary way.
 find_package(PkgConfig REQUIRED)

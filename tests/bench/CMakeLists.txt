@@ -14,8 +14,8 @@ function(officebot_add_bench name)
   target_compile_definitions(${name} PRIVATE OFFICEBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-# Camera frames at three sizes beside a bare OSMesa draw of the same meshes, and the top-down
-# figure; prints the camera / bare ratios at the end (docs/rendering.md).
-if(TARGET officebot::render)
-  officebot_add_bench(officebot_bench_render SOURCES render_bench.cpp LIBS officebot::render)
-endif()
+# One run reports everything (docs/performance.md):
+#  - render_bench.cpp: camera frames at three sizes beside a bare OSMesa draw of the same meshes,
+#    the top-down figure; prints the camera / bare ratios at the end (and holds main());
+#  - bench_physics.cpp: Bullet steps, the 16 sensor rays, asset loading.
+officebot_add_bench(officebot_bench SOURCES render_bench.cpp bench_physics.cpp LIBS officebot::render officebot::robot)

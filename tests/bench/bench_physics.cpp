@@ -1,5 +1,5 @@
 // Benchmarks of engine/world and engine/robot: Bullet steps, the 16 sensor rays, asset loading.
-// Speed is measured here, never in tests. Run: build/release/tests/bench/officebot_bench_physics
+// Speed is measured here, never in tests. Part of officebot_bench (main in render_bench.cpp).
 #include <benchmark/benchmark.h>
 
 #include "officebot/robot/robot.hpp"
@@ -84,4 +84,3 @@ BENCHMARK(BM_BuildWorld)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();

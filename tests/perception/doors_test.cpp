@@ -38,18 +38,19 @@ TEST(Doors, RoomHuesComeFromTheOfficeFile) {
   ASSERT_EQ(hues.size(), 4u);
   EXPECT_NEAR(hues[0], 0.0, 0.5);     // red
   EXPECT_NEAR(hues[1], 123.8, 0.5);   // green (0.08, 0.70, 0.12)
-  EXPECT_NEAR(hues[2], 227.4, 0.5);   // blue
+  EXPECT_NEAR(hues[2], 231.0, 0.5);   // blue (0.10, 0.22, 0.90)
   EXPECT_NEAR(hues[3], 51.6, 0.5);    // yellow
 }
 
-// From the corridor, 0.12 m east or west of each doorway, facing its wall: the door's colour is
-// seen on the side geometry says, with the bearing of its centre within 0.12 rad.
+// From the corridor, 0.25 m from each door's wall and 35 mm east or west of the doorway (its
+// centre about 9 degrees off the axis, the whole frame in view), facing the wall: the door's
+// colour is seen on the side geometry says, with the bearing of its centre within 0.05 rad.
 TEST(Doors, EachColourIsSeenWithTheRightBearing) {
   Rig& r = rig();
   for (const auto& door : r.office.doors) {
     const double heading = door.into_room.y() > 0 ? kPi / 2 : -kPi / 2;
-    for (double dx : {-0.12, 0.12}) {
-      const double x = door.centre.x() + dx, y = 0.60;
+    for (double dx : {-0.035, 0.035}) {
+      const double x = door.centre.x() + dx, y = door.centre.y() - 0.25 * door.into_room.y();
       const Findings f = r.look(x, y, heading);
       const DoorSighting* s = f.door(door.room);
       ASSERT_NE(s, nullptr) << "room " << door.room << " dx " << dx;
@@ -58,7 +59,7 @@ TEST(Doors, EachColourIsSeenWithTheRightBearing) {
       const Eigen::Vector2d to = door.centre - cam;
       const double truth = std::remainder(std::atan2(to.y(), to.x()) - heading, 2 * kPi);
       EXPECT_EQ(s->bearing > 0, truth > 0) << "room " << door.room << " dx " << dx;
-      EXPECT_NEAR(s->bearing, truth, 0.12) << "room " << door.room << " dx " << dx;
+      EXPECT_NEAR(s->bearing, truth, 0.05) << "room " << door.room << " dx " << dx;
       // No other room's colour in view.
       EXPECT_EQ(f.doors.size(), 1u) << "room " << door.room;
       EXPECT_TRUE(f.closed.empty());

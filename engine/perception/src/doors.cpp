@@ -102,7 +102,7 @@ Findings DoorDetector::detect(const Image& frame) const {
     const cv::Mat mask = hue_band(hsv, hues_[k], config_.hue_tolerance, config_.door_saturation, 1.0, config_.door_value, 1.0);
     const Blob b = largest_blob(mask);
     if (b.area < min_area) continue;
-    out.doors.push_back({room_ids_[k], bearing(b.cx), b.box.width / w, b.box.height / h, b.area});
+    out.doors.push_back({room_ids_[k], bearing(b.cx), b.box.width / w, b.box.height / h, b.area, (b.box.y + b.box.height) / h});
   }
   {
     cv::Mat black;

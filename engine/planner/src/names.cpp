@@ -97,9 +97,16 @@ std::string_view to_string(RecordKind k) {
 }
 
 std::string to_string(const ModuleActivation& a) {
+  // Appended piece by piece: GCC 12 at -O3 warns falsely (-Wrestrict, GCC bug 105329) on
+  // `" " + std::string(...)`.
   std::string s(to_string(a.module));
-  if (a.module == Module::FindObjects) s += " " + std::string(to_string(a.mode));
-  return s + " " + std::to_string(a.room);
+  if (a.module == Module::FindObjects) {
+    s += ' ';
+    s += to_string(a.mode);
+  }
+  s += ' ';
+  s += std::to_string(a.room);
+  return s;
 }
 
 }  // namespace officebot::planner

@@ -16,6 +16,9 @@ struct DoorSighting {
   double width = 0;        ///< apparent width: bounding box width / image width
   double height = 0;       ///< apparent height: bounding box height / image height
   int area = 0;            ///< pixels in the blob
+  /// Lower edge of the bounding box as a fraction of the image height (1 = the image's bottom):
+  /// where the frame's posts stand on the floor, for a ground-plane range.
+  double bottom = 0;
 };
 
 /// A closed (black) door.

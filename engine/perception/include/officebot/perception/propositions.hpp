@@ -1,0 +1,189 @@
+#pragma once
+/// \file From sensors to propositions: the stateful Perceiver that, every step, turns the camera's
+/// findings, the IR and light readings and the gripper's sensors into the truth values the
+/// behaviour networks read (assets/networks/propositions.yaml), relative to the current target
+/// (the room and mode the active task module was bound with).
+///
+/// The robot has no map: nothing here reads the true pose or the office's geometry. Where the
+/// robot is comes from the floor colour the camera saw ahead, matched to the odometry position
+/// that floor point later lies under; the door just passed, the last bearing of the wanted door
+/// and the delivery made are remembered. Every threshold is data (assets/networks/perception.yaml,
+/// documented in docs/episode.md).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "officebot/behaviour/vocabulary.hpp"
+#include "officebot/perception/doors.hpp"
+#include "officebot/robot/robot.hpp"
+
+namespace officebot::perception {
+
+/// Proposition thresholds. IR values are 10-bit readings (the calibration table maps them to
+/// distances: 450 ≈ 20 mm, 150 ≈ 50 mm, 85 ≈ 95 mm from the sensor); light values are the light
+/// sensors' readings (ambient 5; about 290 beside a lamp hung 90 mm up).
+struct PropositionThresholds {
+  // Camera: the wanted door. Its position is estimated from the blob's bearing and the floor
+  // point under its lower edge (ground-plane range) and kept in the odometry frame.
+  double door_reach = 0.45;          ///< m: a door estimated farther than this is not "seen" yet
+  double door_abreast = 0.9;         ///< rad: |bearing| at which a door beside the robot becomes door-seen
+  double door_facing_width = 0.5;    ///< blob width (image fraction) of a door faced head-on: door-seen at once
+  double door_centred = 0.10;        ///< |bearing| (rad) for door-centred
+  double door_near_width = 0.75;     ///< blob width / image width for door-near
+  double door_pass_distance = 0.30;  ///< m of odometry the passage through a near door stays latched
+  double door_memory = 0.6;          ///< m travelled after which an unseen door estimate is forgotten
+  double door_closed_width = 0.30;   ///< a black blob this wide (image fraction) is a closed door
+  double door_closed_bearing = 0.35; ///< ... within this |bearing| (rad)
+  double exit_standoff = 0.12;       ///< m inside the room in front of the door passed: where leaving starts
+  double waypoint_radius = 0.03;     ///< m: a remembered point counts as reached within this
+  // Where the robot is.
+  double floor_match_radius = 0.02;  ///< m: a floor sample lies under the robot within this distance
+  int floor_memory = 400;            ///< floor samples kept
+  double floor_sample_spacing = 0.004;  ///< m between stored samples
+  double clear_distance = 0.10;      ///< m travelled inside the wanted room for at-goal-room
+  // Light sensors.
+  double light_seen = 20;            ///< max reading minus ambient for light-seen
+  double under_light = 272;          ///< max reading for under-light
+  double object_zone = 230;          ///< max reading near the lamp where front IR hits count as the object
+  // IR.
+  double obstacle = 450;             ///< reading for obstacle-* (≈ 20 mm from the sensor)
+  double wall = 85;                  ///< reading for wall-left/right (≈ 95 mm from the side sensor)
+  double object_near = 400;          ///< front reading (sensors 2, 3) for object-near (object within grip reach)
+  double object_seen = 100;          ///< front-arc reading (sensors 1-4) to steer to the object by IR
+};
+
+struct PerceptionConfig {
+  DetectorConfig detector;
+  PropositionThresholds thresholds;
+  std::string source;                ///< the file it was read from ("" = defaults)
+};
+
+/// Reads a perception file (`format: officebot-perception/1`); bad input throws LoadError with
+/// file:line:column. Keys not given keep the defaults above.
+[[nodiscard]] PerceptionConfig load_perception_config(const std::filesystem::path& file);
+[[nodiscard]] PerceptionConfig parse_perception_config(const std::string& text, const std::string& name);
+
+/// What the active task module was bound with; the propositions are relative to it.
+struct Target {
+  enum class Kind : std::uint8_t { None, GoToRoom, FindObjects };
+  Kind kind = Kind::None;
+  int room = 0;                      ///< go-to-room: the room to reach; find-objects: the room searched
+  bool deliver = false;              ///< find-objects: deliver (true) or fetch (false)
+  friend bool operator==(const Target&, const Target&) = default;
+};
+
+/// One step's sensor data, as the robot has it (no true pose).
+struct SensorInput {
+  const Findings* findings = nullptr;  ///< this step's camera findings (null: no frame)
+  robot::SensorReadings ir{};
+  robot::SensorReadings light{};
+  bool arm_down = false;               ///< the arm's state (commanded, known to the robot)
+  bool grip_closed = false;
+  bool object_present = false;         ///< the presence sensor between the fingers
+  robot::Pose2 odometry;               ///< dead reckoning from the wheel encoders
+};
+
+/// Numbers the motor primitives steer by (radians, positive left), beside the propositions.
+struct Percept {
+  std::optional<double> door;          ///< the wanted door's bearing (or the remembered one while passing it)
+  std::optional<double> exit;          ///< the bearing of the door of the room the robot is in (to leave it)
+  std::optional<double> object;        ///< the object ahead (front IR, else the light's bearing)
+  std::optional<double> light;         ///< the light: bearing of the readings' vector sum
+  int door_side = 1, exit_side = 1, object_side = 1, light_side = 1;  ///< where each was last seen: +1 left, -1 right
+  int room = -1;                       ///< where the robot believes it is: room id, 0 corridor, -1 unknown
+  double light_max = 0;                ///< the largest light reading
+  bool passing = false;                ///< a near door's passage is latched
+};
+
+/// The stateful perception of one robot. Construct once per episode; call set_target at every
+/// module change, update every step.
+class Perceiver {
+ public:
+  /// Throws std::invalid_argument when the vocabulary has an observed proposition this class
+  /// does not compute (a new proposition needs code here) .
+  Perceiver(const behaviour::Vocabulary& vocabulary, const robot::RobotModel& robot, PerceptionConfig config = {});
+
+  /// The active task module's binding changed: per-target memory is reset, the place belief stays.
+  void set_target(const Target& target);
+  [[nodiscard]] const Target& target() const { return target_; }
+
+  /// Sets every observed proposition of the vocabulary from this step's sensors (derived ones
+  /// are left to ModuleSet::step). Allocates nothing after the first steps.
+  const behaviour::PropositionTable& update(const SensorInput& in);
+
+  [[nodiscard]] const behaviour::PropositionTable& propositions() const { return table_; }
+  [[nodiscard]] const Percept& percept() const { return percept_; }
+  [[nodiscard]] const PerceptionConfig& config() const { return config_; }
+  /// Where, ahead of the robot's centre (robot frame, m), the camera's floor strip looks.
+  [[nodiscard]] const Eigen::Vector2d& floor_look_ahead() const { return look_ahead_; }
+
+ private:
+  enum class Id : std::uint8_t {
+    DoorSeen, DoorCentred, DoorNear, DoorClosed, DoorPassed, InCorridor, InRoom, AtGoalRoom, LightSeen,
+    LightAhead, UnderLight, ObjectNear, ObjectHeld, ArmDown, ObjectHandled, ObstacleFront, ObstacleLeft,
+    ObstacleRight, WallLeft, WallRight, Count
+  };
+  void set(Id id, bool value);
+  void update_place(const SensorInput& in);
+  void update_doors(const SensorInput& in);
+  /// The floor point (robot frame) seen at image coordinates (fractions of width and height).
+  [[nodiscard]] std::optional<Eigen::Vector2d> floor_point(double u, double v) const;
+  [[nodiscard]] Eigen::Vector2d to_odometry(const Eigen::Vector2d& robot_frame) const;
+  /// Bearing (rad, positive left) and range of an odometry-frame point from the robot.
+  [[nodiscard]] std::pair<double, double> bearing_range(const Eigen::Vector2d& odometry_point) const;
+
+  struct FloorSample {
+    Eigen::Vector2d at;                ///< odometry-frame point the floor was seen at
+    int room = 0;
+  };
+  /// A door remembered in the odometry frame.
+  struct DoorMemory {
+    std::optional<Eigen::Vector2d> at; ///< estimated position (none: not seen)
+    double seen_at = 0;                ///< travelled when last seen
+    int side = 1;
+    bool committed = false;            ///< door-seen was given: keep it while the estimate holds
+    bool passing = false;              ///< a near, centred door: its passage is latched
+    double passing_since = 0;
+  };
+
+  PerceptionConfig config_;
+  robot::RobotModel robot_;
+  double focal_ = 1;                   ///< pixels
+  double ambient_ = 5;
+  Eigen::Vector2d look_ahead_{0.11, 0.0};
+  /// Vocabulary id of each proposition this class computes (or -1 when the vocabulary lacks it).
+  std::array<int, static_cast<std::size_t>(Id::Count)> ids_{};
+  behaviour::PropositionTable table_;
+  Percept percept_;
+  Target target_;
+  robot::Pose2 odo_;
+
+  // Memory across steps (kept over target changes).
+  std::vector<FloorSample> floor_;     ///< ring buffer
+  std::size_t floor_next_ = 0;
+  std::optional<Eigen::Vector2d> last_sample_;
+  int place_ = -1;                     ///< believed room (0 corridor, -1 unknown)
+  double travelled_ = 0;               ///< odometry path length, m
+  std::optional<Eigen::Vector2d> last_odo_;
+  /// Per room id: where the robot last came through its door (odometry) and its heading then.
+  std::vector<std::optional<Eigen::Vector3d>> entered_by_;
+  std::optional<Eigen::Vector3d> last_near_;  ///< odometry pose when a door was last latched near
+  int last_near_room_ = -1;
+
+  // Per target.
+  DoorMemory door_, exit_;
+  int exit_room_ = -1;
+  bool exit_waypoint_done_ = false;
+  std::optional<double> entered_at_;   ///< travelled when the belief became the target room
+  bool in_room_at_start_ = false;
+  bool first_update_ = true;
+  bool door_passed_ = false;
+  bool released_here_ = false;         ///< deliver: released while under the light
+  bool was_held_ = false;
+};
+
+}  // namespace officebot::perception
