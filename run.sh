@@ -30,8 +30,9 @@ install_packages() {
 
 build() {
   local preset=$1
+  shift
   cmake --preset "$preset" >/dev/null
-  cmake --build --preset "$preset" -j "$(nproc)"
+  cmake --build --preset "$preset" -j "$(nproc)" "$@"
 }
 
 job=${1:-}
@@ -40,7 +41,7 @@ shift
 case "$job" in
   main)
     install_packages
-    build release
+    build release --target officebot
     exec build/release/app/officebot drive --out out/drive "$@"
     ;;
   test)

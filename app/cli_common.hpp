@@ -24,5 +24,6 @@ void prepare_out_dir(const std::filesystem::path& dir);
 
 void add_render_command(CLI::App& app);
 void add_drive_command(CLI::App& app);
+void add_episode_command(CLI::App& app);
 
 }  // namespace officebot::app

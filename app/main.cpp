@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", OFFICEBOT_VERSION);
   officebot::app::add_render_command(app);
   officebot::app::add_drive_command(app);
+  officebot::app::add_episode_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -33,11 +33,13 @@ primitives:
   - name: approach_bearing
     doc: >-
       Steer to the bearing perception reports for a target (the wanted door's colour blob, the
-      object, the brightest light): the wheel speeds differ by gain times the bearing error.
-      speed 0 turns on the spot to face it. Without a bearing (target out of view) turn on the
-      spot towards the side it was last seen, at `speed` (or 2 rad/s when speed is 0).
+      object, the brightest light, or the way out of the room the robot is in): the wheel speeds
+      differ by gain times the bearing error, and the mean speed falls with cos(bearing) (the
+      robot turns on the spot to a target beside or behind it). speed 0 turns on the spot to face
+      it. Without a bearing (target out of view) turn on the spot towards the side it was last
+      seen, at `speed` (or 2 rad/s when speed is 0).
     parameters:
-      - {name: target, values: [door, object, light], default: door, doc: whose bearing to steer to}
+      - {name: target, values: [door, object, light, exit], default: door, doc: "whose bearing to steer to (exit: the door of the room the robot is in)"}
       - {name: speed, unit: rad/s, min: 0, max: 10, default: 4, doc: mean wheel speed}
       - {name: gain, unit: rad/s per rad, min: 0, max: 100, default: 6, doc: wheel speed difference per radian of bearing error}
 

@@ -9,10 +9,12 @@
 /// that floor point later lies under; the door just passed, the last bearing of the wanted door
 /// and the delivery made are remembered. Every threshold is data (assets/networks/perception.yaml,
 /// documented in docs/episode.md).
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>

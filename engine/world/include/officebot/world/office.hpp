@@ -3,6 +3,7 @@
 ///
 /// Units are metres and radians; the frame is x east, y north, z up, whatever the mesh file's
 /// own up axis was (the YAML says it, and the loader converts once).
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>

@@ -1,0 +1,47 @@
+# Perception thresholds: how camera findings, IR, light and gripper readings become the
+# propositions the behaviour networks read (engine/perception, Perceiver). docs/episode.md
+# defines every proposition with these numbers. Units: image fractions (width or height of the
+# 160 x 120 frame), radians, metres of odometry, 10-bit IR readings, light-sensor readings.
+# Any key left out keeps its built-in default (the same values as here).
+format: officebot-perception/1
+doc: Thresholds of the Khepera II's perception in the built-in office.
+detector:
+  # HSV bands around each room colour of the office file (hues are never written here).
+  door_saturation: 0.55     # a door frame is at least this saturated ...
+  door_value: 0.20          # ... and this bright
+  hue_tolerance: 20         # degrees either side of the room colour's hue
+  black_value: 0.08         # a closed (black) door is darker than this
+  min_area: 0.002           # smallest blob, fraction of the image (38 pixels)
+  floor_strip: 0.15         # bottom fraction of the image read as "the floor ahead" (about 0.11 m ahead)
+  floor_saturation_min: 0.12  # pale room floors lie in this saturation band
+  floor_saturation_max: 0.55
+  grey_saturation: 0.08     # the corridor floor is greyer than this ...
+  grey_value_max: 0.75      # ... and darker than this (walls are brighter)
+  floor_majority: 0.5       # share of the strip one class needs to decide
+propositions:
+  # The wanted door: estimated position from bearing + ground-plane range of the blob's lower edge.
+  door_reach: 0.45          # m: door-seen only for a door estimated this close ...
+  door_abreast: 0.9         # rad: ... once it is this far to the side (the robot is beside it), or
+  door_facing_width: 0.5    # the door is faced head-on with a blob this wide
+  door_centred: 0.10        # rad: |bearing| of a centred door
+  door_near_width: 0.75     # blob width for door-near: the passage is latched from here
+  door_pass_distance: 0.30  # m of odometry the passage (door-near, door-centred) stays latched
+  door_memory: 0.6          # m travelled after which an unseen door estimate is dropped
+  door_closed_width: 0.30   # black blob this wide, and
+  door_closed_bearing: 0.35 # this centred (rad), faced from the corridor: door-closed
+  exit_standoff: 0.12       # m inside a room, in front of the door it was entered by: where leaving starts
+  waypoint_radius: 0.03     # m: a remembered point counts as reached within this
+  # Where the robot is: the floor class the camera saw, once the robot stands on that spot.
+  floor_match_radius: 0.02  # m
+  floor_memory: 400         # samples kept
+  floor_sample_spacing: 0.004  # m between samples
+  clear_distance: 0.10      # m travelled inside the wanted room before at-goal-room
+  # Light sensors (ambient 5).
+  light_seen: 20            # max reading above ambient: light-seen
+  under_light: 272          # max reading: under-light
+  object_zone: 230          # max reading near the lamp: front IR echoes are the object, not obstacles
+  # IR (10-bit readings).
+  obstacle: 450             # about 20 mm from the sensor: obstacle-front/left/right
+  wall: 85                  # about 95 mm from a side sensor: wall-left/right
+  object_near: 400          # front sensors 2, 3: the object is within grip reach
+  object_seen: 100          # front arc 1-4: steer to the object by IR

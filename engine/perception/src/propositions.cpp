@@ -1,0 +1,385 @@
+#include "officebot/perception/propositions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string_view>
+
+#include "officebot/core/yaml.hpp"
+
+namespace officebot::perception {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double wrap(double a) { return std::remainder(a, 2 * kPi); }
+
+// The names of the propositions the Perceiver computes, in Perceiver::Id order.
+constexpr std::string_view kNames[] = {
+    "door-seen",  "door-centred", "door-near",      "door-closed",    "door-passed",   "in-corridor",   "in-room",
+    "at-goal-room", "light-seen", "light-ahead",    "under-light",    "object-near",   "object-held",   "arm-down",
+    "object-handled", "obstacle-front", "obstacle-left", "obstacle-right", "wall-left", "wall-right",
+};
+
+PerceptionConfig read_config(const YamlDoc& doc) {
+  doc.expect_format("officebot-perception", 1);
+  const YAML::Node& root = doc.root();
+  doc.expect_map(root, {"format", "doc", "detector", "propositions"});
+  PerceptionConfig c;
+  c.source = doc.file();
+  if (const YAML::Node d = root["detector"]) {
+    doc.expect_map(d, {"door_saturation", "door_value", "hue_tolerance", "black_value", "min_area", "floor_strip",
+                       "floor_saturation_min", "floor_saturation_max", "grey_saturation", "grey_value_max",
+                       "floor_majority"});
+    DetectorConfig& k = c.detector;
+    k.door_saturation = doc.number_in_or(d, "door_saturation", 0, 1, k.door_saturation);
+    k.door_value = doc.number_in_or(d, "door_value", 0, 1, k.door_value);
+    k.hue_tolerance = doc.number_in_or(d, "hue_tolerance", 1, 90, k.hue_tolerance);
+    k.black_value = doc.number_in_or(d, "black_value", 0, 1, k.black_value);
+    k.min_area = doc.number_in_or(d, "min_area", 0, 1, k.min_area);
+    k.floor_strip = doc.number_in_or(d, "floor_strip", 0.01, 1, k.floor_strip);
+    k.floor_saturation_min = doc.number_in_or(d, "floor_saturation_min", 0, 1, k.floor_saturation_min);
+    k.floor_saturation_max = doc.number_in_or(d, "floor_saturation_max", 0, 1, k.floor_saturation_max);
+    k.grey_saturation = doc.number_in_or(d, "grey_saturation", 0, 1, k.grey_saturation);
+    k.grey_value_max = doc.number_in_or(d, "grey_value_max", 0, 1, k.grey_value_max);
+    k.floor_majority = doc.number_in_or(d, "floor_majority", 0, 1, k.floor_majority);
+    if (k.floor_saturation_min > k.floor_saturation_max) {
+      doc.fail(d["floor_saturation_min"], "floor_saturation_min must not exceed floor_saturation_max");
+    }
+  }
+  if (const YAML::Node p = root["propositions"]) {
+    doc.expect_map(p, {"door_reach", "door_abreast", "door_facing_width", "door_centred", "door_near_width",
+                       "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing",
+                       "exit_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
+                       "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
+                       "obstacle", "wall", "object_near", "object_seen"});
+    PropositionThresholds& t = c.thresholds;
+    t.door_reach = doc.number_in_or(p, "door_reach", 0.01, 10, t.door_reach);
+    t.door_abreast = doc.number_in_or(p, "door_abreast", 0, kPi, t.door_abreast);
+    t.door_facing_width = doc.number_in_or(p, "door_facing_width", 0, 1, t.door_facing_width);
+    t.door_centred = doc.number_in_or(p, "door_centred", 0, kPi, t.door_centred);
+    t.door_near_width = doc.number_in_or(p, "door_near_width", 0, 1, t.door_near_width);
+    t.door_pass_distance = doc.number_in_or(p, "door_pass_distance", 0, 10, t.door_pass_distance);
+    t.door_memory = doc.number_in_or(p, "door_memory", 0, 100, t.door_memory);
+    t.door_closed_width = doc.number_in_or(p, "door_closed_width", 0, 1, t.door_closed_width);
+    t.door_closed_bearing = doc.number_in_or(p, "door_closed_bearing", 0, kPi, t.door_closed_bearing);
+    t.exit_standoff = doc.number_in_or(p, "exit_standoff", 0, 1, t.exit_standoff);
+    t.waypoint_radius = doc.number_in_or(p, "waypoint_radius", 0.001, 1, t.waypoint_radius);
+    t.floor_match_radius = doc.number_in_or(p, "floor_match_radius", 0.001, 1, t.floor_match_radius);
+    t.floor_memory = static_cast<int>(doc.number_in_or(p, "floor_memory", 1, 100000, t.floor_memory));
+    t.floor_sample_spacing = doc.number_in_or(p, "floor_sample_spacing", 0, 1, t.floor_sample_spacing);
+    t.clear_distance = doc.number_in_or(p, "clear_distance", 0, 10, t.clear_distance);
+    t.light_seen = doc.number_in_or(p, "light_seen", 0, 1e6, t.light_seen);
+    t.under_light = doc.number_in_or(p, "under_light", 0, 1e6, t.under_light);
+    t.object_zone = doc.number_in_or(p, "object_zone", 0, 1e6, t.object_zone);
+    t.obstacle = doc.number_in_or(p, "obstacle", 0, 1023, t.obstacle);
+    t.wall = doc.number_in_or(p, "wall", 0, 1023, t.wall);
+    t.object_near = doc.number_in_or(p, "object_near", 0, 1023, t.object_near);
+    t.object_seen = doc.number_in_or(p, "object_seen", 0, 1023, t.object_seen);
+    if (t.wall >= t.obstacle) doc.fail(p, "wall must be below obstacle (a wall in following range is farther than an obstacle)");
+  }
+  return c;
+}
+
+}  // namespace
+
+PerceptionConfig load_perception_config(const std::filesystem::path& file) {
+  return read_config(YamlDoc::load(file));
+}
+
+PerceptionConfig parse_perception_config(const std::string& text, const std::string& name) {
+  return read_config(YamlDoc::parse(text, name));
+}
+
+Perceiver::Perceiver(const behaviour::Vocabulary& vocabulary, const robot::RobotModel& robot, PerceptionConfig config)
+    : config_(std::move(config)), robot_(robot) {
+  ambient_ = robot_.light_ambient;
+  focal_ = 0.5 * robot_.camera.width / std::tan(0.5 * robot_.camera.horizontal_fov);
+  const double strip = std::max(1, static_cast<int>(config_.detector.floor_strip * robot_.camera.height));
+  if (auto p = floor_point(0.5, 1.0 - 0.5 * strip / robot_.camera.height)) look_ahead_ = *p;
+
+  const auto& props = vocabulary.propositions;
+  ids_.fill(-1);
+  for (std::size_t k = 0; k < ids_.size(); ++k) {
+    if (auto id = props.find(kNames[k])) ids_[k] = *id;
+  }
+  for (const auto& p : props.all()) {
+    if (p.derivation != behaviour::Derivation::None) continue;
+    if (std::find(std::begin(kNames), std::end(kNames), p.name) == std::end(kNames)) {
+      throw std::invalid_argument("perception computes no proposition '" + p.name + "' (declared in " +
+                                  props.origin + ")");
+    }
+  }
+  table_ = behaviour::PropositionTable(props.size());
+  floor_.reserve(static_cast<std::size_t>(config_.thresholds.floor_memory));
+}
+
+void Perceiver::set_target(const Target& target) {
+  target_ = target;
+  door_ = {};
+  exit_ = {};
+  exit_room_ = -1;
+  exit_waypoint_done_ = false;
+  entered_at_.reset();
+  in_room_at_start_ = false;
+  first_update_ = true;
+  door_passed_ = false;
+  released_here_ = false;
+}
+
+void Perceiver::set(Id id, bool value) {
+  const int k = ids_[static_cast<std::size_t>(id)];
+  if (k >= 0) table_.set(static_cast<behaviour::PropositionId>(k), value);
+}
+
+std::optional<Eigen::Vector2d> Perceiver::floor_point(double u, double v) const {
+  // The ray through (u, v) in the camera frame (x optical axis, y left, z up), into the robot
+  // frame, down to the floor (z = 0 in the robot frame).
+  const double w = robot_.camera.width, h = robot_.camera.height;
+  const Eigen::Vector3d ray((1.0), (0.5 - u) * w / focal_, (0.5 - v) * h / focal_);
+  const Eigen::Vector3d dir = robot_.camera_mount.linear() * ray;
+  const Eigen::Vector3d origin = robot_.camera_mount.translation();
+  if (dir.z() > -1e-6) return std::nullopt;
+  const double t = -origin.z() / dir.z();
+  return Eigen::Vector2d(origin.x() + t * dir.x(), origin.y() + t * dir.y());
+}
+
+Eigen::Vector2d Perceiver::to_odometry(const Eigen::Vector2d& p) const {
+  const double c = std::cos(odo_.theta), s = std::sin(odo_.theta);
+  return {odo_.x + c * p.x() - s * p.y(), odo_.y + s * p.x() + c * p.y()};
+}
+
+std::pair<double, double> Perceiver::bearing_range(const Eigen::Vector2d& q) const {
+  const Eigen::Vector2d d = q - Eigen::Vector2d(odo_.x, odo_.y);
+  return {wrap(std::atan2(d.y(), d.x()) - odo_.theta), d.norm()};
+}
+
+void Perceiver::update_place(const SensorInput& in) {
+  const PropositionThresholds& t = config_.thresholds;
+  const Eigen::Vector2d here(odo_.x, odo_.y);
+  if (in.findings != nullptr && in.findings->floor_room >= 0) {
+    const int seen = in.findings->floor_room;
+    // The floor strip's class, stored at the odometry point it was seen at.
+    const Eigen::Vector2d q = to_odometry(look_ahead_);
+    const bool changed = !floor_.empty() && floor_[(floor_next_ + floor_.size() - 1) % floor_.size()].room != seen;
+    if (!last_sample_ || (q - *last_sample_).norm() >= t.floor_sample_spacing || changed) {
+      if (floor_.size() < static_cast<std::size_t>(t.floor_memory)) {
+        floor_.push_back({q, seen});
+        floor_next_ = floor_.size() % static_cast<std::size_t>(t.floor_memory);
+      } else {
+        floor_[floor_next_] = {q, seen};
+        floor_next_ = (floor_next_ + 1) % floor_.size();
+      }
+      last_sample_ = q;
+    }
+    // Before any sample lies under the robot: the floor ahead is taken to continue under it.
+    if (place_ < 0) place_ = seen;
+  }
+  // The most recent floor sample under the robot says where it is.
+  const std::size_t n = floor_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const FloorSample& s = floor_[(floor_next_ + n - 1 - i) % n];
+    if ((s.at - here).norm() <= t.floor_match_radius) {
+      if (s.room != place_) {
+        // Into room k from the corridor: remember where (the doorway) and the heading into it.
+        if (place_ == 0 && s.room > 0) {
+          if (entered_by_.size() <= static_cast<std::size_t>(s.room)) entered_by_.resize(s.room + 1);
+          entered_by_[s.room] = Eigen::Vector3d(odo_.x, odo_.y, odo_.theta);
+        }
+        place_ = s.room;
+      }
+      break;
+    }
+  }
+}
+
+void Perceiver::update_doors(const SensorInput& in) {
+  const PropositionThresholds& t = config_.thresholds;
+  const double w = robot_.camera.width;
+  // One door's memory from this frame: estimate, commitment ("door-seen"), passage latch.
+  const auto track = [&](DoorMemory& m, int room, bool commit_rules) -> const DoorSighting* {
+    const DoorSighting* s = (in.findings != nullptr && room > 0) ? in.findings->door(room) : nullptr;
+    if (s != nullptr) {
+      m.side = s->bearing >= 0 ? 1 : -1;
+      const double u = 0.5 - std::tan(s->bearing) * focal_ / w;
+      if (auto p = floor_point(u, std::min(s->bottom, 1.0))) m.at = to_odometry(*p);
+      m.seen_at = travelled_;
+    }
+    if (m.at && s == nullptr && travelled_ - m.seen_at > t.door_memory) {
+      m.at.reset();
+      m.committed = false;
+    }
+    const bool centred = s != nullptr && std::abs(s->bearing) <= t.door_centred;
+    if (centred && s->width >= t.door_near_width && !m.passing) {
+      m.passing = true;
+      m.passing_since = travelled_;
+    }
+    if (m.passing && travelled_ - m.passing_since > t.door_pass_distance) m.passing = false;
+    if (commit_rules && !m.committed && m.at) {
+      const auto [b, r] = bearing_range(*m.at);
+      const bool abreast = r <= t.door_reach && std::abs(b) >= t.door_abreast;
+      const bool facing = s != nullptr && s->width >= t.door_facing_width && std::abs(s->bearing) <= 3 * t.door_centred;
+      if (abreast || facing) m.committed = true;
+    }
+    if (m.committed && (!m.at || bearing_range(*m.at).second > 1.5 * t.door_reach)) m.committed = false;
+    return s;
+  };
+  const auto steer = [&](const DoorMemory& m, const DoorSighting* s) -> std::optional<double> {
+    if (m.passing) return s != nullptr ? s->bearing : 0.0;
+    if (s != nullptr) return s->bearing;
+    if (m.at) return bearing_range(*m.at).first;
+    return std::nullopt;
+  };
+
+  // The wanted door (the target room's).
+  const DoorSighting* s = track(door_, target_.room, true);
+  percept_.door = steer(door_, s);
+  percept_.door_side = percept_.door ? (*percept_.door >= 0 ? 1 : -1) : door_.side;
+  const bool centred = s != nullptr && std::abs(s->bearing) <= t.door_centred;
+  set(Id::DoorSeen, door_.committed || door_.passing);
+  set(Id::DoorCentred, door_.passing || (door_.committed && centred));
+  set(Id::DoorNear, door_.passing);
+
+  // The way out of the room the robot is in (its own door), for leave-room: first to a point
+  // inside the room in front of the door it came in by, then through that door.
+  if (place_ > 0 && place_ != target_.room) {
+    if (exit_room_ != place_) {
+      exit_ = {};
+      exit_room_ = place_;
+      exit_waypoint_done_ = false;
+    }
+    const DoorSighting* e = track(exit_, exit_room_, false);
+    const std::optional<Eigen::Vector3d> entry =
+        static_cast<std::size_t>(exit_room_) < entered_by_.size() ? entered_by_[exit_room_] : std::nullopt;
+    std::optional<double> bearing;
+    if (entry && !exit_waypoint_done_ && !exit_.passing) {
+      const Eigen::Vector2d door(entry->x(), entry->y());
+      const Eigen::Vector2d into(std::cos(entry->z()), std::sin(entry->z()));
+      const auto [b, r] = bearing_range(door + t.exit_standoff * into);
+      if (r <= t.waypoint_radius) {
+        exit_waypoint_done_ = true;
+      } else {
+        bearing = b;
+      }
+    }
+    if (!bearing) {
+      bearing = steer(exit_, e);
+      if (!exit_.passing && e == nullptr && entry) bearing = bearing_range({entry->x(), entry->y()}).first;
+    }
+    percept_.exit = bearing;
+    percept_.exit_side = bearing ? (*bearing >= 0 ? 1 : -1) : exit_.side;
+  } else {
+    percept_.exit.reset();
+    exit_room_ = -1;
+    exit_.passing = false;
+  }
+  percept_.passing = door_.passing || exit_.passing;
+
+  // A closed (black) door faced closely while looking for the wanted one.
+  bool closed = false;
+  if (in.findings != nullptr && !in.findings->closed.empty() && s == nullptr && target_.kind == Target::Kind::GoToRoom &&
+      place_ == 0) {
+    const ClosedDoorSighting& c = in.findings->closed.front();
+    closed = c.width >= t.door_closed_width && std::abs(c.bearing) <= t.door_closed_bearing;
+  }
+  set(Id::DoorClosed, closed);
+}
+
+const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
+  const PropositionThresholds& t = config_.thresholds;
+  odo_ = in.odometry;
+  const Eigen::Vector2d here(odo_.x, odo_.y);
+  if (last_odo_) travelled_ += (here - *last_odo_).norm();
+  last_odo_ = here;
+
+  update_place(in);
+  percept_.room = place_;
+
+  // Where the robot is, relative to the target room.
+  const bool in_room = target_.room > 0 && place_ == target_.room;
+  if (first_update_) in_room_at_start_ = in_room;
+  if (!in_room) {
+    in_room_at_start_ = false;
+    entered_at_.reset();
+  } else if (!entered_at_) {
+    entered_at_ = travelled_;
+    if (door_.passing) door_passed_ = true;
+  }
+  set(Id::InCorridor, place_ == 0);
+  set(Id::InRoom, in_room);
+  set(Id::AtGoalRoom, in_room && (in_room_at_start_ || travelled_ - *entered_at_ >= t.clear_distance));
+
+  update_doors(in);
+  set(Id::DoorPassed, door_passed_);
+
+  // Light: strongest reading, which sensor, the vector sum's bearing.
+  const auto& light = in.light;
+  const auto brightest = std::max_element(light.begin(), light.end());
+  const int arg = static_cast<int>(brightest - light.begin());
+  percept_.light_max = *brightest;
+  const bool light_seen = *brightest - ambient_ >= t.light_seen;
+  {
+    double sx = 0, sy = 0;
+    for (int i = 0; i < robot::kSensorCount; ++i) {
+      const double v = std::max(0.0, light[i] - ambient_);
+      sx += v * std::cos(robot_.sensors[i].heading);
+      sy += v * std::sin(robot_.sensors[i].heading);
+    }
+    if (light_seen) {
+      percept_.light = std::atan2(sy, sx);
+      percept_.light_side = *percept_.light >= 0 ? 1 : -1;
+    } else {
+      percept_.light.reset();
+    }
+  }
+  const bool under = *brightest >= t.under_light;
+  set(Id::LightSeen, light_seen);
+  set(Id::LightAhead, light_seen && (arg == 2 || arg == 3));
+  set(Id::UnderLight, under);
+
+  // IR. Near the lamp, while finding objects, the front arc's echoes are the object there.
+  const auto& ir = in.ir;
+  const bool zone = target_.kind == Target::Kind::FindObjects && *brightest >= t.object_zone;
+  const double front = std::max(ir[2], ir[3]);
+  const double left = zone ? ir[0] : std::max(ir[0], ir[1]);
+  const double right = zone ? ir[5] : std::max(ir[4], ir[5]);
+  set(Id::ObstacleFront, !zone && front >= t.obstacle);
+  set(Id::ObstacleLeft, left >= t.obstacle);
+  set(Id::ObstacleRight, right >= t.obstacle);
+  set(Id::WallLeft, ir[0] >= t.wall && ir[0] < t.obstacle);
+  set(Id::WallRight, ir[5] >= t.wall && ir[5] < t.obstacle);
+  {
+    double sum = 0, weighted = 0, arc = 0;
+    for (int i = 1; i <= 4; ++i) {
+      sum += ir[i];
+      weighted += ir[i] * robot_.sensors[i].heading;
+      arc = std::max(arc, ir[i]);
+    }
+    if (zone && arc >= t.object_seen && sum > 0) {
+      percept_.object = weighted / sum;
+    } else {
+      percept_.object = percept_.light;
+    }
+    if (percept_.object) percept_.object_side = *percept_.object >= 0 ? 1 : -1;
+  }
+
+  // Gripper.
+  const bool held = in.grip_closed && in.object_present;
+  set(Id::ObjectHeld, held);
+  set(Id::ArmDown, in.arm_down);
+  set(Id::ObjectNear, (in.arm_down && !in.grip_closed && in.object_present) || (zone && front >= t.object_near));
+  if (target_.kind == Target::Kind::FindObjects && target_.deliver && was_held_ && !held && in_room && under) {
+    released_here_ = true;
+  }
+  was_held_ = held;
+  bool handled = false;
+  if (target_.kind == Target::Kind::FindObjects) handled = target_.deliver ? released_here_ : held;
+  set(Id::ObjectHandled, handled);
+
+  first_update_ = false;
+  return table_;
+}
+
+}  // namespace officebot::perception

@@ -1,0 +1,192 @@
+#pragma once
+/// \file One delivery episode: the robot fetches the object under the departure room's light and
+/// puts it down under the destination room's light, driven by the behaviour networks.
+///
+/// Each step has fixed, named phases:
+///
+///   sense     -> IR, light, gripper sensor, and a camera frame (every step)
+///   perceive  -> door detection on the frame; the Perceiver sets the propositions
+///   check     -> the sub-goal source (a fixed list now, the planner later) hears whether the
+///                active module's goal holds and answers which task module runs, bound how
+///   decide    -> ModuleSet::step: the behaviour networks and their arbitration
+///   act       -> the winning behaviour's motor primitive becomes wheel and gripper commands
+///   physics   -> World::step (the only source of simulated time), then the robot's bookkeeping
+///   record    -> observers see the step; nothing above writes a file
+///
+/// The true pose is used only for the record and to judge success, never for the propositions.
+#include <cstdint>
+#include <memory>
+#include <ostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "officebot/behaviour/module_set.hpp"
+#include "officebot/perception/doors.hpp"
+#include "officebot/perception/propositions.hpp"
+#include "officebot/robot/robot.hpp"
+#include "officebot/sim/primitives.hpp"
+#include "officebot/world/world.hpp"
+
+namespace officebot::sim {
+
+/// One sub-goal: a task module with its binding (the planner's ModuleActivation in other words).
+struct SubGoal {
+  std::string module;                  ///< "go-to-room" or "find-objects"
+  int room = 0;                        ///< go-to-room: the room to reach; find-objects: the room searched
+  std::string mode;                    ///< find-objects: "fetch" or "deliver" ("" otherwise)
+  /// The module's parameter bindings: go-to-room {room}, find-objects {mode}.
+  [[nodiscard]] std::vector<behaviour::Binding> bindings() const;
+  /// What perception's propositions are relative to.
+  [[nodiscard]] perception::Target target() const;
+  /// "go-to-room 2", "find-objects fetch 2".
+  [[nodiscard]] std::string label() const;
+  friend bool operator==(const SubGoal&, const SubGoal&) = default;
+};
+
+/// What the episode reports to the sub-goal source about the active module.
+struct SubGoalEvent {
+  enum class Kind : std::uint8_t {
+    Achieved,        ///< the active task module's goal propositions all hold
+    DoorClosed,      ///< go-to-room saw the wanted door closed (door-closed); `room` is its target
+  };
+  Kind kind = Kind::Achieved;
+  int room = 0;
+  friend bool operator==(const SubGoalEvent&, const SubGoalEvent&) = default;
+};
+
+/// The check phase's input (the planner's CheckInput: step, room, events).
+struct SubGoalCheck {
+  long step = 0;
+  int room = -1;                       ///< where the robot believes it is (0 corridor, -1 unknown)
+  std::vector<SubGoalEvent> events;
+};
+
+/// The check phase's answer (the planner's PlannerDecision).
+struct SubGoalUpdate {
+  std::optional<SubGoal> active;       ///< the task module to run now (nullopt: none)
+  bool changed = false;                ///< (re)started this step: reset its network and perception's target
+  bool finished = false;               ///< nothing is left to do: the episode ends after this step
+  std::vector<std::string> records;    ///< single-line sentences for the trace's events column
+};
+
+/// Who sequences the task modules. The fixed list of a delivery implements it now; the
+/// deliberative planner (engine/planner) will implement it through an adapter.
+class SubGoalSource {
+ public:
+  virtual ~SubGoalSource() = default;
+  /// Called once per step, in the check phase; the first call (step 1) has no events.
+  virtual SubGoalUpdate check(const SubGoalCheck& in) = 0;
+};
+
+/// A fixed sequence of sub-goals: each one is replaced by the next when it is achieved.
+class FixedSubGoals final : public SubGoalSource {
+ public:
+  explicit FixedSubGoals(std::vector<SubGoal> goals);
+  /// go-to-room(from), find-objects(fetch, from), go-to-room(to), find-objects(deliver, to).
+  [[nodiscard]] static FixedSubGoals delivery(int from, int to);
+  SubGoalUpdate check(const SubGoalCheck& in) override;
+  [[nodiscard]] const std::vector<SubGoal>& goals() const { return goals_; }
+
+ private:
+  std::vector<SubGoal> goals_;
+  std::size_t next_ = 0;               ///< index of the active goal once started
+  bool started_ = false;
+};
+
+struct DeliveryTask {
+  int from = 0;                        ///< departure room (its object is fetched)
+  int to = 0;                          ///< destination room (delivered under its light)
+};
+
+struct DeliveryConfig {
+  long max_steps = 12000;              ///< step cap (32 ms each: 6.4 simulated minutes)
+  std::uint64_t seed = 1;              ///< every random stream derives from it ("ir", "light")
+};
+
+/// Everything known about one step, for observers; valid during on_step only.
+struct DeliveryRecord {
+  long step = 0;                       ///< 1-based
+  double time = 0;                     ///< simulated seconds at the end of the step
+  robot::Pose2 pose;                   ///< true pose at the end of the step (trace only)
+  robot::Pose2 odometry;
+  int room = 0;                        ///< true room at the end of the step (trace only; 0 corridor)
+  int believed_room = -1;              ///< perception's belief
+  std::string subgoal;                 ///< active sub-goal's label ("" when none)
+  std::string module;                  ///< the winning module ("" when none fired)
+  std::string behaviour;               ///< its selected behaviour
+  std::string why;                     ///< the arbitration rule's reason
+  MotorCommand command;
+  robot::SensorReadings ir{}, light{};
+  const behaviour::ModuleSet* modules = nullptr;  ///< for activations (reports of this step)
+  const perception::Percept* percept = nullptr;
+  std::string changed;                 ///< propositions that changed this step: "+door-seen -in-corridor"
+  std::vector<std::string> events;     ///< sub-goal records, gripper events
+  bool held = false;                   ///< the gripper holds an object
+};
+
+class DeliveryObserver {
+ public:
+  virtual ~DeliveryObserver() = default;
+  virtual void on_step(const DeliveryRecord& record) = 0;
+};
+
+/// The parts a delivery episode is assembled from; each can be built alone.
+struct DeliveryParts {
+  world::World& world;
+  robot::Robot& robot;
+  robot::CameraPort& camera;
+  const perception::DoorDetector& detector;
+  perception::Perceiver& perceiver;
+  behaviour::ModuleSet& modules;
+  const MotorPrimitives& primitives;
+  SubGoalSource& goals;
+};
+
+struct ModuleStart {
+  long step = 0;                       ///< first step it ran
+  std::string label;                   ///< SubGoal::label()
+  friend bool operator==(const ModuleStart&, const ModuleStart&) = default;
+};
+
+struct DeliveryResult {
+  long steps = 0;
+  bool finished = false;               ///< the sub-goal source ran out of sub-goals
+  bool success = false;                ///< finished, and the departure room's object stands released within the destination's place radius
+  std::string outcome;                 ///< one sentence: why it succeeded or failed
+  std::vector<ModuleStart> modules;    ///< the module sequence
+  std::vector<Eigen::Vector2d> path;   ///< true positions: the start, then one per step
+  std::vector<int> path_module;        ///< per step: index into `modules` of the sub-goal active then (-1: none)
+  double path_length = 0;              ///< metres
+  int object = -1;                     ///< index of the departure room's object
+  Eigen::Vector2d object_position{0, 0};
+  double object_distance = 0;          ///< from the destination place, metres
+  double place_radius = 0;
+  robot::Pose2 final_pose;
+};
+
+/// Runs one delivery until the sub-goal source finishes or `config.max_steps`. Deterministic for
+/// a seed. Throws std::invalid_argument when the task's rooms have no object or place.
+DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const DeliveryConfig& config,
+                            const std::vector<DeliveryObserver*>& observers = {});
+
+/// trace.csv of a delivery: a header, then one row per step (docs/episode.md lists the columns).
+/// Fixed precision, so equal episodes give byte-identical files.
+class DeliveryCsvTrace final : public DeliveryObserver {
+ public:
+  explicit DeliveryCsvTrace(std::ostream& out);
+  void on_step(const DeliveryRecord& record) override;
+
+ private:
+  std::ostream& out_;
+  std::string line_;
+};
+
+/// The object standing in room `room` at the start (index into OfficeModel::objects), or -1.
+[[nodiscard]] int object_of_room(const world::OfficeModel& office, int room);
+/// The first place of room `room` (index into OfficeModel::places), or -1.
+[[nodiscard]] int place_of_room(const world::OfficeModel& office, int room);
+
+}  // namespace officebot::sim

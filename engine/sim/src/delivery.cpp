@@ -1,0 +1,332 @@
+#include "officebot/sim/delivery.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "officebot/core/rng.hpp"
+
+namespace officebot::sim {
+
+// --- sub-goals --------------------------------------------------------------------------------
+
+std::vector<behaviour::Binding> SubGoal::bindings() const {
+  if (module == "go-to-room") return {{"room", std::to_string(room)}};
+  if (module == "find-objects") return {{"mode", mode}};
+  return {};
+}
+
+perception::Target SubGoal::target() const {
+  perception::Target t;
+  t.room = room;
+  if (module == "go-to-room") t.kind = perception::Target::Kind::GoToRoom;
+  if (module == "find-objects") {
+    t.kind = perception::Target::Kind::FindObjects;
+    t.deliver = mode == "deliver";
+  }
+  return t;
+}
+
+std::string SubGoal::label() const {
+  std::string s = module;
+  if (!mode.empty()) {
+    s += ' ';
+    s += mode;
+  }
+  s += ' ';
+  s += std::to_string(room);
+  return s;
+}
+
+FixedSubGoals::FixedSubGoals(std::vector<SubGoal> goals) : goals_(std::move(goals)) {}
+
+FixedSubGoals FixedSubGoals::delivery(int from, int to) {
+  return FixedSubGoals({{"go-to-room", from, ""},
+                        {"find-objects", from, "fetch"},
+                        {"go-to-room", to, ""},
+                        {"find-objects", to, "deliver"}});
+}
+
+SubGoalUpdate FixedSubGoals::check(const SubGoalCheck& in) {
+  SubGoalUpdate out;
+  if (!started_) {
+    started_ = true;
+    next_ = 0;
+    out.changed = true;
+    if (!goals_.empty()) out.records.push_back("activate " + goals_[0].label());
+  }
+  for (const SubGoalEvent& e : in.events) {
+    if (next_ >= goals_.size()) break;
+    switch (e.kind) {
+      case SubGoalEvent::Kind::Achieved:
+        out.records.push_back("achieved " + goals_[next_].label());
+        ++next_;
+        out.changed = true;
+        if (next_ < goals_.size()) out.records.push_back("activate " + goals_[next_].label());
+        break;
+      case SubGoalEvent::Kind::DoorClosed:
+        // A fixed list cannot replan; the planner will.
+        out.records.push_back("door of room " + std::to_string(e.room) + " found closed (fixed list: carry on)");
+        break;
+    }
+  }
+  if (next_ < goals_.size()) out.active = goals_[next_];
+  out.finished = next_ >= goals_.size();
+  return out;
+}
+
+// --- helpers ----------------------------------------------------------------------------------
+
+int object_of_room(const world::OfficeModel& office, int room) {
+  for (std::size_t i = 0; i < office.objects.size(); ++i) {
+    const auto& p = office.objects[i].position;
+    if (office.room_at({p.x(), p.y()}) == room) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int place_of_room(const world::OfficeModel& office, int room) {
+  for (std::size_t i = 0; i < office.places.size(); ++i) {
+    if (office.places[i].room == room) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+// --- the episode ------------------------------------------------------------------------------
+
+DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const DeliveryConfig& config,
+                            const std::vector<DeliveryObserver*>& observers) {
+  const world::OfficeModel& office = parts.world.office();
+  DeliveryResult result;
+  result.object = object_of_room(office, task.from);
+  const int place = place_of_room(office, task.to);
+  if (result.object < 0) throw std::invalid_argument("room " + std::to_string(task.from) + " has no object to fetch");
+  if (place < 0) throw std::invalid_argument("room " + std::to_string(task.to) + " has no place to deliver to");
+  const Eigen::Vector2d place_at = office.places[place].position;
+  result.place_radius = office.places[place].radius;
+
+  const Rng seed(config.seed);
+  Rng ir_noise = seed.derive("ir");
+  Rng light_noise = seed.derive("light");
+  const auto& vocab = parts.modules.vocabulary().propositions;
+  const robot::RobotModel& model = parts.robot.model();
+
+  result.final_pose = parts.robot.pose();
+  result.path.emplace_back(result.final_pose.x, result.final_pose.y);
+  Image frame;
+  behaviour::PropositionTable before(vocab.size());
+  std::optional<SubGoal> active;
+  bool door_closed_reported = false;
+  bool was_held = parts.robot.gripper().held >= 0;
+
+  for (long step = 1; step <= config.max_steps; ++step) {
+    DeliveryRecord rec;
+    rec.step = step;
+    perception::SensorInput in;
+    perception::Findings findings;
+    // Sense.
+    {
+      in.ir = parts.robot.read_ir(ir_noise);
+      in.light = parts.robot.read_light(light_noise);
+      const robot::GripperState& g = parts.robot.gripper();
+      in.arm_down = g.arm_down;
+      in.grip_closed = g.closed;
+      in.object_present = g.object_present;
+      in.odometry = parts.robot.odometry();
+      frame = parts.camera.capture(parts.world.scene(), parts.robot.camera_pose(), model.camera);
+    }
+    // Perceive.
+    {
+      findings = parts.detector.detect(frame);
+      in.findings = &findings;
+      parts.perceiver.update(in);
+    }
+    // Check: does the active module's goal hold? The source answers what runs now.
+    bool finished = false;
+    {
+      SubGoalCheck check;
+      check.step = step;
+      check.room = parts.perceiver.percept().room;
+      if (active) {
+        const auto index = parts.modules.find(active->module);
+        bool achieved = index.has_value();
+        if (index) {
+          behaviour::PropositionTable truth = parts.perceiver.propositions();
+          vocab.derive(truth);
+          for (behaviour::PropositionId g : parts.modules.module(*index).network.goal()) achieved = achieved && truth[g];
+        }
+        if (achieved) check.events.push_back({SubGoalEvent::Kind::Achieved, active->room});
+        const auto closed = vocab.find("door-closed");
+        if (!achieved && active->module == "go-to-room" && closed && parts.perceiver.propositions()[*closed]) {
+          if (!door_closed_reported) check.events.push_back({SubGoalEvent::Kind::DoorClosed, active->room});
+          door_closed_reported = true;
+        }
+      }
+      SubGoalUpdate update = parts.goals.check(check);
+      for (auto& r : update.records) rec.events.push_back(std::move(r));
+      finished = update.finished;
+      if (update.changed) {
+        active = update.active;
+        door_closed_reported = false;
+        if (active) {
+          parts.modules.activate(active->module, active->bindings());
+          parts.perceiver.set_target(active->target());
+          result.modules.push_back({step, active->label()});
+        } else {
+          parts.modules.deactivate();
+          parts.perceiver.set_target({});
+        }
+        // The propositions are relative to the target: perceive again for the new one.
+        parts.perceiver.update(in);
+      }
+    }
+    // Decide.
+    const behaviour::Decision& decision = parts.modules.step(parts.perceiver.propositions());
+    // Act.
+    rec.command = finished ? MotorCommand{}
+                           : parts.primitives.execute(decision.action, {in.ir, in.light, parts.perceiver.percept()});
+    rec.command.apply(parts.robot);
+    // Physics.
+    {
+      parts.world.step();
+      parts.robot.after_step();
+    }
+    // Record.
+    {
+      rec.time = parts.world.time();
+      rec.pose = parts.robot.pose();
+      rec.odometry = parts.robot.odometry();
+      rec.room = office.room_at({rec.pose.x, rec.pose.y});
+      rec.believed_room = parts.perceiver.percept().room;
+      rec.subgoal = active ? active->label() : "";
+      if (decision.module) {
+        const auto& m = parts.modules.module(*decision.module);
+        rec.module = m.name();
+        rec.behaviour = m.network.behaviour(*decision.behaviour).name;
+        rec.why = std::string(decision.why);
+      }
+      rec.ir = in.ir;
+      rec.light = in.light;
+      rec.modules = &parts.modules;
+      rec.percept = &parts.perceiver.percept();
+      const behaviour::PropositionTable& now = parts.modules.propositions();
+      for (behaviour::PropositionId p = 0; p < vocab.size(); ++p) {
+        if (now[p] == before[p]) continue;
+        if (!rec.changed.empty()) rec.changed += ' ';
+        rec.changed += (now[p] ? '+' : '-');
+        rec.changed += vocab.name(p);
+      }
+      before = now;
+      const bool held = parts.robot.gripper().held >= 0;
+      rec.held = held;
+      if (held != was_held) {
+        const int obj = held ? parts.robot.gripper().held : -1;
+        rec.events.push_back(held ? "gripped " + office.objects[obj].id : std::string("released"));
+      }
+      was_held = held;
+      const Eigen::Vector2d at(rec.pose.x, rec.pose.y);
+      result.path_length += (at - result.path.back()).norm();
+      result.path.push_back(at);
+      result.path_module.push_back(active ? static_cast<int>(result.modules.size()) - 1 : -1);
+      for (DeliveryObserver* o : observers) o->on_step(rec);
+    }
+    result.steps = step;
+    result.final_pose = rec.pose;
+    if (finished) {
+      result.finished = true;
+      break;
+    }
+  }
+
+  // Judge from the world: the departure room's object, released, within the place's radius.
+  const Eigen::Isometry3d obj = parts.world.object_pose(result.object);
+  result.object_position = obj.translation().head<2>();
+  result.object_distance = (result.object_position - place_at).norm();
+  const bool carried = parts.world.object_carried(result.object);
+  result.success = result.finished && !carried && result.object_distance <= result.place_radius;
+  char text[200];
+  if (result.success) {
+    std::snprintf(text, sizeof text, "delivered: %s released %.3f m from %s (radius %.3f m)",
+                  office.objects[result.object].id.c_str(), result.object_distance, office.places[place].id.c_str(),
+                  result.place_radius);
+  } else if (!result.finished) {
+    std::snprintf(text, sizeof text, "step cap %ld reached during %s", config.max_steps,
+                  result.modules.empty() ? "nothing" : result.modules.back().label.c_str());
+  } else {
+    std::snprintf(text, sizeof text, "sub-goals done but %s is %s %.3f m from %s (radius %.3f m)",
+                  office.objects[result.object].id.c_str(), carried ? "still held," : "", result.object_distance,
+                  office.places[place].id.c_str(), result.place_radius);
+  }
+  result.outcome = text;
+  return result;
+}
+
+// --- trace ------------------------------------------------------------------------------------
+
+namespace {
+
+// A CSV field: quoted when it holds a comma, a quote or a line break.
+void field(std::string& line, const std::string& s) {
+  line += ',';
+  if (s.find_first_of(",\"\n") == std::string::npos) {
+    line += s;
+    return;
+  }
+  line += '"';
+  for (char c : s) {
+    if (c == '"') line += '"';
+    line += c;
+  }
+  line += '"';
+}
+
+}  // namespace
+
+DeliveryCsvTrace::DeliveryCsvTrace(std::ostream& out) : out_(out) {
+  out_ << "step,time,x,y,theta,odo_x,odo_y,odo_theta,room,believed_room,subgoal,module,behaviour,left,right,"
+          "held,light_max,door_bearing,activations,changed,events\n";
+}
+
+void DeliveryCsvTrace::on_step(const DeliveryRecord& r) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%ld,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%d", r.step, r.time, r.pose.x, r.pose.y,
+                r.pose.theta, r.odometry.x, r.odometry.y, r.odometry.theta, r.room, r.believed_room);
+  line_ = buf;
+  field(line_, r.subgoal);
+  field(line_, r.module);
+  field(line_, r.behaviour);
+  std::snprintf(buf, sizeof buf, ",%.3f,%.3f,%d,%.1f", r.command.left, r.command.right, r.held ? 1 : 0,
+                r.percept != nullptr ? r.percept->light_max : 0.0);
+  line_ += buf;
+  if (r.percept != nullptr && r.percept->door) {
+    std::snprintf(buf, sizeof buf, ",%.4f", *r.percept->door);
+    line_ += buf;
+  } else {
+    line_ += ',';
+  }
+  // Activations of every module that ran this step: module/behaviour=value;...
+  std::string acts;
+  if (r.modules != nullptr) {
+    const auto& set = *r.modules;
+    for (std::size_t m = 0; m < set.modules().size(); ++m) {
+      const auto& mod = set.module(m);
+      if (mod.role == behaviour::ModuleRole::Task && set.active_task() != m) continue;
+      const auto& report = set.report(m);
+      for (std::size_t b = 0; b < report.behaviours.size(); ++b) {
+        std::snprintf(buf, sizeof buf, "%s%s/%s=%.3f", acts.empty() ? "" : ";", mod.name().c_str(),
+                      mod.network.behaviour(static_cast<behaviour::BehaviourId>(b)).name.c_str(),
+                      report.behaviours[b].activation);
+        acts += buf;
+      }
+    }
+  }
+  field(line_, acts);
+  field(line_, r.changed);
+  std::string ev;
+  for (const auto& e : r.events) ev += (ev.empty() ? "" : "; ") + e;
+  field(line_, ev);
+  line_ += '\n';
+  out_ << line_;
+}
+
+}  // namespace officebot::sim

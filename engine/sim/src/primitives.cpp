@@ -1,0 +1,171 @@
+#include "officebot/sim/primitives.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace officebot::sim {
+
+namespace {
+
+struct Spec {
+  const char* name;
+  std::vector<const char*> parameters;
+};
+
+// The primitives this file implements and their parameters, in the order an Action holds them.
+const Spec kSpecs[] = {
+    {"stop", {}},
+    {"forward", {"speed"}},
+    {"turn", {"speed"}},
+    {"follow_wall", {"side", "distance", "speed", "gain"}},
+    {"approach_bearing", {"target", "speed", "gain"}},
+    {"follow_light", {"speed", "gain"}},
+    {"arm_down", {}},
+    {"arm_up", {}},
+    {"grip", {}},
+    {"release", {}},
+};
+
+}  // namespace
+
+void MotorCommand::apply(robot::Robot& robot) const {
+  robot.set_wheels(left, right);
+  if (grip_closed && *grip_closed) robot.set_grip(true);
+  if (arm_down) robot.set_arm(*arm_down);
+  if (grip_closed && !*grip_closed) robot.set_grip(false);
+}
+
+MotorPrimitives::MotorPrimitives(const behaviour::Primitives& vocabulary, const robot::RobotModel& robot)
+    : robot_(robot) {
+  for (const auto& p : vocabulary.all()) {
+    std::size_t k = 0;
+    while (k < std::size(kSpecs) && p.name != kSpecs[k].name) ++k;
+    if (k == std::size(kSpecs)) {
+      throw std::invalid_argument("the simulator implements no motor primitive '" + p.name + "' (declared in " +
+                                  vocabulary.origin + ")");
+    }
+    const auto& want = kSpecs[k].parameters;
+    bool same = want.size() == p.parameters.size();
+    for (std::size_t i = 0; same && i < want.size(); ++i) same = p.parameters[i].name == want[i];
+    if (!same) {
+      std::string list;
+      for (const char* n : want) list += (list.empty() ? "" : ", ") + std::string(n);
+      throw std::invalid_argument("motor primitive '" + p.name + "' must have the parameters [" + list + "] in this order");
+    }
+    kinds_.push_back(static_cast<Kind>(k));
+  }
+}
+
+double MotorPrimitives::ir_distance(double reading) const {
+  const auto& t = robot_.ir_table;  // distance ascending, value descending
+  if (reading <= 0 || t.empty()) return std::numeric_limits<double>::infinity();
+  if (reading >= t.front().second) return t.front().first;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (reading >= t[i].second) {
+      const double f = (reading - t[i].second) / (t[i - 1].second - t[i].second);
+      return t[i].first + f * (t[i - 1].first - t[i].first);
+    }
+  }
+  return t.back().first;
+}
+
+MotorCommand MotorPrimitives::execute(const behaviour::Action* action, const PrimitiveInput& in) const {
+  if (action == nullptr || action->delegates() || action->primitive >= kinds_.size()) return {};
+  const auto& p = action->parameters;
+  switch (kinds_[action->primitive]) {
+    case Kind::Stop:
+      return {};
+    case Kind::Forward:
+      return {p[0], p[0], {}, {}};
+    case Kind::Turn:
+      return {-p[0], p[0], {}, {}};
+    case Kind::FollowWall:
+      return follow_wall(*action, in);
+    case Kind::ApproachBearing:
+      return approach(*action, in);
+    case Kind::FollowLight:
+      return follow_light(*action, in);
+    case Kind::ArmDown:
+      return {0, 0, true, false};
+    case Kind::ArmUp:
+      return {0, 0, false, {}};
+    case Kind::Grip:
+      return {0, 0, false, true};
+    case Kind::Release:
+      return {0, 0, true, false};
+  }
+  return {};
+}
+
+// Keep the body `distance` from the wall on `side`: the gap is the smaller of the side (±90°)
+// and diagonal (±45°) sensors' perpendicular readings; the wheels differ by gain · error.
+MotorCommand MotorPrimitives::follow_wall(const behaviour::Action& a, const PrimitiveInput& in) const {
+  const bool right = a.parameters[0] > 0.5;
+  const double want = a.parameters[1], speed = a.parameters[2], gain = a.parameters[3];
+  const int side_sensor = right ? 5 : 0, diagonal = right ? 4 : 1;
+  double gap = std::numeric_limits<double>::infinity();
+  for (int i : {side_sensor, diagonal}) {
+    const double d = ir_distance(in.ir[i]);
+    if (!std::isfinite(d)) continue;
+    const auto& m = robot_.sensors[i];
+    gap = std::min(gap, d * std::abs(std::sin(m.heading)) + std::abs(m.position.y()) - robot_.radius);
+  }
+  // Positive: steer towards the wall side.
+  double towards = 0;
+  if (std::isfinite(gap)) {
+    towards = std::clamp(gain * (gap - want), -speed, speed);
+  } else {
+    towards = 0.3 * speed;  // no wall in range: curve gently towards that side to find it
+  }
+  const double sign = right ? 1.0 : -1.0;  // turning right: left wheel faster
+  return {speed + sign * towards, speed - sign * towards, {}, {}};
+}
+
+// Steer to a bearing: turn = gain · bearing (bounded), mean speed · max(0, cos bearing).
+MotorCommand MotorPrimitives::approach(const behaviour::Action& a, const PrimitiveInput& in) const {
+  const int target = static_cast<int>(std::lround(a.parameters[0]));
+  const double speed = a.parameters[1], gain = a.parameters[2];
+  const perception::Percept& pc = in.percept;
+  std::optional<double> bearing;
+  int side = 1;
+  switch (target) {
+    case 0: bearing = pc.door; side = pc.door_side; break;
+    case 1: bearing = pc.object; side = pc.object_side; break;
+    case 2: bearing = pc.light; side = pc.light_side; break;
+    default: bearing = pc.exit; side = pc.exit_side; break;
+  }
+  if (!bearing) {
+    const double v = speed > 0 ? speed : 2.0;
+    return {-side * v, side * v, {}, {}};
+  }
+  const double turn = std::clamp(gain * *bearing, -max_turn, max_turn);
+  const double forward = speed * std::max(0.0, std::cos(*bearing));
+  return {forward - turn, forward + turn, {}, {}};
+}
+
+// Phototaxis: the wheels differ by gain · (L − R)/(L + R) of the left and right light readings
+// above ambient; the mean speed falls with cos of the light's bearing (turn first when it is behind).
+MotorCommand MotorPrimitives::follow_light(const behaviour::Action& a, const PrimitiveInput& in) const {
+  const double speed = a.parameters[0], gain = a.parameters[1];
+  double left = 0, right = 0;
+  for (int i = 0; i < robot::kSensorCount; ++i) {
+    const double v = std::max(0.0, in.light[i] - robot_.light_ambient);
+    const double h = std::remainder(robot_.sensors[i].heading, 2 * std::numbers::pi);
+    (h > 0 ? left : right) += v;
+  }
+  const double total = left + right;
+  double diff = total > 0 ? gain * (left - right) / total : gain;
+  // Behind the robot the two sides read alike: turn at full gain towards the bearing's side.
+  if (in.percept.light && std::abs(*in.percept.light) > 0.5 * std::numbers::pi) {
+    diff = *in.percept.light >= 0 ? gain : -gain;
+  }
+  const double forward = in.percept.light ? speed * std::max(0.0, std::cos(*in.percept.light)) : 0.0;
+  return {forward - diff, forward + diff, {}, {}};
+}
+
+}  // namespace officebot::sim
