@@ -80,7 +80,9 @@ void run_episode_command(const EpisodeArgs& a) {
   write_atomically(out / "trace.csv", trace_text.str());
 
   // The path coloured by the sub-goal active on each segment, one legend entry per sub-goal.
-  render::TopDownFigure figure(office);
+  render::TopDownOptions figure_options;
+  figure_options.legend_width = 300;  // room for "find-objects deliver 4 (step 12345)"
+  render::TopDownFigure figure(office, figure_options);
   const std::string task = std::to_string(a.from) + " -> " + std::to_string(a.to);
   std::vector<render::Trajectory> paths;
   render::Trajectory path{"delivery " + task + ", seed " + std::to_string(a.seed), result.path, {0.1f, 0.1f, 0.1f}, {}};

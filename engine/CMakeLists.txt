@@ -5,3 +5,7 @@ foreach(area core world robot perception behaviour planner sim lab)
     add_subdirectory(${area})
   endif()
 endforeach()
+# Detector evaluation on labelled frame datasets (after perception, which it builds on).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/perception/eval/CMakeLists.txt)
+  add_subdirectory(perception/eval)
+endif()

@@ -9,7 +9,11 @@ add_library(officebot_render
   src/camera.cpp
   src/glyphs.cpp
   src/top_down.cpp
-  src/png.cpp)
+  src/png.cpp
+  src/ground_truth.cpp
+  src/camera_effects.cpp
+  src/dataset.cpp
+  src/chart.cpp)
 add_library(officebot::render ALIAS officebot_render)
 target_include_directories(officebot_render PUBLIC include)
 
@@ -24,5 +28,5 @@ endif()
 
 target_link_libraries(officebot_render
   PUBLIC officebot::world ${officebot_render_robot} Eigen3::Eigen PkgConfig::OSMESA
-  PRIVATE ${OpenCV_LIBS} officebot_options)
+  PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json officebot_options)
 target_include_directories(officebot_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,5 +1,5 @@
-# Common module "navigate" (paper Fig. 2): leave a room that is not the wanted one, travel the
-# corridor following its walls, and scan for the wanted door's colour. It serves the task
+# Common module "navigate" (paper Fig. 2): leave a room that is not the wanted one (by its door's
+# colour), travel the corridor following its walls, and scan for the wanted door's colour. It serves the task
 # module that delegates to it (go-to-room's find-door) or that selects nothing.
 format: officebot-network/1
 kind: module
@@ -14,11 +14,13 @@ selection:
 goal: [door-seen]
 behaviours:
   - name: leave-room
-    doc: In a room that is not the wanted one, keep its wall on the right until out of the door.
+    doc: >-
+      In a room that is not the wanted one, head for the way out: the room's own door, found by
+      its colour; first to a point in front of it, then through it.
     preconditions: [in-other-room]
     add: [in-corridor]
     delete: [in-other-room]
-    action: {primitive: follow_wall, side: right, distance: 0.03, speed: 4, gain: 150}
+    action: {primitive: approach_bearing, target: exit, speed: 4, gain: 6}
   - name: follow-right-wall
     doc: Travel the corridor along its right wall.
     preconditions: [in-corridor, wall-right]

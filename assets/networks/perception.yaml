@@ -24,12 +24,16 @@ propositions:
   door_abreast: 0.9         # rad: ... once it is this far to the side (the robot is beside it), or
   door_facing_width: 0.5    # the door is faced head-on with a blob this wide
   door_centred: 0.10        # rad: |bearing| of a centred door
-  door_near_width: 0.75     # blob width for door-near: the passage is latched from here
+  door_near_width: 0.75     # blob width for door-near (or the estimate within door_near_range):
+  door_near_range: 0.10     #   m; the passage is latched from here
+  door_edge_margin: 0.02    # a blob this close to the image's side is cut off: no bearing ray from it
+  door_spread: 0.12         # rad of ray directions needed to triangulate the frame's edges
+  door_align: 0.6           # rad: the passage latches only with the heading this close to the door's normal
   door_pass_distance: 0.30  # m of odometry the passage (door-near, door-centred) stays latched
   door_memory: 0.6          # m travelled after which an unseen door estimate is dropped
   door_closed_width: 0.30   # black blob this wide, and
   door_closed_bearing: 0.35 # this centred (rad), faced from the corridor: door-closed
-  exit_standoff: 0.12       # m inside a room, in front of the door it was entered by: where leaving starts
+  exit_standoff: 0.12       # m in front of the exit door, on its wall's normal: where leaving heads first
   waypoint_radius: 0.03     # m: a remembered point counts as reached within this
   # Where the robot is: the floor class the camera saw, once the robot stands on that spot.
   floor_match_radius: 0.02  # m

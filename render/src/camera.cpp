@@ -1,6 +1,8 @@
 #include "officebot/render/camera.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "officebot/render/gl_api.hpp"
 #include "officebot/render/gl_objects.hpp"
@@ -50,8 +52,27 @@ struct OsmesaCamera::Impl {
   GlContext context;
   SceneRenderer renderer;
   RenderTarget target;
+  // Ground truth only (capture_labelled): the 3x-wider target of the visibility pass, scratch.
+  RenderTarget wide_target;
+  std::vector<std::uint8_t> rgba;
+  std::vector<float> window_depth;
 
-  Impl(const world::OfficeModel& office, const Lighting& lighting) : context(), renderer(office, lighting) {}
+  // What the ground truth needs of the office (rooms, doors, door frames' bounds), copied so
+  // that the camera does not depend on the model's lifetime.
+  world::OfficeModel doors_only;
+
+  Impl(const world::OfficeModel& office, const Lighting& lighting) : context(), renderer(office, lighting) {
+    doors_only.rooms = office.rooms;
+    doors_only.doors = office.doors;
+    for (const auto& door : office.doors) {
+      const int p = office.part_index(door.frame_node);
+      if (p < 0) continue;
+      world::MeshPart frame;
+      frame.node = door.frame_node;
+      frame.bounds = office.parts[static_cast<std::size_t>(p)].bounds;
+      doors_only.parts.push_back(std::move(frame));
+    }
+  }
   ~Impl() {
     // GL objects are deleted in their own context.
     if (!context.is_current()) {
@@ -89,6 +110,102 @@ void OsmesaCamera::capture_into(const world::SceneState& scene, const Eigen::Iso
   m.renderer.draw(scene, camera_view_projection(camera_to_world, intrinsics), true);
   if (out.width != intrinsics.width || out.height != intrinsics.height) out = Image(intrinsics.width, intrinsics.height);
   m.target.read_rgb(out.rgb.data());
+}
+
+namespace {
+
+std::uint16_t label_at(const std::uint8_t* rgba, std::size_t i) {
+  return static_cast<std::uint16_t>(rgba[4 * i] | (rgba[4 * i + 1] << 8));
+}
+
+}  // namespace
+
+void OsmesaCamera::capture_labelled(const world::SceneState& scene, const Eigen::Isometry3d& camera_to_world,
+                                    const robot::CameraIntrinsics& intrinsics, LabelledFrame& out) {
+  Impl& m = *impl_;
+  capture_into(scene, camera_to_world, intrinsics, out.colour);
+  const int w = intrinsics.width, h = intrinsics.height;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  const Eigen::Matrix4f view_projection = camera_view_projection(camera_to_world, intrinsics);
+  // Second pass into the same target: labels in the colour attachment, depth as drawn.
+  m.target.bind();
+  m.renderer.draw_labels(scene, view_projection, true);
+  m.rgba.resize(n * 4);
+  m.window_depth.resize(n);
+  m.target.read_rgba(m.rgba.data());
+  m.target.read_depth(m.window_depth.data());
+  out.labels.resize(n);
+  out.depth.resize(n);
+  // Window depth -> distance along the optical axis (the projection's inverse; 1 = nothing).
+  const double near = intrinsics.near_clip, far = intrinsics.far_clip;
+  for (std::size_t i = 0; i < n; ++i) {
+    out.labels[i] = label_at(m.rgba.data(), i);
+    const double d = m.window_depth[i];
+    out.depth[i] = d >= 1.0 ? 0.0f
+                            : static_cast<float>(2.0 * far * near / ((far + near) - (2.0 * d - 1.0) * (far - near)));
+  }
+
+  // Doors in view: boxes and pixel counts from the labels.
+  const std::size_t doors = m.renderer.start_state().door_open.size();
+  std::vector<DoorInView> found(doors);
+  for (std::size_t d = 0; d < doors; ++d) {
+    found[d].door = static_cast<int>(d);
+    found[d].box = {w, h, 0, 0};
+  }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint16_t l = out.labels[static_cast<std::size_t>(y) * w + x];
+      if (!is_door_label(l)) continue;
+      const auto d = static_cast<std::size_t>(label_instance(l));
+      if (d >= doors) continue;
+      DoorInView& v = found[d];
+      ++v.pixels;
+      v.box.x0 = std::min(v.box.x0, x);
+      v.box.y0 = std::min(v.box.y0, y);
+      v.box.x1 = std::max(v.box.x1, x + 1);
+      v.box.y1 = std::max(v.box.y1, y + 1);
+    }
+  // Visibility: each door in view drawn alone on an image plane 3x as wide and high at the same
+  // focal length (the camera's image is its centre third).
+  robot::CameraIntrinsics wide = intrinsics;
+  wide.width = 3 * w;
+  wide.height = 3 * h;
+  wide.horizontal_fov = 2.0 * std::atan(3.0 * std::tan(0.5 * intrinsics.horizontal_fov));
+  out.doors.clear();
+  for (std::size_t d = 0; d < doors; ++d) {
+    DoorInView& v = found[d];
+    if (v.pixels == 0) continue;
+    if (m.wide_target.empty() || m.wide_target.width() != wide.width || m.wide_target.height() != wide.height)
+      m.wide_target = RenderTarget(wide.width, wide.height);
+    m.wide_target.bind();
+    m.renderer.draw_labels(scene, camera_view_projection(camera_to_world, wide), true, static_cast<int>(d));
+    m.rgba.resize(static_cast<std::size_t>(wide.width) * wide.height * 4);
+    m.wide_target.read_rgba(m.rgba.data());
+    for (int y = 0; y < wide.height; ++y)
+      for (int x = 0; x < wide.width; ++x) {
+        if (!is_door_label(label_at(m.rgba.data(), static_cast<std::size_t>(y) * wide.width + x))) continue;
+        ++v.unoccluded_pixels;
+        if (x >= w && x < 2 * w && y >= h && y < 2 * h) ++v.in_image_pixels;
+      }
+    // Rasterisation of the two passes can differ by an edge pixel: never report more than all.
+    v.unoccluded_pixels = std::max(v.unoccluded_pixels, v.pixels);
+    v.in_image_pixels = std::clamp(v.in_image_pixels, v.pixels, v.unoccluded_pixels);
+    v.visible_fraction = static_cast<double>(v.pixels) / v.unoccluded_pixels;
+    v.truncation = 1.0 - static_cast<double>(v.in_image_pixels) / v.unoccluded_pixels;
+    v.occlusion = 1.0 - static_cast<double>(v.pixels) / v.in_image_pixels;
+    out.doors.push_back(v);
+  }
+  const world::SceneState start = m.renderer.start_state();
+  for (auto& v : out.doors) {
+    const auto d = static_cast<std::size_t>(v.door);
+    v.open = d < scene.door_open.size() ? static_cast<bool>(scene.door_open[d]) : static_cast<bool>(start.door_open[d]);
+  }
+  for (auto& v : out.doors) {
+    const world::Door& door = m.doors_only.doors[static_cast<std::size_t>(v.door)];
+    v.room = door.room;
+    v.colour = m.doors_only.rooms[static_cast<std::size_t>(door.room_index)].colour;
+    door_geometry(m.doors_only, v.door, camera_to_world, v);
+  }
 }
 
 }  // namespace officebot::render

@@ -155,4 +155,20 @@ void RenderTarget::read_rgb(std::uint8_t* rgb) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
 }
 
+void RenderTarget::read_rgba(std::uint8_t* rgba) const {
+  if (samples_ > 1) throw GlError("RenderTarget::read_rgba: multisampled target");
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+}
+
+void RenderTarget::read_depth(float* depth) const {
+  if (samples_ > 1) throw GlError("RenderTarget::read_depth: multisampled target");
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+}
+
 }  // namespace officebot::render

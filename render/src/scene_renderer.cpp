@@ -10,6 +10,7 @@
 
 #include "officebot/render/gl_api.hpp"
 #include "officebot/render/gl_objects.hpp"
+#include "officebot/render/ground_truth.hpp"
 
 namespace officebot::render {
 namespace {
@@ -45,6 +46,25 @@ constexpr const char* kFragmentShader = R"(#version 330 core
 in vec3 v_colour;
 out vec4 o_colour;
 void main() { o_colour = vec4(v_colour, 1.0); }
+)";
+
+// The label pass: position from the scene's vertex buffer, a 16-bit label per vertex (flat),
+// written as bytes (r = low, g = high) so that an RGBA8 target and its read-back carry it.
+constexpr const char* kLabelVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in uint a_label;
+uniform mat4 u_view_projection;
+flat out uint v_label;
+void main() {
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+  v_label = a_label;
+}
+)";
+
+constexpr const char* kLabelFragmentShader = R"(#version 330 core
+flat in uint v_label;
+out vec4 o_colour;
+void main() { o_colour = vec4(float(v_label & 255u), float(v_label >> 8u), 0.0, 255.0) / 255.0; }
 )";
 
 std::uint8_t to_byte(float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
@@ -107,6 +127,15 @@ struct SceneRenderer::Impl {
 
   DrawnState drawn;
   bool all_dirty = true;
+
+  // Label pass (made at the first draw_labels): a label per vertex, its own VAO over the shared
+  // position buffer and index buffer, and a second VAO with a small index buffer for one door.
+  std::vector<std::uint16_t> vertex_label;
+  Program label_program;
+  GLint u_label_view_projection = -1;
+  VertexArray label_vao, alone_vao;
+  Buffer label_buffer, alone_index_buffer;
+  std::vector<std::uint32_t> alone_indices;
 
   Program program;
   GLint u_view_projection = -1;
@@ -243,7 +272,10 @@ SceneRenderer::SceneRenderer(const world::OfficeModel& office, const Lighting& l
   m.door_ranges.resize(office.doors.size());
   m.object_ranges.resize(office.objects.size());
 
-  for (const auto& part : office.parts) {
+  const std::vector<std::uint16_t> labels = part_labels(office);
+  for (std::size_t pi = 0; pi < office.parts.size(); ++pi) {
+    const auto& part = office.parts[pi];
+    m.vertex_label.insert(m.vertex_label.end(), part.positions.size(), labels[pi]);
     Range r;
     r.kind = kind_of(part.role);
     r.owner = part.owner;
@@ -324,6 +356,71 @@ void SceneRenderer::set_lighting(const Lighting& lighting) {
   const Eigen::Vector3f d = lighting.overhead_direction;
   m.overhead_direction = d.norm() > 0 ? Eigen::Vector3f(d.normalized()) : Eigen::Vector3f::UnitZ();
   m.all_dirty = true;
+}
+
+void SceneRenderer::draw_labels(const world::SceneState& scene, const Eigen::Matrix4f& view_projection, bool mirrored,
+                                int only_door) {
+  Impl& m = *impl_;
+  if (!m.label_program) {
+    m.label_program = build_program("scene labels", kLabelVertexShader, kLabelFragmentShader);
+    m.u_label_view_projection = glGetUniformLocation(m.label_program.id(), "u_view_projection");
+    m.label_buffer = Buffer::create();
+    glBindBuffer(GL_ARRAY_BUFFER, m.label_buffer.id());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertex_label.size() * sizeof(std::uint16_t)),
+                 m.vertex_label.data(), GL_STATIC_DRAW);
+    m.alone_index_buffer = Buffer::create();
+    const auto stride = static_cast<GLsizei>(sizeof(GpuVertex));
+    for (VertexArray* vao : {&m.label_vao, &m.alone_vao}) {
+      *vao = VertexArray::create();
+      glBindVertexArray(vao->id());
+      glBindBuffer(GL_ARRAY_BUFFER, m.vertex_buffer.id());
+      glEnableVertexAttribArray(0);
+      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, position)));
+      glBindBuffer(GL_ARRAY_BUFFER, m.label_buffer.id());
+      glEnableVertexAttribArray(1);
+      glVertexAttribIPointer(1, 1, GL_UNSIGNED_SHORT, 0, nullptr);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, vao == &m.label_vao ? m.index_buffer.id() : m.alone_index_buffer.id());
+    }
+    glBindVertexArray(0);
+  }
+  m.sync(scene);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_BLEND);
+  if (m.lighting.cull_back_faces) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(mirrored ? GL_CW : GL_CCW);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
+  glUseProgram(m.label_program.id());
+  glUniformMatrix4fv(m.u_label_view_projection, 1, GL_FALSE, view_projection.data());
+  if (only_door < 0) {
+    if (m.draw_count > 0) {
+      glBindVertexArray(m.label_vao.id());
+      glDrawElements(GL_TRIANGLES, m.draw_count, GL_UNSIGNED_INT, nullptr);
+    }
+  } else {
+    m.alone_indices.clear();
+    if (static_cast<std::size_t>(only_door) < m.door_ranges.size()) {
+      for (std::size_t r : m.door_ranges[static_cast<std::size_t>(only_door)]) {
+        const Range& range = m.ranges[r];
+        if (range.kind == Kind::DoorPanel && m.drawn.door_open[static_cast<std::size_t>(only_door)]) continue;
+        m.alone_indices.insert(m.alone_indices.end(), range.indices.begin(), range.indices.end());
+      }
+    }
+    if (!m.alone_indices.empty()) {
+      glBindVertexArray(m.alone_vao.id());
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.alone_indices.size() * sizeof(std::uint32_t)),
+                   m.alone_indices.data(), GL_STREAM_DRAW);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.alone_indices.size()), GL_UNSIGNED_INT, nullptr);
+    }
+  }
+  glBindVertexArray(0);
 }
 
 world::SceneState SceneRenderer::start_state() const {

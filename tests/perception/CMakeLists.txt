@@ -1,5 +1,5 @@
 # Perception on real rendered frames (OSMesa) of the built-in office.
 officebot_add_test(officebot_perception_test
-  SOURCES doors_test.cpp
+  SOURCES doors_test.cpp propositions_test.cpp
   LIBS officebot::perception officebot::render)
 target_include_directories(officebot_perception_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

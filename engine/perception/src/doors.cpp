@@ -67,7 +67,20 @@ struct Blob {
   int area = 0;
   cv::Rect box;
   double cx = 0;
+  int label = 0;
+  int bottom_left = 0, bottom_right = 0;  ///< lowest row (exclusive) in the box's outer columns
 };
+
+// The lowest row (exclusive) of `label` within columns [c0, c1) of the box.
+int lowest_row(const cv::Mat& labels, const cv::Rect& box, int label, int c0, int c1) {
+  for (int y = box.y + box.height - 1; y >= box.y; --y) {
+    const int* row = labels.ptr<int>(y);
+    for (int x = c0; x < c1; ++x) {
+      if (row[x] == label) return y + 1;
+    }
+  }
+  return box.y + box.height;
+}
 
 Blob largest_blob(const cv::Mat& mask) {
   cv::Mat labels, stats, centroids;
@@ -80,7 +93,14 @@ Blob largest_blob(const cv::Mat& mask) {
       best.box = cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
                           stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
       best.cx = centroids.at<double>(i, 0);
+      best.label = i;
     }
+  }
+  if (best.area > 0) {
+    // The outer tenth of the box's columns (at least one) on each side.
+    const int k = std::max(1, best.box.width / 10);
+    best.bottom_left = lowest_row(labels, best.box, best.label, best.box.x, best.box.x + k);
+    best.bottom_right = lowest_row(labels, best.box, best.label, best.box.x + best.box.width - k, best.box.x + best.box.width);
   }
   return best;
 }
@@ -102,7 +122,8 @@ Findings DoorDetector::detect(const Image& frame) const {
     const cv::Mat mask = hue_band(hsv, hues_[k], config_.hue_tolerance, config_.door_saturation, 1.0, config_.door_value, 1.0);
     const Blob b = largest_blob(mask);
     if (b.area < min_area) continue;
-    out.doors.push_back({room_ids_[k], bearing(b.cx), b.box.width / w, b.box.height / h, b.area, (b.box.y + b.box.height) / h});
+    out.doors.push_back({room_ids_[k], bearing(b.cx), b.box.width / w, b.box.height / h, b.area, (b.box.y + b.box.height) / h,
+                         b.box.x / w, (b.box.x + b.box.width) / w, b.bottom_left / h, b.bottom_right / h});
   }
   {
     cv::Mat black;

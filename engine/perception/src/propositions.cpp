@@ -51,7 +51,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   }
   if (const YAML::Node p = root["propositions"]) {
     doc.expect_map(p, {"door_reach", "door_abreast", "door_facing_width", "door_centred", "door_near_width",
-                       "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing",
+                       "door_near_range", "door_edge_margin", "door_spread", "door_align", "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing",
                        "exit_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
                        "obstacle", "wall", "object_near", "object_seen"});
@@ -61,6 +61,10 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.door_facing_width = doc.number_in_or(p, "door_facing_width", 0, 1, t.door_facing_width);
     t.door_centred = doc.number_in_or(p, "door_centred", 0, kPi, t.door_centred);
     t.door_near_width = doc.number_in_or(p, "door_near_width", 0, 1, t.door_near_width);
+    t.door_near_range = doc.number_in_or(p, "door_near_range", 0, 10, t.door_near_range);
+    t.door_edge_margin = doc.number_in_or(p, "door_edge_margin", 0, 0.5, t.door_edge_margin);
+    t.door_spread = doc.number_in_or(p, "door_spread", 0, kPi, t.door_spread);
+    t.door_align = doc.number_in_or(p, "door_align", 0, kPi, t.door_align);
     t.door_pass_distance = doc.number_in_or(p, "door_pass_distance", 0, 10, t.door_pass_distance);
     t.door_memory = doc.number_in_or(p, "door_memory", 0, 100, t.door_memory);
     t.door_closed_width = doc.number_in_or(p, "door_closed_width", 0, 1, t.door_closed_width);
@@ -182,64 +186,121 @@ void Perceiver::update_place(const SensorInput& in) {
   for (std::size_t i = 0; i < n; ++i) {
     const FloorSample& s = floor_[(floor_next_ + n - 1 - i) % n];
     if ((s.at - here).norm() <= t.floor_match_radius) {
-      if (s.room != place_) {
-        // Into room k from the corridor: remember where (the doorway) and the heading into it.
-        if (place_ == 0 && s.room > 0) {
-          if (entered_by_.size() <= static_cast<std::size_t>(s.room)) entered_by_.resize(s.room + 1);
-          entered_by_[s.room] = Eigen::Vector3d(odo_.x, odo_.y, odo_.theta);
-        }
-        place_ = s.room;
-      }
+      place_ = s.room;
       break;
     }
   }
 }
 
-void Perceiver::update_doors(const SensorInput& in) {
+std::optional<Eigen::Vector2d> Perceiver::door_normal(const DoorMemory& m) const {
+  if (!m.at) return std::nullopt;
+  Eigen::Vector2d along;
+  if (m.edge[0] && m.edge[1]) {
+    along = *m.edge[1] - *m.edge[0];
+  } else if (m.frame_edges) {
+    along = (*m.frame_edges)[1] - (*m.frame_edges)[0];
+  } else {
+    return std::nullopt;
+  }
+  if (along.norm() < 1e-3) return std::nullopt;
+  Eigen::Vector2d n(-along.y(), along.x());
+  n.normalize();
+  // Towards the robot's side of the wall.
+  if (n.dot(Eigen::Vector2d(odo_.x, odo_.y) - *m.at) < 0) n = -n;
+  return n;
+}
+
+Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, const SensorInput& in) {
   const PropositionThresholds& t = config_.thresholds;
   const double w = robot_.camera.width;
-  // One door's memory from this frame: estimate, commitment ("door-seen"), passage latch.
-  const auto track = [&](DoorMemory& m, int room, bool commit_rules) -> const DoorSighting* {
-    const DoorSighting* s = (in.findings != nullptr && room > 0) ? in.findings->door(room) : nullptr;
-    if (s != nullptr) {
-      m.side = s->bearing >= 0 ? 1 : -1;
-      const double u = 0.5 - std::tan(s->bearing) * focal_ / w;
-      if (auto p = floor_point(u, std::min(s->bottom, 1.0))) m.at = to_odometry(*p);
-      m.seen_at = travelled_;
+  Track out;
+  const DoorSighting* s = (in.findings != nullptr && room > 0) ? in.findings->door(room) : nullptr;
+  out.sighting = s;
+  std::optional<double> whole;  // bearing of the frame's centre, when all of it is in view
+  if (s != nullptr) {
+    const double c = 0.5 * (s->left + s->right);
+    const double bc = std::atan((0.5 - c) * w / focal_);
+    m.side = bc >= 0 ? 1 : -1;
+    m.seen_at = travelled_;
+    const auto ground = floor_point(c, std::min(s->bottom, 1.0));
+    if (s->left > t.door_edge_margin && s->right < 1.0 - t.door_edge_margin) {
+      whole = bc;
+      // Bearing rays from the camera to the frame's outer edges (fixed points of the wall): a
+      // moving robot's rays to each meet there; the door is midway, its wall runs through both.
+      const Eigen::Vector2d o = to_odometry(robot_.camera_mount.translation().head<2>());
+      const double edge[2] = {s->left, s->right};
+      for (std::size_t k = 0; k < 2; ++k) {
+        const double phi = odo_.theta + std::atan((0.5 - edge[k]) * w / focal_);
+        const Eigen::Vector2d n(-std::sin(phi), std::cos(phi));
+        const Eigen::Matrix2d nn = n * n.transpose();
+        m.normal[k] += nn;
+        m.rhs[k] += nn * o;
+        if (!m.first_ray[k]) m.first_ray[k] = phi;
+        const double rel = wrap(phi - *m.first_ray[k]);
+        m.spread_lo[k] = std::min(m.spread_lo[k], rel);
+        m.spread_hi[k] = std::max(m.spread_hi[k], rel);
+        if (m.spread_hi[k] - m.spread_lo[k] >= t.door_spread && std::abs(m.normal[k].determinant()) > 1e-12) {
+          m.edge[k] = m.normal[k].inverse() * m.rhs[k];
+        }
+      }
+      // The floor under each post in this frame (ground-plane range): one frame's wall line.
+      const auto gl = floor_point(s->left, std::min(s->bottom_left, 1.0));
+      const auto gr = floor_point(s->right, std::min(s->bottom_right, 1.0));
+      if (gl && gr) m.frame_edges = std::array<Eigen::Vector2d, 2>{to_odometry(*gl), to_odometry(*gr)};
+      if (m.edge[0] && m.edge[1]) {
+        m.at = 0.5 * (*m.edge[0] + *m.edge[1]);
+      } else if (m.frame_edges) {
+        m.at = 0.5 * ((*m.frame_edges)[0] + (*m.frame_edges)[1]);
+      } else if (ground) {
+        m.at = to_odometry(*ground);
+      }
+    } else if (!m.at && ground) {
+      m.at = to_odometry(*ground);
     }
-    if (m.at && s == nullptr && travelled_ - m.seen_at > t.door_memory) {
-      m.at.reset();
-      m.committed = false;
-    }
-    const bool centred = s != nullptr && std::abs(s->bearing) <= t.door_centred;
-    if (centred && s->width >= t.door_near_width && !m.passing) {
-      m.passing = true;
-      m.passing_since = travelled_;
-    }
-    if (m.passing && travelled_ - m.passing_since > t.door_pass_distance) m.passing = false;
-    if (commit_rules && !m.committed && m.at) {
-      const auto [b, r] = bearing_range(*m.at);
-      const bool abreast = r <= t.door_reach && std::abs(b) >= t.door_abreast;
-      const bool facing = s != nullptr && s->width >= t.door_facing_width && std::abs(s->bearing) <= 3 * t.door_centred;
-      if (abreast || facing) m.committed = true;
-    }
-    if (m.committed && (!m.at || bearing_range(*m.at).second > 1.5 * t.door_reach)) m.committed = false;
-    return s;
-  };
-  const auto steer = [&](const DoorMemory& m, const DoorSighting* s) -> std::optional<double> {
-    if (m.passing) return s != nullptr ? s->bearing : 0.0;
-    if (s != nullptr) return s->bearing;
-    if (m.at) return bearing_range(*m.at).first;
-    return std::nullopt;
-  };
+  }
+  if (m.at && s == nullptr && travelled_ - m.seen_at > t.door_memory) {
+    m = DoorMemory{};
+  }
+  std::optional<std::pair<double, double>> predicted;
+  if (m.at) predicted = bearing_range(*m.at);
+  // Steer by the camera while the whole frame is in view, else by the estimate.
+  if (whole) {
+    out.steer = whole;
+  } else if (predicted) {
+    out.steer = predicted->first;
+  } else if (s != nullptr) {
+    out.steer = s->bearing;
+  }
+  out.centred = s != nullptr && out.steer && std::abs(*out.steer) <= t.door_centred;
+  bool near = out.centred && (s->width >= t.door_near_width || (predicted && predicted->second <= t.door_near_range));
+  // Only straight at the doorway: the heading within door_align of the normal into it.
+  if (near) {
+    if (const auto n = door_normal(m)) near = std::abs(wrap(odo_.theta - std::atan2(-n->y(), -n->x()))) <= t.door_align;
+  }
+  if (near && !m.passing) {
+    m.passing = true;
+    m.passing_since = travelled_;
+  }
+  if (m.passing && travelled_ - m.passing_since > t.door_pass_distance) m.passing = false;
+  if (m.passing) out.steer = whole ? *whole : 0.0;
+  if (commit_rules && !m.committed && predicted) {
+    const bool abreast = predicted->second <= t.door_reach && std::abs(predicted->first) >= t.door_abreast;
+    const bool facing = s != nullptr && s->width >= t.door_facing_width && out.steer && std::abs(*out.steer) <= 3 * t.door_centred;
+    if (abreast || facing) m.committed = true;
+  }
+  if (m.committed && (!predicted || predicted->second > 1.5 * t.door_reach)) m.committed = false;
+  return out;
+}
 
+void Perceiver::update_doors(const SensorInput& in) {
+  const PropositionThresholds& t = config_.thresholds;
   // The wanted door (the target room's).
-  const DoorSighting* s = track(door_, target_.room, true);
-  percept_.door = steer(door_, s);
-  percept_.door_side = percept_.door ? (*percept_.door >= 0 ? 1 : -1) : door_.side;
-  const bool centred = s != nullptr && std::abs(s->bearing) <= t.door_centred;
+  const Track d = track(door_, target_.room, true, in);
+  const DoorSighting* s = d.sighting;
+  percept_.door = d.steer;
+  percept_.door_side = d.steer ? (*d.steer >= 0 ? 1 : -1) : door_.side;
   set(Id::DoorSeen, door_.committed || door_.passing);
-  set(Id::DoorCentred, door_.passing || (door_.committed && centred));
+  set(Id::DoorCentred, door_.passing || (door_.committed && d.centred));
   set(Id::DoorNear, door_.passing);
 
   // The way out of the room the robot is in (its own door), for leave-room: first to a point
@@ -250,24 +311,22 @@ void Perceiver::update_doors(const SensorInput& in) {
       exit_room_ = place_;
       exit_waypoint_done_ = false;
     }
-    const DoorSighting* e = track(exit_, exit_room_, false);
-    const std::optional<Eigen::Vector3d> entry =
-        static_cast<std::size_t>(exit_room_) < entered_by_.size() ? entered_by_[exit_room_] : std::nullopt;
+    const Track e = track(exit_, exit_room_, false, in);
     std::optional<double> bearing;
-    if (entry && !exit_waypoint_done_ && !exit_.passing) {
-      const Eigen::Vector2d door(entry->x(), entry->y());
-      const Eigen::Vector2d into(std::cos(entry->z()), std::sin(entry->z()));
-      const auto [b, r] = bearing_range(door + t.exit_standoff * into);
+    percept_.exit_waypoint.reset();
+    // First to a point in front of the door on its normal (once the frame's edges are
+    // triangulated), then through it.
+    if (const auto n = door_normal(exit_); n && !exit_waypoint_done_ && !exit_.passing) {
+      const Eigen::Vector2d waypoint = *exit_.at + t.exit_standoff * *n;
+      percept_.exit_waypoint = waypoint;
+      const auto [b, r] = bearing_range(waypoint);
       if (r <= t.waypoint_radius) {
         exit_waypoint_done_ = true;
       } else {
         bearing = b;
       }
     }
-    if (!bearing) {
-      bearing = steer(exit_, e);
-      if (!exit_.passing && e == nullptr && entry) bearing = bearing_range({entry->x(), entry->y()}).first;
-    }
+    if (!bearing) bearing = e.steer;
     percept_.exit = bearing;
     percept_.exit_side = bearing ? (*bearing >= 0 ? 1 : -1) : exit_.side;
   } else {
@@ -276,6 +335,8 @@ void Perceiver::update_doors(const SensorInput& in) {
     exit_.passing = false;
   }
   percept_.passing = door_.passing || exit_.passing;
+  percept_.door_at = door_.at;
+  percept_.exit_at = exit_room_ > 0 ? exit_.at : std::nullopt;
 
   // A closed (black) door faced closely while looking for the wanted one.
   bool closed = false;

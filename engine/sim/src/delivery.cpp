@@ -284,7 +284,7 @@ void field(std::string& line, const std::string& s) {
 
 DeliveryCsvTrace::DeliveryCsvTrace(std::ostream& out) : out_(out) {
   out_ << "step,time,x,y,theta,odo_x,odo_y,odo_theta,room,believed_room,subgoal,module,behaviour,left,right,"
-          "held,light_max,door_bearing,activations,changed,events\n";
+          "held,light_max,door_bearing,exit_bearing,passing,door_x,door_y,exit_x,exit_y,activations,changed,events\n";
 }
 
 void DeliveryCsvTrace::on_step(const DeliveryRecord& r) {
@@ -298,12 +298,24 @@ void DeliveryCsvTrace::on_step(const DeliveryRecord& r) {
   std::snprintf(buf, sizeof buf, ",%.3f,%.3f,%d,%.1f", r.command.left, r.command.right, r.held ? 1 : 0,
                 r.percept != nullptr ? r.percept->light_max : 0.0);
   line_ += buf;
-  if (r.percept != nullptr && r.percept->door) {
-    std::snprintf(buf, sizeof buf, ",%.4f", *r.percept->door);
-    line_ += buf;
-  } else {
-    line_ += ',';
-  }
+  // Perception's numbers: bearings (rad), the passage latch, door estimates (odometry frame, m).
+  const auto number = [&](const std::optional<double>& v, const char* format) {
+    if (v) {
+      std::snprintf(buf, sizeof buf, format, *v);
+      line_ += buf;
+    } else {
+      line_ += ',';
+    }
+  };
+  const perception::Percept none;
+  const perception::Percept& pc = r.percept != nullptr ? *r.percept : none;
+  number(pc.door, ",%.4f");
+  number(pc.exit, ",%.4f");
+  line_ += pc.passing ? ",1" : ",0";
+  number(pc.door_at ? std::optional<double>(pc.door_at->x()) : std::nullopt, ",%.4f");
+  number(pc.door_at ? std::optional<double>(pc.door_at->y()) : std::nullopt, ",%.4f");
+  number(pc.exit_at ? std::optional<double>(pc.exit_at->x()) : std::nullopt, ",%.4f");
+  number(pc.exit_at ? std::optional<double>(pc.exit_at->y()) : std::nullopt, ",%.4f");
   // Activations of every module that ran this step: module/behaviour=value;...
   std::string acts;
   if (r.modules != nullptr) {

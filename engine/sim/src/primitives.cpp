@@ -118,7 +118,8 @@ MotorCommand MotorPrimitives::follow_wall(const behaviour::Action& a, const Prim
   // Positive: steer towards the wall side.
   double towards = 0;
   if (std::isfinite(gap)) {
-    towards = std::clamp(gain * (gap - want), -speed, speed);
+    // Bounded to 40 % of the speed: a gap that opens (a doorway) must not swing the robot into it.
+    towards = std::clamp(gain * (gap - want), -0.4 * speed, 0.4 * speed);
   } else {
     towards = 0.3 * speed;  // no wall in range: curve gently towards that side to find it
   }

@@ -8,6 +8,7 @@
 
 #include "officebot/core/image.hpp"
 #include "officebot/render/context.hpp"
+#include "officebot/render/ground_truth.hpp"
 #include "officebot/render/scene_renderer.hpp"
 #include "officebot/robot/camera.hpp"
 #include "officebot/world/office.hpp"
@@ -46,6 +47,14 @@ class OsmesaCamera final : public robot::CameraPort {
   /// The same into `out`, reusing its storage.
   void capture_into(const world::SceneState& scene, const Eigen::Isometry3d& camera_to_world,
                     const robot::CameraIntrinsics& intrinsics, Image& out);
+
+  /// The colour frame (exactly capture_into's bytes) and its ground truth: label ids, depth in
+  /// metres, and the doors in view with their boxes, visible fractions, distances and bearings
+  /// (render/ground_truth.hpp). An opt-in second pass through the same context: the label
+  /// pass costs about one more frame, plus a 3x-wider pass per door in view for its visible
+  /// fraction; capture() and capture_into() are untouched by it.
+  void capture_labelled(const world::SceneState& scene, const Eigen::Isometry3d& camera_to_world,
+                        const robot::CameraIntrinsics& intrinsics, LabelledFrame& out);
 
   [[nodiscard]] GlContext& context() noexcept;
   [[nodiscard]] SceneRenderer& renderer() noexcept;

@@ -113,6 +113,12 @@ class RenderTarget {
   /// Reads the image as 8-bit RGB, GL row 0 first (resolves multisampling first).
   /// Renderers here flip their projection so that GL row 0 is the image's top row.
   void read_rgb(std::uint8_t* rgb) const;
+  /// Reads the colour attachment as 8-bit RGBA, GL row 0 first (single-sample targets only:
+  /// label passes, where a resolve would mix ids).
+  void read_rgba(std::uint8_t* rgba) const;
+  /// Reads the depth attachment as window depth in [0, 1] (1 = far plane / nothing drawn),
+  /// GL row 0 first (single-sample targets only).
+  void read_depth(float* depth) const;
 
  private:
   int width_ = 0, height_ = 0, samples_ = 0;

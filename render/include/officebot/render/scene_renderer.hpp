@@ -67,6 +67,14 @@ class SceneRenderer {
   /// object's vertices; every vertex when a light switches or the lighting changes).
   void draw(const world::SceneState& scene, const Eigen::Matrix4f& view_projection, bool mirrored = true);
 
+  /// Ground truth (render/ground_truth.hpp): clears the bound framebuffer to label 0 and draws
+  /// the same geometry as draw() would for `scene` (same positions, panels, culling and depth),
+  /// each part as its label id in RGBA bytes (r = low byte, g = high byte), unshaded.
+  /// only_door >= 0: only that door's frame (and its panel while closed), for visibility counts.
+  /// Its GL objects are made at the first call: a renderer that never draws labels pays nothing.
+  void draw_labels(const world::SceneState& scene, const Eigen::Matrix4f& view_projection, bool mirrored = true,
+                   int only_door = -1);
+
   [[nodiscard]] const Lighting& lighting() const noexcept;
   void set_lighting(const Lighting& lighting);
   /// The model's start state: doors as loaded, objects unmoved, lights on.

@@ -19,6 +19,12 @@ struct DoorSighting {
   /// Lower edge of the bounding box as a fraction of the image height (1 = the image's bottom):
   /// where the frame's posts stand on the floor, for a ground-plane range.
   double bottom = 0;
+  /// Left and right edges of the bounding box as fractions of the image width (0 = left
+  /// edge): a blob touching an edge is cut off by the frame.
+  double left = 0, right = 0;
+  /// Lowest row of the blob within its leftmost and rightmost columns (fractions of the height):
+  /// where the two posts stand on the floor, so one frame gives the door's wall line.
+  double bottom_left = 0, bottom_right = 0;
 };
 
 /// A closed (black) door.

@@ -35,12 +35,16 @@ struct PropositionThresholds {
   double door_abreast = 0.9;         ///< rad: |bearing| at which a door beside the robot becomes door-seen
   double door_facing_width = 0.5;    ///< blob width (image fraction) of a door faced head-on: door-seen at once
   double door_centred = 0.10;        ///< |bearing| (rad) for door-centred
-  double door_near_width = 0.75;     ///< blob width / image width for door-near
+  double door_near_width = 0.75;     ///< blob width / image width for door-near ...
+  double door_near_range = 0.10;     ///< ... or the estimate this close (m)
+  double door_edge_margin = 0.02;    ///< a blob this close to the image's side is cut off: no bearing ray from it
+  double door_spread = 0.12;         ///< rad of ray directions needed to triangulate (else ground-plane range)
+  double door_align = 0.6;           ///< rad: the passage latches only with the heading this close to the door's normal
   double door_pass_distance = 0.30;  ///< m of odometry the passage through a near door stays latched
   double door_memory = 0.6;          ///< m travelled after which an unseen door estimate is forgotten
   double door_closed_width = 0.30;   ///< a black blob this wide (image fraction) is a closed door
   double door_closed_bearing = 0.35; ///< ... within this |bearing| (rad)
-  double exit_standoff = 0.12;       ///< m inside the room in front of the door passed: where leaving starts
+  double exit_standoff = 0.12;       ///< m in front of the exit door on its normal: where leaving heads first
   double waypoint_radius = 0.03;     ///< m: a remembered point counts as reached within this
   // Where the robot is.
   double floor_match_radius = 0.02;  ///< m: a floor sample lies under the robot within this distance
@@ -99,6 +103,9 @@ struct Percept {
   int room = -1;                       ///< where the robot believes it is: room id, 0 corridor, -1 unknown
   double light_max = 0;                ///< the largest light reading
   bool passing = false;                ///< a near door's passage is latched
+  std::optional<Eigen::Vector2d> door_at;  ///< the wanted door's estimated position (odometry frame)
+  std::optional<Eigen::Vector2d> exit_at;  ///< the exit door's estimated position (odometry frame)
+  std::optional<Eigen::Vector2d> exit_waypoint;  ///< where leaving heads first: in front of the exit door
 };
 
 /// The stateful perception of one robot. Construct once per episode; call set_target at every
@@ -145,12 +152,30 @@ class Perceiver {
   /// A door remembered in the odometry frame.
   struct DoorMemory {
     std::optional<Eigen::Vector2d> at; ///< estimated position (none: not seen)
+    /// Bearing rays to the frame's two outer edges (fixed points of the wall), triangulated
+    /// separately: Σ n nᵀ and Σ n nᵀ o per edge; the door is midway between them.
+    std::array<Eigen::Matrix2d, 2> normal{Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Zero()};
+    std::array<Eigen::Vector2d, 2> rhs{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+    std::array<std::optional<double>, 2> first_ray;  ///< per edge: direction of its first ray (rad)
+    std::array<double, 2> spread_lo{0, 0}, spread_hi{0, 0};  ///< per edge: ray directions relative to the first
+    std::array<std::optional<Eigen::Vector2d>, 2> edge;  ///< triangulated outer edges (left, right in the image)
+    /// The outer edges from the floor under the posts in the last frame that showed all of it.
+    std::optional<std::array<Eigen::Vector2d, 2>> frame_edges;
     double seen_at = 0;                ///< travelled when last seen
     int side = 1;
     bool committed = false;            ///< door-seen was given: keep it while the estimate holds
     bool passing = false;              ///< a near, centred door: its passage is latched
     double passing_since = 0;
   };
+
+  struct Track {
+    const DoorSighting* sighting = nullptr;
+    std::optional<double> steer;       ///< bearing to steer by
+    bool centred = false;              ///< seen and centred
+  };
+  Track track(DoorMemory& m, int room, bool commit_rules, const SensorInput& in);
+  /// Unit normal of a door's wall (from its two triangulated edges), pointing to the robot's side.
+  [[nodiscard]] std::optional<Eigen::Vector2d> door_normal(const DoorMemory& m) const;
 
   PerceptionConfig config_;
   robot::RobotModel robot_;
@@ -171,10 +196,6 @@ class Perceiver {
   int place_ = -1;                     ///< believed room (0 corridor, -1 unknown)
   double travelled_ = 0;               ///< odometry path length, m
   std::optional<Eigen::Vector2d> last_odo_;
-  /// Per room id: where the robot last came through its door (odometry) and its heading then.
-  std::vector<std::optional<Eigen::Vector3d>> entered_by_;
-  std::optional<Eigen::Vector3d> last_near_;  ///< odometry pose when a door was last latched near
-  int last_near_room_ = -1;
 
   // Per target.
   DoorMemory door_, exit_;

@@ -1,0 +1,39 @@
+#pragma once
+/// \file The report of a results folder: figures/*.png, report.md and a self-contained report.html
+/// (images inlined as base64 data URIs), built only from results.json (+ provenance.json), so
+/// `officebot report DIR` rebuilds it without re-running anything.
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "officebot/lab/kind.hpp"
+#include "officebot/lab/spec.hpp"
+
+namespace officebot::lab {
+
+/// What the app adds to the provenance: its command line and the versions of the libraries only
+/// it links (Bullet, OpenCV, assimp, Eigen, OSMesa...).
+struct AppInfo {
+  std::string command;
+  std::vector<std::pair<std::string, std::string>> versions;
+};
+
+/// Provenance of a run: git commit (`git rev-parse HEAD` in the experiment's folder, else
+/// "unknown"), the plan's files with their SHA-256, the seeds, dependency versions (the lab's and
+/// the app's), the machine (nproc, uname) and the start time. The runner adds wall time, jobs,
+/// ranks and shard.
+[[nodiscard]] nlohmann::json collect_provenance(const Plan& plan, const std::filesystem::path& experiment_file,
+                                                const AppInfo& app);
+
+/// Draws the figures and writes report.md and report.html in `dir` (each atomically), from
+/// dir/results.json and dir/provenance.json. Throws std::runtime_error when results.json is
+/// missing or not complete. A figure that cannot be drawn is reported in place (not fatal).
+void write_report(const std::filesystem::path& dir, const Registry& registry);
+
+/// Standard base64 (RFC 4648), for the inlined images.
+[[nodiscard]] std::string base64(std::string_view bytes);
+
+}  // namespace officebot::lab

@@ -1,0 +1,289 @@
+// report.md and report.html from results.json.
+#include "officebot/lab/report.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "figures.hpp"
+#include "officebot/lab/files.hpp"
+#include "officebot/lab/tables.hpp"
+
+namespace officebot::lab {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A table as text cells, written as Markdown or HTML.
+struct TextTable {
+  std::string caption;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::string note;
+};
+
+std::string ci(const json& lo, const json& hi) { return "[" + format_number(lo) + ", " + format_number(hi) + "]"; }
+
+std::string diff_text(const json& d, const json& pct) {
+  if (!d.is_number()) return "";
+  std::string s = format_number(d);
+  if (pct.is_number()) s += " (" + format_number(pct) + " %)";
+  return s;
+}
+
+std::vector<TextTable> text_tables(const json& t) {
+  const std::string type = t.at("type").get<std::string>();
+  const std::string metric = t.at("metric").get<std::string>();
+  const std::string conf = format_number(100 * t.at("confidence").get<double>(), 0) + " % CI";
+  std::vector<TextTable> out;
+  if (type == "compare") {
+    TextTable a{t.at("title").get<std::string>(),
+                {"variant", "n", "mean " + metric, conf, "sd", "min", "max", "paper", "ours - paper"},
+                {},
+                "Mean over trials; " + conf + " of the mean by Student's t (n - 1 degrees of freedom)."};
+    for (const auto& r : t.at("rows")) {
+      a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>()), format_number(r.at("mean")),
+                        ci(r.at("ci_low"), r.at("ci_high")), format_number(r.at("sd")), format_number(r.at("min")),
+                        format_number(r.at("max")), r.at("paper").is_number() ? format_number(r.at("paper")) : "",
+                        diff_text(r.at("difference"), r.at("difference_percent"))});
+    }
+    out.push_back(std::move(a));
+    const json& red = t.at("reduction");
+    const std::string how = red.at("paired").get<bool>()
+                                ? "paired by seed (trial i of both variants shares its seed), n = " +
+                                      std::to_string(red.at("n_baseline").get<long>()) + " pairs"
+                                : "unpaired (Welch), n = " + std::to_string(red.at("n_baseline").get<long>()) + " and " +
+                                      std::to_string(red.at("n_treatment").get<long>());
+    TextTable b{"Reduction of " + metric + " from " + red.at("baseline").get<std::string>() + " to " +
+                    red.at("treatment").get<std::string>(),
+                {"quantity", "ours", conf, "paper", "ours - paper"},
+                {},
+                "Reduction = 1 - mean(treatment) / mean(baseline), its CI by the delta method; " + how + "."};
+    b.rows.push_back({"reduction (%)", format_number(red.at("percent")), ci(red.at("percent_low"), red.at("percent_high")),
+                      red.at("paper_percent").is_number() ? format_number(red.at("paper_percent")) : "",
+                      red.at("difference_points").is_number() ? format_number(red.at("difference_points")) + " points" : ""});
+    b.rows.push_back({"difference of means (" + metric + ")", format_number(red.at("difference")),
+                      ci(red.at("difference_low"), red.at("difference_high")), "", ""});
+    out.push_back(std::move(b));
+  } else if (type == "summary") {
+    TextTable a{t.at("title").get<std::string>(),
+                {"variant", "n", "min", "mean", conf, "max", "sd", "paper min / mean / max", "ours - paper (min / mean / max)"},
+                {},
+                "min, mean and max of " + metric + " over the trials; " + conf + " of the mean by Student's t."};
+    for (const auto& r : t.at("rows")) {
+      std::string paper, diff;
+      if (r.at("paper").is_object()) {
+        const json& p = r.at("paper");
+        paper = format_number(p.value("min", json())) + " / " + format_number(p.value("mean", json())) + " / " +
+                format_number(p.value("max", json()));
+        diff = format_number(r.at("difference_min")) + " / " + format_number(r.at("difference_mean")) + " / " +
+               format_number(r.at("difference_max"));
+      }
+      a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>()), format_number(r.at("min")),
+                        format_number(r.at("mean")), ci(r.at("ci_low"), r.at("ci_high")), format_number(r.at("max")),
+                        format_number(r.at("sd")), paper, diff});
+    }
+    out.push_back(std::move(a));
+  } else {
+    TextTable a{t.at("title").get<std::string>(), {"variant", "n"}, {}, "Trials by value of " + metric + "."};
+    for (const auto& v : t.at("values")) a.header.push_back(v.get<std::string>());
+    a.header.push_back("paper");
+    for (const auto& r : t.at("rows")) {
+      std::vector<std::string> row{r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>())};
+      for (const auto& v : t.at("values")) row.push_back(std::to_string(r.at("counts").value(v.get<std::string>(), 0)));
+      row.push_back(r.at("paper").is_null() ? "" : r.at("paper").dump());
+      a.rows.push_back(std::move(row));
+    }
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+std::string md_cell(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+std::string markdown(const TextTable& t) {
+  std::ostringstream o;
+  o << "**" << t.caption << "**\n\n|";
+  for (const auto& h : t.header) o << " " << md_cell(h) << " |";
+  o << "\n|";
+  for (std::size_t i = 0; i < t.header.size(); ++i) o << (i == 0 ? "---|" : "---:|");
+  o << "\n";
+  for (const auto& r : t.rows) {
+    o << "|";
+    for (const auto& c : r) o << " " << md_cell(c) << " |";
+    o << "\n";
+  }
+  if (!t.note.empty()) o << "\n" << t.note << "\n";
+  o << "\n";
+  return o.str();
+}
+
+std::string esc(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string html(const TextTable& t, const std::string& id) {
+  std::ostringstream o;
+  o << "<table id=\"" << esc(id) << "\">\n<caption>" << esc(t.caption) << "</caption>\n<thead><tr>";
+  for (const auto& h : t.header) o << "<th>" << esc(h) << "</th>";
+  o << "</tr></thead>\n<tbody>\n";
+  for (const auto& r : t.rows) {
+    o << "<tr>";
+    for (std::size_t i = 0; i < r.size(); ++i) o << (i == 0 ? "<th scope=\"row\">" : "<td>") << esc(r[i]) << (i == 0 ? "</th>" : "</td>");
+    o << "</tr>\n";
+  }
+  o << "</tbody>\n</table>\n";
+  if (!t.note.empty()) o << "<p class=\"note\">" << esc(t.note) << "</p>\n";
+  return o.str();
+}
+
+constexpr const char* kCss = R"(body{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:1em 0}caption{font-weight:bold;text-align:left;padding:.3em 0}
+th,td{border:1px solid #bbb;padding:.25em .6em;text-align:right}th[scope=row],thead th:first-child{text-align:left}
+thead th{background:#eee}figure{margin:1.5em 0}img{max-width:100%;border:1px solid #ddd}
+.note{color:#555;font-size:.9em}.error{color:#a00}code{background:#f4f4f4;padding:0 .2em}
+dl.prov dt{font-weight:bold;margin-top:.4em}dl.prov dd{margin-left:1.5em})";
+
+}  // namespace
+
+std::string base64(std::string_view bytes) {
+  static constexpr char k[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    out += k[(v >> 18) & 63], out += k[(v >> 12) & 63], out += k[(v >> 6) & 63], out += k[v & 63];
+  }
+  if (i + 1 == bytes.size()) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    out += k[(v >> 18) & 63], out += k[(v >> 12) & 63], out += "==";
+  } else if (i + 2 == bytes.size()) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    out += k[(v >> 18) & 63], out += k[(v >> 12) & 63], out += k[(v >> 6) & 63], out += '=';
+  }
+  return out;
+}
+
+void write_report(const fs::path& dir, const Registry& registry) {
+  const fs::path results_file = dir / "results.json";
+  if (!fs::exists(results_file)) throw std::runtime_error(results_file.string() + " does not exist: no complete run here");
+  const json results = json::parse(read_text(results_file));
+  if (!results.value("complete", false)) throw std::runtime_error(results_file.string() + " is not complete");
+  json prov = json::object();
+  if (fs::exists(dir / "provenance.json")) prov = json::parse(read_text(dir / "provenance.json"));
+  const Plan plan = Plan::from_json(results.at("plan"));
+  std::vector<const json*> all;
+  for (const auto& t : results.at("trials")) all.push_back(&t);
+
+  fs::create_directories(dir / "figures");
+  std::ostringstream md, ht;
+  md << "# " << plan.name << "\n\n";
+  if (!plan.description.empty()) md << plan.description << "\n\n";
+  md << all.size() << " trials in " << plan.experiments.size() << " experiment(s); every number below is computed from `results.json`.\n\n";
+  ht << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << esc(plan.name)
+     << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n<h1>" << esc(plan.name) << "</h1>\n";
+  if (!plan.description.empty()) ht << "<p>" << esc(plan.description) << "</p>\n";
+  ht << "<p>" << all.size() << " trials in " << plan.experiments.size()
+     << " experiment(s); every number below is computed from <code>results.json</code>.</p>\n";
+
+  const json& tables = results.at("tables");
+  for (const auto& e : plan.experiments) {
+    std::vector<const json*> trials;
+    for (const json* t : all) {
+      if (t->at("experiment") == e.name) trials.push_back(t);
+    }
+    md << "## " << e.name << "\n\n";
+    ht << "<section id=\"experiment-" << esc(e.name) << "\">\n<h2>" << esc(e.name) << "</h2>\n";
+    if (!e.description.empty()) md << e.description << "\n\n", ht << "<p>" << esc(e.description) << "</p>\n";
+    std::string variants;
+    for (const auto& v : e.variants) variants += (variants.empty() ? "" : ", ") + v.name;
+    const std::string line = "Kind `" + e.kind + "`, file `" + e.file + "`, seed " + std::to_string(e.seed) + ", " +
+                             std::to_string(e.repetitions) + " trial(s) per variant; variants: " + variants + ".";
+    md << line << "\n\n";
+    ht << "<p>Kind <code>" << esc(e.kind) << "</code>, file <code>" << esc(e.file) << "</code>, seed " << e.seed << ", "
+       << e.repetitions << " trial(s) per variant; variants: " << esc(variants) << ".</p>\n";
+    for (const auto& t : tables) {
+      if (t.at("experiment") != e.name) continue;
+      const auto parts = text_tables(t);
+      for (std::size_t i = 0; i < parts.size(); ++i) {
+        md << markdown(parts[i]);
+        ht << html(parts[i], t.at("id").get<std::string>() + (i == 0 ? "" : "-" + std::to_string(i)));
+      }
+    }
+    for (const auto& f : e.figures) {
+      const fs::path png = dir / "figures" / (f.id + ".png");
+      std::string error;
+      try {
+        FigureInput input{f, results, trials, dir};
+        detail::draw_figure(f, input, registry, png);
+      } catch (const std::exception& ex) {
+        error = ex.what();
+      }
+      if (error.empty()) {
+        md << "![" << f.title << "](figures/" << f.id << ".png)\n\n*" << f.title << "* (`figures/" << f.id << ".png`)\n\n";
+        ht << "<figure id=\"figure-" << esc(f.id) << "\"><img src=\"data:image/png;base64," << base64(read_text(png))
+           << "\" alt=\"" << esc(f.title) << "\"><figcaption>" << esc(f.title) << "</figcaption></figure>\n";
+      } else {
+        md << "**Figure " << f.id << " could not be drawn:** " << error << "\n\n";
+        ht << "<p class=\"error\">Figure " << esc(f.id) << " could not be drawn: " << esc(error) << "</p>\n";
+      }
+    }
+    ht << "</section>\n";
+  }
+
+  // Provenance.
+  md << "## Provenance\n\n";
+  ht << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl class=\"prov\">\n";
+  auto item = [&](const std::string& key, const std::string& value) {
+    md << "- **" << key << ":** " << value << "\n";
+    ht << "<dt>" << esc(key) << "</dt><dd>" << esc(value) << "</dd>\n";
+  };
+  item("commit", prov.value("commit", "unknown"));
+  if (prov.contains("command")) item("command", prov.at("command").get<std::string>());
+  for (const auto& f : plan.files) item("file " + f.path, "SHA-256 " + f.sha256);
+  for (const auto& e : plan.experiments) {
+    item("seed of " + e.name, std::to_string(e.seed) + " (trial i runs with Rng(seed).derive(i)), " +
+                                  std::to_string(e.repetitions) + " trials per variant");
+  }
+  if (prov.contains("versions")) {
+    std::string v;
+    for (const auto& [name, version] : prov.at("versions").items()) v += (v.empty() ? "" : "; ") + name + " " + version.get<std::string>();
+    item("versions", v);
+  }
+  if (prov.contains("machine")) {
+    item("machine", prov.at("machine").value("uname", "unknown") + ", " +
+                        std::to_string(prov.at("machine").value("nproc", 0)) + " hardware threads");
+  }
+  if (prov.contains("wall_seconds")) {
+    std::string w = format_number(prov.at("wall_seconds").get<double>(), 2) + " s";
+    if (prov.contains("jobs")) w += " with " + std::to_string(prov.at("jobs").get<int>()) + " thread(s)";
+    if (prov.value("ranks", 1) > 1) w += " on each of " + std::to_string(prov.at("ranks").get<int>()) + " MPI ranks";
+    if (prov.contains("resumed")) w += "; " + std::to_string(prov.at("resumed").get<long>()) + " trial(s) kept from an earlier run";
+    item("wall time", w);
+  }
+  if (prov.contains("merged_from")) item("merged from", std::to_string(prov.at("merged_from").size()) + " shard folder(s)");
+  if (prov.contains("started_utc")) item("started", prov.at("started_utc").get<std::string>());
+  md << "\n";
+  ht << "</dl>\n</section>\n</body>\n</html>\n";
+  write_atomically(dir / "report.md", md.str());
+  write_atomically(dir / "report.html", ht.str());
+}
+
+}  // namespace officebot::lab

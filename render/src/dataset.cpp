@@ -1,0 +1,439 @@
+#include "officebot/render/dataset.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "officebot/core/rng.hpp"
+#include "officebot/render/camera.hpp"
+#include "officebot/render/ground_truth.hpp"
+#include "officebot/render/png.hpp"
+#include "officebot/world/world.hpp"
+
+namespace officebot::render {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Numbers in annotations.json: geometry to 1 µm / 1 µrad, so files read well and diff cleanly.
+double round6(double v) { return std::round(v * 1e6) / 1e6; }
+
+std::string frame_name(int index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%06d.png", index + 1);
+  return buf;
+}
+
+// The floor's pieces (their plan bounds) as the office's floor nodes give them.
+std::vector<Eigen::AlignedBox2d> floor_boxes(const world::OfficeModel& office) {
+  std::vector<Eigen::AlignedBox2d> boxes;
+  for (const auto& part : office.parts) {
+    if (!office.is_floor(part.node) || part.bounds.isEmpty()) continue;
+    boxes.emplace_back(part.bounds.min().head<2>().cast<double>(), part.bounds.max().head<2>().cast<double>());
+  }
+  if (boxes.empty()) throw std::runtime_error("poses: the office has no floor nodes");
+  return boxes;
+}
+
+// Free floor at p: nothing (walls, closed doors, objects) within `clearance` at IR height, and
+// nothing standing on the floor right there.
+bool free_at(const world::World& world, const Eigen::Vector2d& p, double clearance) {
+  const Eigen::Vector3d centre(p.x(), p.y(), 0.015);
+  if (auto hit = world.ray(Eigen::Vector3d(p.x(), p.y(), 0.5), Eigen::Vector3d(p.x(), p.y(), -0.01));
+      hit && hit->point.z() > 0.003)
+    return false;
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2 * kPi * k / 16;
+    const Eigen::Vector3d to = centre + clearance * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    if (!world.clear_line(centre, to, world::kSensedGroups)) return false;
+  }
+  return true;
+}
+
+std::vector<bool> door_states(const world::OfficeModel& office, const PoseSpec& spec, int index) {
+  Rng rng = Rng(spec.seed).derive("doors").derive(static_cast<std::uint64_t>(index));
+  std::vector<bool> open;
+  for (std::size_t d = 0; d < office.doors.size(); ++d) open.push_back(!(rng.uniform() < spec.closed_probability));
+  return open;
+}
+
+void set_doors(world::World& world, const std::vector<bool>& open) {
+  for (std::size_t d = 0; d < open.size(); ++d)
+    if (world.door_open(static_cast<int>(d)) != open[d]) world.set_door_open(static_cast<int>(d), open[d]);
+}
+
+bool valid_level_name(const std::string& name) {
+  if (name.empty() || name.size() > 40) return false;
+  return std::all_of(name.begin(), name.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'; });
+}
+
+nlohmann::ordered_json effects_json(const CameraEffects& e) {
+  nlohmann::ordered_json j;
+  j["gaussian_sigma"] = e.gaussian_sigma;
+  j["shot_gain"] = e.shot_gain;
+  j["blur_sigma"] = e.blur_sigma;
+  j["exposure"] = e.exposure;
+  j["vignetting"] = e.vignetting;
+  j["colour_cast"] = {e.colour_cast[0], e.colour_cast[1], e.colour_cast[2]};
+  return j;
+}
+
+std::string colour_name(const world::Rgb& c) {
+  double h = 0;
+  const double mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b}), d = mx - mn;
+  if (d <= 0.05 || mx <= 0.1) return mx < 0.2 ? "black" : "grey";
+  if (mx == c.r) h = 60.0 * std::fmod((c.g - c.b) / d + 6.0, 6.0);
+  else if (mx == c.g) h = 60.0 * ((c.b - c.r) / d + 2.0);
+  else h = 60.0 * ((c.r - c.g) / d + 4.0);
+  static const std::pair<double, const char*> names[] = {{15, "red"},     {40, "orange"}, {70, "yellow"},
+                                                         {160, "green"},  {200, "cyan"},  {260, "blue"},
+                                                         {300, "purple"}, {340, "magenta"}, {361, "red"}};
+  for (const auto& [limit, name] : names)
+    if (h < limit) return name;
+  return "red";
+}
+
+double hue_of(const world::Rgb& c) {
+  const double mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b}), d = mx - mn;
+  if (d <= 0) return 0;
+  if (mx == c.r) return 60.0 * std::fmod((c.g - c.b) / d + 6.0, 6.0);
+  if (mx == c.g) return 60.0 * ((c.b - c.r) / d + 2.0);
+  return 60.0 * ((c.r - c.g) / d + 4.0);
+}
+
+}  // namespace
+
+void parse_pose_mode(const std::string& text, PoseSpec& spec) {
+  if (text == "random") {
+    spec.mode = PoseMode::Random;
+  } else if (text == "grid") {
+    spec.mode = PoseMode::Grid;
+  } else if (text.rfind("trajectory:", 0) == 0 && text.size() > 11) {
+    spec.mode = PoseMode::Trajectory;
+    spec.trace = text.substr(11);
+  } else {
+    throw std::invalid_argument("--poses '" + text + "': expected random, grid or trajectory:TRACE.csv");
+  }
+}
+
+std::vector<robot::Pose2> read_trace_poses(const std::filesystem::path& trace_csv) {
+  std::ifstream in(trace_csv);
+  if (!in) throw std::runtime_error(trace_csv.string() + ": cannot read");
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(trace_csv.string() + ":1: empty trace");
+  std::vector<std::string> header;
+  {
+    std::stringstream h(line);
+    std::string col;
+    while (std::getline(h, col, ',')) header.push_back(col);
+  }
+  auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error(trace_csv.string() + ":1: no column '" + name + "'");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t cx = column("x"), cy = column("y"), ct = column("theta");
+  std::vector<robot::Pose2> poses;
+  long number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    try {
+      poses.push_back({std::stod(cells.at(cx)), std::stod(cells.at(cy)), std::stod(cells.at(ct))});
+    } catch (const std::exception&) {
+      throw std::runtime_error(trace_csv.string() + ":" + std::to_string(number) + ": expected numbers in x, y, theta");
+    }
+  }
+  if (poses.empty()) throw std::runtime_error(trace_csv.string() + ": no rows");
+  return poses;
+}
+
+std::vector<DatasetPose> make_poses(const world::OfficeModel& office, const PoseSpec& spec) {
+  if (spec.count <= 0) throw std::invalid_argument("poses: count must be positive");
+  if (!(spec.closed_probability >= 0 && spec.closed_probability <= 1))
+    throw std::invalid_argument("poses: closed probability must be in [0, 1]");
+  std::vector<DatasetPose> out;
+  if (spec.mode == PoseMode::Trajectory) {
+    const std::vector<robot::Pose2> trace = read_trace_poses(spec.trace);
+    const std::size_t n = std::min(trace.size(), static_cast<std::size_t>(spec.count));
+    for (std::size_t i = 0; i < n; ++i) {
+      // Evenly spaced rows, first and last included.
+      const std::size_t row = n == 1 ? 0 : i * (trace.size() - 1) / (n - 1);
+      out.push_back({trace[row], door_states(office, spec, static_cast<int>(i))});
+    }
+    return out;
+  }
+  world::World world(office);
+  const std::vector<Eigen::AlignedBox2d> boxes = floor_boxes(office);
+  if (spec.mode == PoseMode::Random) {
+    double total = 0;
+    for (const auto& b : boxes) total += b.volume();
+    for (int i = 0; i < spec.count; ++i) {
+      DatasetPose pose{{}, door_states(office, spec, i)};
+      set_doors(world, pose.door_open);
+      Rng rng = Rng(spec.seed).derive("poses").derive(static_cast<std::uint64_t>(i));
+      bool found = false;
+      for (int attempt = 0; attempt < 10000 && !found; ++attempt) {
+        // A floor piece by area, then a point in it.
+        double pick = rng.uniform() * total;
+        std::size_t k = 0;
+        while (k + 1 < boxes.size() && pick >= boxes[k].volume()) pick -= boxes[k++].volume();
+        const Eigen::Vector2d p(rng.uniform(boxes[k].min().x(), boxes[k].max().x()),
+                                rng.uniform(boxes[k].min().y(), boxes[k].max().y()));
+        const double heading = rng.uniform(-kPi, kPi);
+        if (!free_at(world, p, spec.clearance)) continue;
+        pose.base = {p.x(), p.y(), heading};
+        found = true;
+      }
+      if (!found) throw std::runtime_error("poses: no free floor found for frame " + std::to_string(i + 1));
+      out.push_back(std::move(pose));
+    }
+    return out;
+  }
+  // Grid: all doors open for the free-space test, so that grids do not depend on door states.
+  set_doors(world, std::vector<bool>(office.doors.size(), true));
+  Eigen::AlignedBox2d all;
+  double area = 0;
+  for (const auto& b : boxes) {
+    all.extend(b);
+    area += b.volume();
+  }
+  constexpr int kHeadings = 8;
+  double spacing = std::sqrt(area * kHeadings / spec.count);
+  std::vector<Eigen::Vector2d> points;
+  for (int round = 0; round < 60; ++round) {
+    points.clear();
+    for (double y = all.min().y() + 0.5 * spacing; y < all.max().y(); y += spacing)
+      for (double x = all.min().x() + 0.5 * spacing; x < all.max().x(); x += spacing) {
+        const Eigen::Vector2d p(x, y);
+        const bool on_floor = std::any_of(boxes.begin(), boxes.end(), [&](const auto& b) { return b.contains(p); });
+        if (on_floor && free_at(world, p, spec.clearance)) points.push_back(p);
+      }
+    if (static_cast<int>(points.size()) * kHeadings >= spec.count) break;
+    spacing *= 0.85;
+  }
+  const std::size_t total = points.size() * kHeadings;
+  if (total == 0) throw std::runtime_error("poses: no free floor on the grid");
+  const std::size_t n = std::min(total, static_cast<std::size_t>(spec.count));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = n == 1 ? 0 : i * (total - 1) / (n - 1);
+    const Eigen::Vector2d& p = points[j / kHeadings];
+    const double heading = -kPi + 2 * kPi * static_cast<double>(j % kHeadings) / kHeadings;
+    out.push_back({{p.x(), p.y(), heading}, door_states(office, spec, static_cast<int>(i))});
+  }
+  return out;
+}
+
+EffectLevel parse_effect_level(const std::string& text) {
+  EffectLevel level;
+  const auto colon = text.find(':');
+  level.name = text.substr(0, colon);
+  if (!valid_level_name(level.name))
+    throw std::invalid_argument("effect level '" + text + "': expected NAME[:key=value,...] with a name of letters, digits, '-' or '_'");
+  if (colon != std::string::npos) level.effects = parse_effects(text.substr(colon + 1));
+  return level;
+}
+
+DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector<DatasetPose>& poses,
+                             const DatasetSpec& spec) {
+  const auto started = std::chrono::steady_clock::now();
+  if (spec.levels.empty()) throw std::invalid_argument("write_dataset: no effect level");
+  for (std::size_t i = 0; i < spec.levels.size(); ++i) {
+    if (!valid_level_name(spec.levels[i].name))
+      throw std::invalid_argument("write_dataset: bad level name '" + spec.levels[i].name + "'");
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.levels[j].name == spec.levels[i].name)
+        throw std::invalid_argument("write_dataset: level '" + spec.levels[i].name + "' named twice");
+  }
+  const std::filesystem::path& out = spec.out;
+  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
+    throw std::runtime_error(out.string() + " exists and is not a folder");
+  for (const char* sub : {"images", "labels", "depth", "previews"}) std::filesystem::remove_all(out / sub);
+  std::filesystem::remove(out / "annotations.json");
+  std::filesystem::create_directories(out);
+
+  const robot::CameraIntrinsics& intr = spec.intrinsics;
+  const double focal = 0.5 * intr.width / std::tan(0.5 * intr.horizontal_fov);
+  nlohmann::ordered_json doc;
+  {
+    auto& info = doc["info"];
+    info["format"] = "officebot-frames/1";
+    info["description"] = "officebot camera frames with labels, depth and door annotations";
+    info["office"] = office.name;
+    info["office_file"] = spec.office_file;
+    info["poses"] = spec.poses;
+    info["frames"] = poses.size();
+    info["seed"] = spec.seed;
+    info["closed_probability"] = spec.closed_probability;
+  }
+  {
+    auto& cam = doc["camera"];
+    cam["width"] = intr.width;
+    cam["height"] = intr.height;
+    cam["horizontal_fov_deg"] = round6(intr.horizontal_fov * 180.0 / kPi);
+    cam["vertical_fov_deg"] = round6(2.0 * std::atan(0.5 * intr.height / focal) * 180.0 / kPi);
+    cam["fx"] = round6(focal);
+    cam["fy"] = round6(focal);
+    cam["cx"] = 0.5 * intr.width;
+    cam["cy"] = 0.5 * intr.height;
+    cam["K"] = {{round6(focal), 0.0, 0.5 * intr.width}, {0.0, round6(focal), 0.5 * intr.height}, {0.0, 0.0, 1.0}};
+    cam["near_m"] = intr.near_clip;
+    cam["far_m"] = intr.far_clip;
+    const Eigen::Vector3d t = spec.camera_mount.translation();
+    const Eigen::Vector3d axis = spec.camera_mount.linear().col(0);
+    cam["mount"] = {{"position_m", {round6(t.x()), round6(t.y()), round6(t.z())}},
+                    {"pitch_deg", round6(std::asin(std::clamp(axis.z(), -1.0, 1.0)) * 180.0 / kPi)}};
+    cam["convention"] =
+        "pinhole, square pixels; pixel (0,0) = top-left corner of the top-left pixel; u = cx - fx*Y/X, "
+        "v = cy - fy*Z/X for a point (X forward, Y left, Z up) in the camera frame (OpenCV K applies to "
+        "x_cv = -Y, y_cv = -Z, z_cv = X)";
+  }
+  {
+    auto& levels = doc["levels"];
+    levels = nlohmann::ordered_json::array();
+    for (const auto& l : spec.levels)
+      levels.push_back({{"name", l.name}, {"spec", to_string(l.effects)}, {"effects", effects_json(l.effects)}});
+  }
+  {
+    auto& classes = doc["label_classes"];
+    const std::pair<int, const char*> names[] = {{0, "none"},       {1, "static"},     {2, "floor (instance = room id, 0 corridor)"},
+                                                 {3, "door frame (instance = door index)"},
+                                                 {4, "door panel (instance = door index)"},
+                                                 {5, "lamp (instance = light index)"},
+                                                 {6, "object (instance = object index)"}};
+    classes = nlohmann::ordered_json::array();
+    for (const auto& [id, name] : names) classes.push_back({{"class", id}, {"name", name}});
+    doc["label_encoding"] = "16-bit PNG, value = class * 1000 + instance";
+    doc["depth_encoding"] = "16-bit PNG, millimetres along the optical axis (z-depth), 0 = nothing";
+  }
+  const int closed_category = static_cast<int>(office.doors.size()) + 1;
+  {
+    auto& cats = doc["categories"];
+    cats = nlohmann::ordered_json::array();
+    for (std::size_t d = 0; d < office.doors.size(); ++d) {
+      const world::Door& door = office.doors[d];
+      const world::Room& room = office.rooms[static_cast<std::size_t>(door.room_index)];
+      cats.push_back({{"id", static_cast<int>(d) + 1},
+                      {"name", colour_name(room.colour) + " door"},
+                      {"supercategory", "door"},
+                      {"door", d},
+                      {"room", room.id},
+                      {"room_name", room.name},
+                      {"colour", {room.colour.r, room.colour.g, room.colour.b}},
+                      {"hue_deg", round6(hue_of(room.colour))},
+                      {"closed", false}});
+    }
+    cats.push_back({{"id", closed_category}, {"name", "closed door"}, {"supercategory", "door"}, {"door", -1},
+                    {"room", 0}, {"room_name", ""}, {"colour", {0.0, 0.0, 0.0}}, {"hue_deg", 0.0}, {"closed", true}});
+  }
+
+  OsmesaCamera camera(office);
+  world::SceneState scene;
+  scene.light_on.assign(office.lights.size(), true);
+  scene.object_motion.assign(office.objects.size(), Eigen::Isometry3d::Identity());
+  LabelledFrame frame;
+  std::vector<std::uint16_t> depth_mm;
+  Image noisy;
+  auto& frames_json = doc["frames"] = nlohmann::ordered_json::array();
+  auto& images_json = doc["images"] = nlohmann::ordered_json::array();
+  auto& annotations_json = doc["annotations"] = nlohmann::ordered_json::array();
+  DatasetSummary summary;
+  int annotation_id = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const DatasetPose& pose = poses[i];
+    scene.door_open = pose.door_open;
+    const Eigen::Isometry3d base = Eigen::Translation3d(pose.base.x, pose.base.y, 0.0) *
+                                   Eigen::AngleAxisd(pose.base.theta, Eigen::Vector3d::UnitZ());
+    const Eigen::Isometry3d camera_to_world = base * spec.camera_mount;
+    camera.capture_labelled(scene, camera_to_world, intr, frame);
+    const std::string name = frame_name(static_cast<int>(i));
+    write_png16(frame.labels, intr.width, intr.height, out / "labels" / name);
+    depth_mm.resize(frame.depth.size());
+    for (std::size_t k = 0; k < frame.depth.size(); ++k)
+      depth_mm[k] = static_cast<std::uint16_t>(std::clamp(std::lround(frame.depth[k] * 1000.0), 0L, 65535L));
+    write_png16(depth_mm, intr.width, intr.height, out / "depth" / name);
+    if (spec.previews) write_png(label_preview(frame.labels, intr.width, intr.height, office), out / "previews" / name);
+
+    nlohmann::ordered_json f;
+    f["id"] = i + 1;
+    f["pose"] = {round6(pose.base.x), round6(pose.base.y), round6(pose.base.theta)};
+    nlohmann::ordered_json m = nlohmann::ordered_json::array();
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) m.push_back(round6(camera_to_world.matrix()(r, c)));
+    f["camera_to_world"] = m;
+    f["doors_open"] = pose.door_open;
+    f["label_file"] = "labels/" + name;
+    f["depth_file"] = "depth/" + name;
+    frames_json.push_back(std::move(f));
+
+    for (std::size_t l = 0; l < spec.levels.size(); ++l) {
+      const EffectLevel& level = spec.levels[l];
+      noisy = frame.colour;
+      Rng noise = effects_stream(spec.seed, i, level.name);
+      apply_effects(level.effects, noisy, noise);
+      const std::string file = "images/" + level.name + "/" + name;
+      write_png(noisy, out / file);
+      const int image_id = static_cast<int>(i * spec.levels.size() + l) + 1;
+      images_json.push_back({{"id", image_id},
+                             {"frame_id", i + 1},
+                             {"file_name", file},
+                             {"width", intr.width},
+                             {"height", intr.height},
+                             {"level", level.name},
+                             {"label_file", "labels/" + name},
+                             {"depth_file", "depth/" + name}});
+      ++summary.images;
+      for (const DoorInView& d : frame.doors) {
+        nlohmann::ordered_json a;
+        a["id"] = ++annotation_id;
+        a["image_id"] = image_id;
+        a["category_id"] = d.open ? d.door + 1 : closed_category;
+        a["bbox"] = {d.box.x0, d.box.y0, d.box.width(), d.box.height()};
+        a["area"] = d.pixels;
+        a["iscrowd"] = 0;
+        a["door"] = d.door;
+        a["room"] = d.room;
+        a["open"] = d.open;
+        a["pixels"] = d.pixels;
+        a["unoccluded_pixels"] = d.unoccluded_pixels;
+        a["visible_fraction"] = round6(d.visible_fraction);
+        a["truncation"] = round6(d.truncation);
+        a["occlusion"] = round6(d.occlusion);
+        a["distance_m"] = round6(d.distance);
+        a["range_m"] = round6(d.range);
+        a["bearing_rad"] = round6(d.bearing);
+        a["viewing_angle_rad"] = round6(d.viewing_angle);
+        a["from_room"] = d.from_room;
+        annotations_json.push_back(std::move(a));
+        ++summary.annotations;
+      }
+    }
+    ++summary.frames;
+  }
+  // Last and atomic: a folder with annotations.json is a whole dataset.
+  const std::string text = doc.dump(1) + "\n";
+  const auto tmp = out / ".annotations.json.tmp";
+  {
+    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
+    file << text;
+    if (!file.flush()) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, out / "annotations.json");
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return summary;
+}
+
+}  // namespace officebot::render

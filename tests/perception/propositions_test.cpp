@@ -1,0 +1,252 @@
+// Tests engine/perception/src/propositions.cpp: the Perceiver's propositions from hand-made
+// sensor readings, and from frames rendered along scripted paths (odometry = the scripted pose).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "officebot/behaviour/loader.hpp"
+#include "officebot/perception/propositions.hpp"
+#include "officebot/render/camera.hpp"
+#include "officebot/world/world.hpp"
+#include "support/paths.hpp"
+
+namespace officebot::perception {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct Rig {
+  world::OfficeModel office = world::load_office(test::asset("office/office.yaml"));
+  robot::RobotModel khepera = robot::load_robot(test::asset("robots/khepera2.yaml"));
+  std::shared_ptr<const behaviour::Vocabulary> vocab =
+      behaviour::load_vocabulary(test::asset("networks/propositions.yaml"), test::asset("networks/primitives.yaml"));
+  PerceptionConfig config = load_perception_config(test::asset("networks/perception.yaml"));
+  world::World world{office};
+  render::OsmesaCamera camera{office};
+  DoorDetector detector{office, khepera.camera, config.detector};
+
+  Findings look(const robot::Pose2& p) {
+    const Eigen::Isometry3d base = Eigen::Translation3d(p.x, p.y, 0.0) * Eigen::AngleAxisd(p.theta, Eigen::Vector3d::UnitZ());
+    return detector.detect(camera.capture(world.scene(), base * khepera.camera_mount, khepera.camera));
+  }
+  bool is(const Perceiver& p, const char* name) const { return p.propositions()[vocab->propositions.id(name)]; }
+};
+
+Rig& rig() {
+  static Rig r;
+  return r;
+}
+
+SensorInput quiet() {
+  SensorInput in;
+  in.light.fill(5);
+  return in;
+}
+
+TEST(PerceptionFile, ShippedFileLoadsAndBadKeysAreRefusedWithTheirLine) {
+  const PerceptionConfig& c = rig().config;
+  EXPECT_DOUBLE_EQ(c.thresholds.obstacle, 450);
+  EXPECT_DOUBLE_EQ(c.thresholds.under_light, 272);
+  EXPECT_DOUBLE_EQ(c.detector.hue_tolerance, 20);
+  try {
+    (void)parse_perception_config("format: officebot-perception/1\npropositions:\n  obstacel: 3\n", "p.yaml");
+    FAIL() << "no error";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.mark().line, 3);
+    EXPECT_NE(std::string(e.what()).find("obstacel"), std::string::npos);
+  }
+  EXPECT_THROW((void)parse_perception_config("format: officebot-perception/1\npropositions: {wall: 500, obstacle: 450}\n", "p.yaml"),
+               LoadError);
+}
+
+TEST(Perceiver, RefusesAVocabularyWithAPropositionItCannotCompute) {
+  Rig& r = rig();
+  behaviour::Vocabulary v = *r.vocab;
+  v.propositions.add({"door-smells", "camera", "", behaviour::Derivation::None, {}});
+  EXPECT_THROW(Perceiver(v, r.khepera, r.config), std::invalid_argument);
+}
+
+// IR thresholds: obstacle at 450 (≈ 20 mm), walls in following range from 85 up to 450.
+TEST(Perceiver, ObstaclesAndWallsFromIr) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  SensorInput in = quiet();
+  in.ir = {100, 0, 460, 0, 0, 500, 0, 0};
+  p.update(in);
+  EXPECT_TRUE(r.is(p, "obstacle-front"));
+  EXPECT_FALSE(r.is(p, "obstacle-left"));
+  EXPECT_TRUE(r.is(p, "obstacle-right"));
+  EXPECT_TRUE(r.is(p, "wall-left"));    // 100 ≥ 85
+  EXPECT_FALSE(r.is(p, "wall-right"));  // 500: dangerously close, not "in following range"
+  in.ir = {84, 449, 0, 0, 0, 0, 0, 0};
+  p.update(in);
+  EXPECT_FALSE(r.is(p, "wall-left"));
+  EXPECT_FALSE(r.is(p, "obstacle-left"));
+}
+
+// Light: seen 20 above ambient, ahead when sensor 2 or 3 is the brightest, under at 272; the
+// bearing is the readings' vector sum.
+TEST(Perceiver, LightPropositionsAndBearing) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::FindObjects, 2, false});
+  SensorInput in = quiet();
+  in.light[1] = 24;  // 19 above ambient: not yet seen
+  p.update(in);
+  EXPECT_FALSE(r.is(p, "light-seen"));
+  in.light[1] = 60;
+  p.update(in);
+  EXPECT_TRUE(r.is(p, "light-seen"));
+  EXPECT_FALSE(r.is(p, "light-ahead"));
+  ASSERT_TRUE(p.percept().light);
+  EXPECT_NEAR(*p.percept().light, kPi / 4, 1e-9);  // only sensor 1 (+45°) above ambient
+  in.light = {5, 5, 280, 270, 5, 5, 5, 5};
+  p.update(in);
+  EXPECT_TRUE(r.is(p, "light-ahead"));
+  EXPECT_TRUE(r.is(p, "under-light"));
+  EXPECT_GT(*p.percept().light, 0.0);  // sensor 2 (+10°) reads more than 3 (−10°)
+}
+
+// Near the lamp while finding objects, the front IR echo is the object, not an obstacle.
+TEST(Perceiver, TheObjectNearTheLampIsNoObstacle) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  SensorInput in = quiet();
+  in.ir = {0, 0, 700, 650, 0, 0, 0, 0};
+  in.light = {5, 5, 280, 270, 5, 5, 5, 5};
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  p.update(in);
+  EXPECT_TRUE(r.is(p, "obstacle-front"));
+  EXPECT_FALSE(r.is(p, "object-near"));
+  p.set_target({Target::Kind::FindObjects, 2, false});
+  p.update(in);
+  EXPECT_FALSE(r.is(p, "obstacle-front"));
+  EXPECT_TRUE(r.is(p, "object-near"));  // 700 ≥ 400
+  ASSERT_TRUE(p.percept().object);
+  EXPECT_GT(*p.percept().object, 0.0);  // sensor 2 (left of the axis) reads more
+}
+
+// Fetch: handled once the gripper holds; deliver: once released under the light in the room.
+TEST(Perceiver, ObjectHandledFollowsTheMode) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  SensorInput in = quiet();
+  p.set_target({Target::Kind::FindObjects, 2, false});
+  in.arm_down = true;
+  in.object_present = true;
+  p.update(in);
+  EXPECT_TRUE(r.is(p, "object-near"));
+  EXPECT_TRUE(r.is(p, "arm-down"));
+  EXPECT_FALSE(r.is(p, "object-handled"));
+  in.grip_closed = true;
+  in.arm_down = false;
+  p.update(in);
+  EXPECT_TRUE(r.is(p, "object-held"));
+  EXPECT_TRUE(r.is(p, "object-handled"));
+
+  // Deliver: held under the light in room 1 (the floor ahead is room 1's), then released.
+  Perceiver q(*r.vocab, r.khepera, r.config);
+  q.set_target({Target::Kind::FindObjects, 1, true});
+  const Findings f = r.look({0.30, 1.00, kPi});
+  ASSERT_EQ(f.floor_room, 1);
+  in.findings = &f;
+  in.light = {5, 5, 290, 285, 5, 5, 5, 5};
+  q.update(in);
+  EXPECT_TRUE(r.is(q, "in-room"));
+  EXPECT_FALSE(r.is(q, "object-handled"));
+  in.grip_closed = false;
+  in.arm_down = true;
+  in.object_present = false;
+  q.update(in);
+  EXPECT_TRUE(r.is(q, "object-handled"));
+}
+
+// Driving east along the corridor past door 2 (x = 1.05 on the north wall): the frame's edges,
+// triangulated from the moving robot, put the door within 3 cm of its centre; door-seen comes
+// when the robot is beside it, not as soon as the colour shows.
+TEST(Perceiver, TheWantedDoorIsTriangulatedAndSeenWhenBesideIt) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  const Eigen::Vector2d door = r.office.doors[1].centre;
+  double first_seen_x = -1;
+  for (double x = 0.40; x <= 1.10; x += 0.005) {
+    SensorInput in = quiet();
+    const Findings f = r.look({x, 0.60, 0.0});
+    in.findings = &f;
+    in.odometry = {x, 0.60, 0.0};
+    p.update(in);
+    EXPECT_TRUE(r.is(p, "in-corridor")) << x;
+    if (r.is(p, "door-seen")) {
+      first_seen_x = x;
+      break;
+    }
+  }
+  ASSERT_GT(first_seen_x, 0);
+  ASSERT_TRUE(p.percept().door_at);
+  EXPECT_NEAR(p.percept().door_at->x(), door.x(), 0.03);
+  EXPECT_NEAR(p.percept().door_at->y(), door.y(), 0.03);
+  // Beside it: the door's bearing from there is at least door_abreast (0.9 rad) to the left.
+  EXPECT_GT(first_seen_x, door.x() - 0.15 / std::tan(0.9) - 0.03);
+  EXPECT_LT(first_seen_x, door.x());
+  ASSERT_TRUE(p.percept().door);
+  EXPECT_GT(*p.percept().door, 0.9);
+  EXPECT_FALSE(r.is(p, "door-centred"));
+}
+
+// Facing door 2 and driving through it: door-near latches the passage, the floor seen ahead
+// makes the belief "room 2" once the robot stands there (y ≈ 0.75), and at-goal-room follows
+// 0.10 m further.
+TEST(Perceiver, PassingTheDoorMakesTheRobotInTheRoom) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  const double x = r.office.doors[1].centre.x();
+  double near_y = -1, room_y = -1, goal_y = -1;
+  for (double y = 0.55; y <= 0.95; y += 0.004) {
+    SensorInput in = quiet();
+    const Findings f = r.look({x, y, kPi / 2});
+    in.findings = &f;
+    in.odometry = {x, y, kPi / 2};
+    p.update(in);
+    if (near_y < 0 && r.is(p, "door-near")) near_y = y;
+    if (room_y < 0 && r.is(p, "in-room")) {
+      room_y = y;
+      EXPECT_TRUE(r.is(p, "door-passed"));
+      EXPECT_FALSE(r.is(p, "in-corridor"));
+    }
+    if (goal_y < 0 && r.is(p, "at-goal-room")) goal_y = y;
+  }
+  ASSERT_GT(near_y, 0);
+  EXPECT_LT(near_y, 0.60);  // a door faced head-on 0.15 m away is near at once
+  EXPECT_NEAR(room_y, 0.75, 0.03);
+  EXPECT_NEAR(goal_y - room_y, 0.10, 0.01);
+  EXPECT_EQ(p.percept().room, 2);
+}
+
+// Another room's floor (room 1 while going to room 2) is "in another room": neither in-room nor
+// in-corridor, and the exit bearing points at room 1's door.
+TEST(Perceiver, InAnotherRoomTheExitIsItsOwnDoor) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  SensorInput in = quiet();
+  const Eigen::Vector2d door = r.office.doors[0].centre;  // (0.55, 0.75)
+  const robot::Pose2 at{0.40, 0.98, -1.2};
+  const Findings f = r.look(at);
+  ASSERT_NE(f.door(1), nullptr);
+  in.findings = &f;
+  in.odometry = at;
+  p.update(in);
+  EXPECT_FALSE(r.is(p, "in-room"));
+  EXPECT_FALSE(r.is(p, "in-corridor"));
+  EXPECT_EQ(p.percept().room, 1);
+  ASSERT_TRUE(p.percept().exit);
+  const double truth = std::remainder(std::atan2(door.y() - at.y, door.x() - at.x) - at.theta, 2 * kPi);
+  EXPECT_NEAR(*p.percept().exit, truth, 0.12);
+}
+
+}  // namespace
+}  // namespace officebot::perception

@@ -1,0 +1,57 @@
+#pragma once
+// Runs real delivery episodes (Bullet + OSMesa + OpenCV + behaviour networks) for the sim tests.
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "officebot/behaviour/loader.hpp"
+#include "officebot/render/camera.hpp"
+#include "officebot/sim/delivery.hpp"
+#include "support/paths.hpp"
+
+namespace officebot::sim::test {
+
+/// The shipped office, robot, module set and perception file, loaded once.
+struct Assets {
+  world::OfficeModel office = world::load_office(officebot::test::asset("office/office.yaml"));
+  robot::RobotModel khepera = robot::load_robot(officebot::test::asset("robots/khepera2.yaml"));
+  behaviour::ModuleSet modules = behaviour::load_module_set(officebot::test::asset("networks/paper.yaml"));
+  perception::PerceptionConfig perception =
+      perception::load_perception_config(officebot::test::asset("networks/perception.yaml"));
+};
+
+inline const Assets& assets() {
+  static const Assets a;
+  return a;
+}
+
+struct Run {
+  DeliveryResult result;
+  std::string trace;
+};
+
+/// One delivery from `start` (a start pose name of the office) with its own world and camera.
+inline Run deliver(int from, int to, std::uint64_t seed, long max_steps, const std::string& start = "corridor") {
+  const Assets& a = assets();
+  const auto* s = a.office.start(start);
+  world::World world(a.office);
+  robot::Robot robot(a.khepera, world, {s->pose.x(), s->pose.y(), s->pose.z()});
+  render::OsmesaCamera camera(a.office);
+  const perception::DoorDetector detector(a.office, a.khepera.camera, a.perception.detector);
+  perception::Perceiver perceiver(a.modules.vocabulary(), a.khepera, a.perception);
+  behaviour::ModuleSet modules = a.modules;  // copies share the model, own their state
+  const MotorPrimitives primitives(modules.vocabulary().primitives, a.khepera);
+  FixedSubGoals goals = FixedSubGoals::delivery(from, to);
+  std::ostringstream text;
+  DeliveryCsvTrace trace(text);
+  DeliveryConfig config;
+  config.seed = seed;
+  config.max_steps = max_steps;
+  Run run;
+  run.result = run_delivery({world, robot, camera, detector, perceiver, modules, primitives, goals}, {from, to}, config,
+                            {&trace});
+  run.trace = text.str();
+  return run;
+}
+
+}  // namespace officebot::sim::test

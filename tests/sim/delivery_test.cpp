@@ -1,0 +1,97 @@
+// Tests engine/sim/src/delivery.cpp: the fixed sub-goal list, and real delivery episodes
+// (Bullet, OSMesa, OpenCV, the behaviour networks) from the corridor.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "delivery_support.hpp"
+
+namespace officebot::sim {
+namespace {
+
+constexpr long kCap = 12000;
+
+std::vector<std::string> labels(const DeliveryResult& r) {
+  std::vector<std::string> out;
+  for (const auto& m : r.modules) out.push_back(m.label);
+  return out;
+}
+
+TEST(FixedSubGoals, ADeliveryIsFourSubGoalsAdvancedByAchievement) {
+  FixedSubGoals goals = FixedSubGoals::delivery(2, 1);
+  SubGoalUpdate u = goals.check({1, 0, {}});
+  EXPECT_TRUE(u.changed);
+  ASSERT_TRUE(u.active);
+  EXPECT_EQ(u.active->label(), "go-to-room 2");
+  EXPECT_EQ(u.active->bindings(), (std::vector<behaviour::Binding>{{"room", "2"}}));
+  EXPECT_EQ(u.records, (std::vector<std::string>{"activate go-to-room 2"}));
+  u = goals.check({2, 0, {}});
+  EXPECT_FALSE(u.changed);
+  // A closed door is noted but does not change a fixed list.
+  u = goals.check({3, 0, {{SubGoalEvent::Kind::DoorClosed, 2}}});
+  EXPECT_FALSE(u.changed);
+  EXPECT_EQ(u.records.size(), 1u);
+  const std::vector<std::string> expected{"find-objects fetch 2", "go-to-room 1", "find-objects deliver 1"};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    u = goals.check({10 + static_cast<long>(i), 2, {{SubGoalEvent::Kind::Achieved, 0}}});
+    EXPECT_TRUE(u.changed);
+    ASSERT_TRUE(u.active);
+    EXPECT_EQ(u.active->label(), expected[i]);
+    EXPECT_FALSE(u.finished);
+  }
+  EXPECT_EQ(u.active->bindings(), (std::vector<behaviour::Binding>{{"mode", "deliver"}}));
+  EXPECT_EQ(u.active->target(), (perception::Target{perception::Target::Kind::FindObjects, 1, true}));
+  u = goals.check({20, 1, {{SubGoalEvent::Kind::Achieved, 0}}});
+  EXPECT_TRUE(u.finished);
+  EXPECT_FALSE(u.active);
+}
+
+TEST(Delivery, ObjectAndPlaceOfEachRoomComeFromTheOffice) {
+  const auto& office = test::assets().office;
+  for (int room = 1; room <= 4; ++room) {
+    const int o = object_of_room(office, room), p = place_of_room(office, room);
+    ASSERT_GE(o, 0);
+    ASSERT_GE(p, 0);
+    EXPECT_EQ(office.objects[o].id, "parcel" + std::to_string(room));
+    EXPECT_EQ(office.places[p].room, room);
+  }
+  EXPECT_EQ(object_of_room(office, 9), -1);
+}
+
+// The delivery: room 2 to room 1 from the corridor start, seed 1.
+TEST(Delivery, TwoToOneFromTheCorridorSucceeds) {
+  const test::Run run = test::deliver(2, 1, 1, kCap);
+  const DeliveryResult& r = run.result;
+  EXPECT_TRUE(r.success) << r.outcome;
+  EXPECT_TRUE(r.finished);
+  EXPECT_LT(r.steps, kCap);
+  EXPECT_EQ(labels(r), (std::vector<std::string>{"go-to-room 2", "find-objects fetch 2", "go-to-room 1",
+                                                 "find-objects deliver 1"}));
+  EXPECT_EQ(r.modules.front().step, 1);
+  EXPECT_TRUE(std::is_sorted(r.modules.begin(), r.modules.end(),
+                             [](const ModuleStart& a, const ModuleStart& b) { return a.step < b.step; }));
+  EXPECT_LE(r.object_distance, r.place_radius);
+  EXPECT_EQ(test::assets().office.objects[r.object].id, "parcel2");
+  // The object stands in room 1 at the end; the robot went into room 2 and room 1.
+  EXPECT_EQ(test::assets().office.room_at(r.object_position), 1);
+  EXPECT_EQ(r.path.size(), static_cast<std::size_t>(r.steps) + 1);
+  EXPECT_EQ(r.path_module.size(), static_cast<std::size_t>(r.steps));
+  // One trace row per step, plus the header.
+  EXPECT_EQ(std::count(run.trace.begin(), run.trace.end(), '\n'), r.steps + 1);
+  EXPECT_NE(run.trace.find("gripped parcel2"), std::string::npos);
+  EXPECT_NE(run.trace.find("achieved find-objects deliver 1"), std::string::npos);
+}
+
+// Determinism: the same seed gives a byte-identical trace; another seed changes the noise.
+TEST(Delivery, TheSameSeedGivesAByteIdenticalTrace) {
+  const test::Run a = test::deliver(4, 3, 7, 1500);
+  const test::Run b = test::deliver(4, 3, 7, 1500);
+  const test::Run c = test::deliver(4, 3, 8, 1500);
+  EXPECT_EQ(a.result.steps, 1500);
+  EXPECT_EQ(a.trace, b.trace);
+  EXPECT_NE(a.trace, c.trace);
+}
+
+}  // namespace
+}  // namespace officebot::sim

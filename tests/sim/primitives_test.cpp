@@ -1,0 +1,139 @@
+// Tests engine/sim/src/primitives.cpp: each motor primitive's control law on hand-made inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "officebot/behaviour/loader.hpp"
+#include "officebot/sim/primitives.hpp"
+#include "support/paths.hpp"
+
+namespace officebot::sim {
+namespace {
+
+struct Fixture {
+  std::shared_ptr<const behaviour::Vocabulary> vocab =
+      behaviour::load_vocabulary(test::asset("networks/propositions.yaml"), test::asset("networks/primitives.yaml"));
+  robot::RobotModel khepera = robot::load_robot(test::asset("robots/khepera2.yaml"));
+  MotorPrimitives primitives{vocab->primitives, khepera};
+  robot::SensorReadings ir{}, light{};
+  perception::Percept percept;
+
+  behaviour::Action action(const char* name, std::vector<double> parameters) const {
+    behaviour::Action a;
+    a.primitive = *vocab->primitives.find(name);
+    a.parameters = std::move(parameters);
+    return a;
+  }
+  MotorCommand run(const char* name, std::vector<double> parameters) const {
+    const behaviour::Action a = action(name, std::move(parameters));
+    return primitives.execute(&a, {ir, light, percept});
+  }
+};
+
+TEST(Primitives, NoActionOrADelegationStops) {
+  Fixture f;
+  EXPECT_EQ(f.primitives.execute(nullptr, {f.ir, f.light, f.percept}), MotorCommand{});
+  behaviour::Action delegate;
+  delegate.delegate = "navigate";
+  EXPECT_EQ(f.primitives.execute(&delegate, {f.ir, f.light, f.percept}), MotorCommand{});
+}
+
+TEST(Primitives, ForwardAndTurnSetTheWheels) {
+  Fixture f;
+  const MotorCommand fw = f.run("forward", {5});
+  EXPECT_DOUBLE_EQ(fw.left, 5);
+  EXPECT_DOUBLE_EQ(fw.right, 5);
+  const MotorCommand t = f.run("turn", {3});  // > 0 turns left: left wheel back, right forward
+  EXPECT_DOUBLE_EQ(t.left, -3);
+  EXPECT_DOUBLE_EQ(t.right, 3);
+  EXPECT_FALSE(t.arm_down.has_value());
+}
+
+// The IR calibration table inverted: 450 is 20 mm, 275 is 30 mm, halfway 362.5 is 25 mm.
+TEST(Primitives, IrDistanceInvertsTheCalibrationTable) {
+  Fixture f;
+  EXPECT_NEAR(f.primitives.ir_distance(450), 0.020, 1e-9);
+  EXPECT_NEAR(f.primitives.ir_distance(362.5), 0.025, 1e-9);
+  EXPECT_NEAR(f.primitives.ir_distance(1023), 0.008, 1e-9);
+  EXPECT_TRUE(std::isinf(f.primitives.ir_distance(0)));
+}
+
+// follow_wall right, wanted gap 30 mm, gain 150: sensor 5 (90° right, 24 mm off the axis) reads
+// 150 = 50 mm, so the gap is 50 + 24 - 35 = 39 mm, 9 mm too far: steer right by 150 · 0.009.
+TEST(Primitives, FollowWallSteersByTheGapError) {
+  Fixture f;
+  f.ir[5] = 150;
+  const MotorCommand c = f.run("follow_wall", {1, 0.03, 5, 150});
+  EXPECT_NEAR(c.left, 5 + 150 * 0.009, 1e-9);
+  EXPECT_NEAR(c.right, 5 - 150 * 0.009, 1e-9);
+  // The same wall on the left: steer left.
+  f.ir[5] = 0;
+  f.ir[0] = 150;
+  const MotorCommand l = f.run("follow_wall", {0, 0.03, 5, 150});
+  EXPECT_NEAR(l.left, 5 - 150 * 0.009, 1e-9);
+  EXPECT_NEAR(l.right, 5 + 150 * 0.009, 1e-9);
+  // No wall in range: curve gently towards the side (30 % of the speed).
+  f.ir[0] = 0;
+  const MotorCommand n = f.run("follow_wall", {1, 0.03, 5, 150});
+  EXPECT_NEAR(n.left - n.right, 2 * 0.3 * 5, 1e-9);
+}
+
+// approach_bearing door, speed 4, gain 6: bearing 0.1 rad left gives turn 0.6, forward 4·cos 0.1.
+TEST(Primitives, ApproachBearingSteersToThePerceivedBearing) {
+  Fixture f;
+  f.percept.door = 0.1;
+  const MotorCommand c = f.run("approach_bearing", {0, 4, 6});
+  EXPECT_NEAR(c.left, 4 * std::cos(0.1) - 0.6, 1e-9);
+  EXPECT_NEAR(c.right, 4 * std::cos(0.1) + 0.6, 1e-9);
+  // Behind: turn on the spot, bounded by max_turn.
+  f.percept.door = -2.5;
+  const MotorCommand b = f.run("approach_bearing", {0, 4, 6});
+  EXPECT_NEAR(b.left, f.primitives.max_turn, 1e-9);
+  EXPECT_NEAR(b.right, -f.primitives.max_turn, 1e-9);
+  // Out of view, last seen on the right: turn right at 2 rad/s for speed 0.
+  f.percept.door.reset();
+  f.percept.door_side = -1;
+  const MotorCommand s = f.run("approach_bearing", {0, 0, 6});
+  EXPECT_DOUBLE_EQ(s.left, 2);
+  EXPECT_DOUBLE_EQ(s.right, -2);
+  // The exit target reads the exit bearing.
+  f.percept.exit = -0.2;
+  const MotorCommand e = f.run("approach_bearing", {3, 0, 6});
+  EXPECT_NEAR(e.left, 1.2, 1e-9);
+  EXPECT_NEAR(e.right, -1.2, 1e-9);
+}
+
+// follow_light: left sensors (0, 1, 2, 7) above ambient 5 sum to 300, right (3, 4, 5, 6) to 100:
+// the wheels differ by gain · (300 − 100)/400.
+TEST(Primitives, FollowLightTurnsToTheBrighterSide) {
+  Fixture f;
+  f.light.fill(5);
+  f.light[1] = 205;
+  f.light[2] = 105;
+  f.light[3] = 105;
+  f.percept.light = 0.3;
+  const MotorCommand c = f.run("follow_light", {4, 5});
+  EXPECT_NEAR(c.right - c.left, 2 * 5 * 200.0 / 400.0, 1e-9);
+  EXPECT_NEAR(0.5 * (c.left + c.right), 4 * std::cos(0.3), 1e-9);
+}
+
+TEST(Primitives, GripperPrimitivesStopTheWheels) {
+  Fixture f;
+  const MotorCommand down = f.run("arm_down", {});
+  EXPECT_EQ(down, (MotorCommand{0, 0, true, false}));
+  const MotorCommand grip = f.run("grip", {});
+  EXPECT_EQ(grip, (MotorCommand{0, 0, false, true}));
+  const MotorCommand release = f.run("release", {});
+  EXPECT_EQ(release, (MotorCommand{0, 0, true, false}));
+}
+
+TEST(Primitives, AnUnknownPrimitiveIsRefusedAtConstruction) {
+  Fixture f;
+  behaviour::Primitives extra = f.vocab->primitives;
+  extra.add({"dance", "", {}});
+  EXPECT_THROW(MotorPrimitives(extra, f.khepera), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace officebot::sim
