@@ -1,7 +1,14 @@
 # The `officebot` command line: wires the libraries together, nothing else.
-add_executable(officebot main.cpp cli_common.cpp cmd_render.cpp cmd_drive.cpp cmd_episode.cpp)
-target_link_libraries(officebot PRIVATE officebot::sim officebot::perception officebot::behaviour officebot::render officebot::robot officebot::world
+add_executable(officebot main.cpp cli_common.cpp cmd_render.cpp cmd_drive.cpp cmd_episode.cpp cmd_lab.cpp lab_setup.cpp
+  cmd_frames.cpp cmd_perceive.cpp)
+target_link_libraries(officebot PRIVATE officebot::lab officebot::perception_eval officebot::sim officebot::perception officebot::behaviour officebot::render officebot::robot officebot::world
   CLI11::CLI11 nlohmann_json::nlohmann_json officebot_options)
 # Where the shipped assets are when no --office/--robot is given (overridden by OFFICEBOT_ASSETS).
 target_compile_definitions(officebot PRIVATE OFFICEBOT_DEFAULT_ASSETS="${PROJECT_SOURCE_DIR}/assets"
   OFFICEBOT_VERSION="${PROJECT_VERSION}")
+# Provenance of experiment runs: the versions of the libraries only the app links (lab_setup.cpp).
+pkg_check_modules(OFFICEBOT_BULLET_PC QUIET bullet)
+set_property(SOURCE lab_setup.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  OFFICEBOT_BULLET_VERSION="${OFFICEBOT_BULLET_PC_VERSION}" OFFICEBOT_OPENCV_VERSION="${OpenCV_VERSION}"
+  OFFICEBOT_ASSIMP_VERSION="${ASSIMP_VERSION}" OFFICEBOT_EIGEN_VERSION="${Eigen3_VERSION}"
+  OFFICEBOT_OSMESA_VERSION="${OSMESA_VERSION}")

@@ -25,5 +25,9 @@ void prepare_out_dir(const std::filesystem::path& dir);
 void add_render_command(CLI::App& app);
 void add_drive_command(CLI::App& app);
 void add_episode_command(CLI::App& app);
+/// validate, run, merge, report (cmd_lab.cpp).
+void add_lab_commands(CLI::App& app);
+void add_frames_command(CLI::App& app);
+void add_perceive_command(CLI::App& app);
 
 }  // namespace officebot::app

@@ -81,7 +81,7 @@ void run_episode_command(const EpisodeArgs& a) {
 
   // The path coloured by the sub-goal active on each segment, one legend entry per sub-goal.
   render::TopDownOptions figure_options;
-  figure_options.legend_width = 300;  // room for "find-objects deliver 4 (step 12345)"
+  figure_options.legend_width = 340;  // room for "find-objects deliver 4 (step 12345)"
   render::TopDownFigure figure(office, figure_options);
   const std::string task = std::to_string(a.from) + " -> " + std::to_string(a.to);
   std::vector<render::Trajectory> paths;

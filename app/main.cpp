@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   officebot::app::add_render_command(app);
   officebot::app::add_drive_command(app);
   officebot::app::add_episode_command(app);
+  officebot::app::add_lab_commands(app);
+  officebot::app::add_frames_command(app);
+  officebot::app::add_perceive_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -20,20 +20,23 @@ detector:
   floor_majority: 0.5       # share of the strip one class needs to decide
 propositions:
   # The wanted door: estimated position from bearing + ground-plane range of the blob's lower edge.
-  door_reach: 0.45          # m: door-seen only for a door estimated this close ...
-  door_abreast: 0.9         # rad: ... once it is this far to the side (the robot is beside it), or
-  door_facing_width: 0.5    # the door is faced head-on with a blob this wide
+  door_reach: 0.45          # m: door-seen once the frame's two edges are triangulated and the door is this close,
+  door_facing_width: 0.5    #   or when it is faced head-on with a blob this wide
   door_centred: 0.10        # rad: |bearing| of a centred door
   door_near_width: 0.75     # blob width for door-near (or the estimate within door_near_range):
   door_near_range: 0.10     #   m; the passage is latched from here
   door_edge_margin: 0.02    # a blob this close to the image's side is cut off: no bearing ray from it
-  door_spread: 0.12         # rad of ray directions needed to triangulate the frame's edges
+  door_spread: 0.10         # rad of ray directions needed to triangulate the frame's edges
+  door_min_aspect: 0.45     # blob width/height in pixels of a whole frame (a lone post is about 0.3)
+  door_ray_fade: 0.98       # each new ray scales the older ones by this (recent rays count more)
+  door_ground_range: 0.35   # m: closer than this the floor under the two posts gives the door, not the rays
+  door_ray_gate: 0.05       # m: a ray passing farther from a well-triangulated edge is ignored
   door_align: 0.6           # rad: the passage latches only with the heading this close to the door's normal
   door_pass_distance: 0.30  # m of odometry the passage (door-near, door-centred) stays latched
   door_memory: 0.6          # m travelled after which an unseen door estimate is dropped
   door_closed_width: 0.30   # black blob this wide, and
   door_closed_bearing: 0.35 # this centred (rad), faced from the corridor: door-closed
-  exit_standoff: 0.12       # m in front of the exit door, on its wall's normal: where leaving heads first
+  door_standoff: 0.12       # m in front of a door, on its wall's normal: where an approach heads first
   waypoint_radius: 0.03     # m: a remembered point counts as reached within this
   # Where the robot is: the floor class the camera saw, once the robot stands on that spot.
   floor_match_radius: 0.02  # m
@@ -45,7 +48,8 @@ propositions:
   under_light: 272          # max reading: under-light
   object_zone: 230          # max reading near the lamp: front IR echoes are the object, not obstacles
   # IR (10-bit readings).
-  obstacle: 450             # about 20 mm from the sensor: obstacle-front/left/right
+  obstacle: 450             # about 20 mm from the sensor: obstacle-front/left/right ...
+  obstacle_release: 350     # ... until the reading falls below this (about 25 mm): hysteresis
   wall: 85                  # about 95 mm from a side sensor: wall-left/right
   object_near: 400          # front sensors 2, 3: the object is within grip reach
   object_seen: 100          # front arc 1-4: steer to the object by IR

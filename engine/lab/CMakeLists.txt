@@ -2,7 +2,7 @@
 # (threads, shards, MPI), the results store, statistics, PLplot charts and the report.
 # It never includes render and knows no Bullet: the app registers the trial kinds and figure makers
 # that need them. The `abstract-tasks` kind (the planner without a simulator) is built in.
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++ plplot)
 find_package(Threads REQUIRED)
 
 add_library(officebot_lab
@@ -11,7 +11,6 @@ add_library(officebot_lab
   src/json_yaml.cpp
   src/spec.cpp
   src/registry.cpp
-  src/store.cpp
   src/tables.cpp
   src/charts.cpp
   src/figures.cpp
@@ -32,12 +31,14 @@ target_compile_definitions(officebot_lab PRIVATE OFFICEBOT_PLPLOT_VERSION="${PLP
 option(OFFICEBOT_WITH_MPI "Build the experiment runner with MPI when it is found" ON)
 
 if(OFFICEBOT_WITH_MPI)
-  find_package(MPI COMPONENTS C QUIET)
+  # The project enables only CXX, so the CXX component; only MPI's C API is used (no C++ bindings).
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX QUIET)
 endif()
-if(MPI_C_FOUND)
-  target_link_libraries(officebot_lab PRIVATE MPI::MPI_C)
+if(MPI_CXX_FOUND)
+  target_link_libraries(officebot_lab PRIVATE MPI::MPI_CXX)
   target_compile_definitions(officebot_lab PRIVATE OFFICEBOT_HAVE_MPI=1)
-  message(STATUS "officebot::lab: MPI ${MPI_C_VERSION} (mpiexec: ${MPIEXEC_EXECUTABLE})")
+  message(STATUS "officebot::lab: MPI ${MPI_CXX_VERSION} (mpiexec: ${MPIEXEC_EXECUTABLE})")
 else()
   message(STATUS "officebot::lab: no MPI; the runner is single-rank (shards still work)")
 endif()

@@ -19,6 +19,33 @@ void check(double v, const char* name, bool positive = false) {
                                 (positive ? "positive" : "non-negative") + " and finite");
 }
 
+// Standard normal deviates for image noise: Box-Muller in single precision on two 24-bit
+// uniforms from one 64-bit draw, both outputs used (about 3x faster than Rng::normal; the tails
+// end at 5.8 sigma, far beyond what 8-bit levels resolve).
+class ImageNoise {
+ public:
+  explicit ImageNoise(Rng& rng) : rng_(rng) {}
+  float operator()() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    const std::uint64_t x = rng_.next();
+    const float u1 = static_cast<float>((x >> 40) + 1) * 0x1p-24f;          // (0, 1]
+    const float u2 = static_cast<float>((x >> 16) & 0xffffffu) * 0x1p-24f;  // [0, 1)
+    const float r = std::sqrt(-2.0f * std::log(u1));
+    const float a = 6.28318530717958647692f * u2;
+    spare_ = r * std::sin(a);
+    has_spare_ = true;
+    return r * std::cos(a);
+  }
+
+ private:
+  Rng& rng_;
+  float spare_ = 0;
+  bool has_spare_ = false;
+};
+
 std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -72,16 +99,18 @@ void apply_effects(const CameraEffects& e, Image& image, Rng& noise) {
   }
   // 5-6. Shot and read noise, per value in row-major order.
   if (e.shot_gain > 0 || e.gaussian_sigma > 0) {
+    ImageNoise normal(noise);
+    const auto shot = static_cast<float>(e.shot_gain), read = static_cast<float>(e.gaussian_sigma);
     for (std::size_t i = 0; i < n; ++i) {
-      double x = v[i];
-      if (e.shot_gain > 0) x += std::sqrt(e.shot_gain * std::max(x, 0.0)) * noise.normal();
-      if (e.gaussian_sigma > 0) x += e.gaussian_sigma * noise.normal();
-      v[i] = static_cast<float>(x);
+      float x = v[i];
+      if (shot > 0) x += std::sqrt(shot * std::max(x, 0.0f)) * normal();
+      if (read > 0) x += read * normal();
+      v[i] = x;
     }
   }
   // 7. Quantise.
   for (std::size_t i = 0; i < n; ++i)
-    image.rgb[i] = static_cast<std::uint8_t>(std::clamp(std::lround(static_cast<double>(v[i])), 0L, 255L));
+    image.rgb[i] = static_cast<std::uint8_t>(std::clamp(std::lround(v[i]), 0L, 255L));
 }
 
 CameraEffects parse_effects(const std::string& spec) {

@@ -25,7 +25,7 @@ const Rgba kGrid{225, 225, 225, 255};
 const Rgba kLegendFrame{160, 160, 160, 255};
 
 constexpr int kTitleHeight = 36;
-constexpr int kLeft = 58, kRight = 14, kTop = 34, kBottom = 48;  // inside a panel, around the plot
+constexpr int kLeft = 58, kRight = 14, kTop = 46, kBottom = 48;  // inside a panel, around the plot
 
 // Tick step: 1, 2 or 5 times a power of ten, for about `n` ticks over `span`.
 double nice_step(double span, int n) {
@@ -164,7 +164,7 @@ struct ChartFigure::Impl {
     c.rect({lo.x() - 1, hi.y() - 1}, {hi.x(), hi.y() + 1}, kAxis);
     // Labels: title above, y label above the axis (left-aligned), x label under the ticks.
     if (!p.title.empty()) c.text(large, 1, {lo.x(), origin.y() + 4 + large.ascent}, p.title, kInk);
-    if (!p.y_label.empty()) c.text(small, 0, {lo.x() - 4, lo.y() - 6}, p.y_label, kAxis);
+    if (!p.y_label.empty()) c.text(small, 0, {origin.x() + 8, lo.y() - 12}, p.y_label, kAxis);
     if (!p.x_label.empty())
       c.text(small, 0, {0.5 * (lo.x() + hi.x()) - 0.5 * small.text_width(p.x_label), hi.y() + 20 + 2 * small.ascent},
              p.x_label, kAxis);

@@ -225,14 +225,16 @@ std::vector<DatasetPose> make_poses(const world::OfficeModel& office, const Pose
     if (static_cast<int>(points.size()) * kHeadings >= spec.count) break;
     spacing *= 0.85;
   }
-  const std::size_t total = points.size() * kHeadings;
-  if (total == 0) throw std::runtime_error("poses: no free floor on the grid");
-  const std::size_t n = std::min(total, static_cast<std::size_t>(spec.count));
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = n == 1 ? 0 : i * (total - 1) / (n - 1);
-    const Eigen::Vector2d& p = points[j / kHeadings];
-    const double heading = -kPi + 2 * kPi * static_cast<double>(j % kHeadings) / kHeadings;
-    out.push_back({{p.x(), p.y(), heading}, door_states(office, spec, static_cast<int>(i))});
+  if (points.empty()) throw std::runtime_error("poses: no free floor on the grid");
+  // Evenly spaced positions (first and last included), each with all eight headings.
+  const std::size_t wanted = static_cast<std::size_t>(spec.count);
+  const std::size_t m = std::min(points.size(), (wanted + kHeadings - 1) / kHeadings);
+  for (std::size_t i = 0; i < m && out.size() < wanted; ++i) {
+    const Eigen::Vector2d& p = points[m == 1 ? 0 : i * (points.size() - 1) / (m - 1)];
+    for (int k = 0; k < kHeadings && out.size() < wanted; ++k) {
+      const double heading = -kPi + 2 * kPi * k / kHeadings;
+      out.push_back({{p.x(), p.y(), heading}, door_states(office, spec, static_cast<int>(out.size()))});
+    }
   }
   return out;
 }
@@ -347,9 +349,11 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
   LabelledFrame frame;
   std::vector<std::uint16_t> depth_mm;
   Image noisy;
-  auto& frames_json = doc["frames"] = nlohmann::ordered_json::array();
-  auto& images_json = doc["images"] = nlohmann::ordered_json::array();
-  auto& annotations_json = doc["annotations"] = nlohmann::ordered_json::array();
+  // Filled separately: ordered_json keeps its keys in a vector, so references into `doc` would
+  // not survive the insertion of the next key.
+  nlohmann::ordered_json frames_json = nlohmann::ordered_json::array();
+  nlohmann::ordered_json images_json = nlohmann::ordered_json::array();
+  nlohmann::ordered_json annotations_json = nlohmann::ordered_json::array();
   DatasetSummary summary;
   int annotation_id = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -423,6 +427,9 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
     }
     ++summary.frames;
   }
+  doc["frames"] = std::move(frames_json);
+  doc["images"] = std::move(images_json);
+  doc["annotations"] = std::move(annotations_json);
   // Last and atomic: a folder with annotations.json is a whole dataset.
   const std::string text = doc.dump(1) + "\n";
   const auto tmp = out / ".annotations.json.tmp";

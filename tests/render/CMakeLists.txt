@@ -5,3 +5,8 @@ target_include_directories(officebot_render_test PRIVATE ${PROJECT_SOURCE_DIR}/t
 # Regenerating the golden image: OFFICEBOT_REGENERATE_GOLDEN=1 ./officebot_render_test (docs/rendering.md).
 target_compile_definitions(officebot_render_test PRIVATE
   OFFICEBOT_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/data/golden")
+# Ground truth beside the camera frame, camera effects, labelled datasets and charts.
+officebot_add_test(officebot_render_truth_test
+  SOURCES labels_test.cpp camera_effects_test.cpp dataset_test.cpp
+  LIBS officebot::render officebot::robot)
+target_include_directories(officebot_render_truth_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

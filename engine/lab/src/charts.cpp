@@ -131,48 +131,53 @@ void bar_chart(const fs::path& png, const Bars& bars, Size size) {
   const std::size_t n = bars.labels.size();
   if (bars.mean.size() != n) throw std::invalid_argument("bar_chart: one mean per label");
   double hi = 0, lo = 0;
+  bool any_paper = false;
   auto see = [&](double v) {
     if (std::isfinite(v)) hi = std::max(hi, v), lo = std::min(lo, v);
   };
   for (std::size_t i = 0; i < n; ++i) {
     see(bars.mean[i]);
     if (i < bars.high.size()) see(bars.high[i]);
-    if (i < bars.paper.size()) see(bars.paper[i]);
+    if (i < bars.paper.size() && std::isfinite(bars.paper[i])) see(bars.paper[i]), any_paper = true;
   }
-  const auto [y0, y1] = nice_range(lo, hi * 1.12, true);
+  const auto [y0, y1] = nice_range(lo, hi * 1.15, true);
   Page page(png, size);
   plstream& p = *page;
   p.vpor(0.1, 0.96, 0.12, 0.9);
   p.wind(0, static_cast<double>(n), y0, y1);
   frame(p, "bc", "bcnstv", "", bars.ylabel, bars.title);
-  bool any_paper = false;
+  // With the paper's numbers: ours (one colour) and the paper's (grey) side by side per label.
+  const double w = any_paper ? 0.34 : 0.6;
+  constexpr int kPaperFill = 10;
   for (std::size_t i = 0; i < n; ++i) {
     const double c = static_cast<double>(i) + 0.5;
-    p.col0(series_colour(i));
-    if (std::isfinite(bars.mean[i])) rect(p, c - 0.3, c + 0.3, 0, bars.mean[i]);
-    p.col0(kInk);
-    if (std::isfinite(bars.mean[i])) outline(p, c - 0.3, c + 0.3, 0, bars.mean[i]);
+    const double ours = any_paper ? c - 0.18 : c;
+    const double theirs = c + 0.18;
+    if (std::isfinite(bars.mean[i])) {
+      p.col0(any_paper ? series_colour(0) : series_colour(i));
+      rect(p, ours - w / 2, ours + w / 2, 0, bars.mean[i]);
+      p.col0(kInk);
+      outline(p, ours - w / 2, ours + w / 2, 0, bars.mean[i]);
+    }
+    double top = bars.mean[i];
     if (i < bars.low.size() && i < bars.high.size() && std::isfinite(bars.low[i]) && std::isfinite(bars.high[i])) {
-      PLFLT x[1] = {c}, lo_[1] = {bars.low[i]}, hi_[1] = {bars.high[i]};
+      PLFLT x[1] = {ours}, lo_[1] = {bars.low[i]}, hi_[1] = {bars.high[i]};
       p.width(2);
       p.erry(1, x, lo_, hi_);
       p.width(1);
+      top = bars.high[i];
     }
-    if (std::isfinite(bars.mean[i])) {
-      p.ptex(c, bars.mean[i] + 0.02 * (y1 - y0), 1, 0, 1.15, fmt(bars.mean[i]).c_str());
-    }
+    if (std::isfinite(bars.mean[i])) p.ptex(ours, top + 0.015 * (y1 - y0), 1, 0, 0.5, fmt(bars.mean[i]).c_str());
     if (i < bars.paper.size() && std::isfinite(bars.paper[i])) {
-      any_paper = true;
-      p.col0(kPaper);
-      PLFLT x[1] = {c + 0.36}, y[1] = {bars.paper[i]};
-      p.schr(0, 1.3);
-      p.string(1, x, y, "#(2867)");
-      p.schr(0, 0.9);
+      p.col0(kPaperFill);
+      rect(p, theirs - w / 2, theirs + w / 2, 0, bars.paper[i]);
       p.col0(kInk);
+      outline(p, theirs - w / 2, theirs + w / 2, 0, bars.paper[i]);
+      p.ptex(theirs, bars.paper[i] + 0.015 * (y1 - y0), 1, 0, 0.5, fmt(bars.paper[i]).c_str());
     }
     p.mtex("b", 1.5, (static_cast<double>(i) + 0.5) / static_cast<double>(n), 0.5, bars.labels[i].c_str());
   }
-  if (any_paper) legend(p, {"ours: mean, 95 % CI", bars.paper_label}, {series_colour(0), kPaper}, false, {false, true});
+  if (any_paper) legend(p, {"ours: mean, 95 % CI", bars.paper_label}, {series_colour(0), kPaperFill}, false);
   page.close();
 }
 
@@ -239,21 +244,20 @@ void heatmap_chart(const fs::path& png, const Heatmap& map, Size size) {
   p.scmap1l(true, 2, pos, r, g, b);
   p.vpor(0.14, 0.84, 0.12, 0.9);
   p.wind(0, nx, 0, ny);
-  // PLplot's image takes data[x][y]; NaN cells are drawn as blanks (outside [zmin, zmax]).
-  std::vector<std::vector<PLFLT>> cols(static_cast<std::size_t>(nx), std::vector<PLFLT>(static_cast<std::size_t>(ny)));
-  std::vector<const PLFLT*> rows(static_cast<std::size_t>(nx));
+  // One filled cell per value, coloured from cmap1 by its place in [lo, hi]; NaN cells stay blank.
   for (PLINT x = 0; x < nx; ++x) {
     for (PLINT y = 0; y < ny; ++y) {
       const double v = map.values[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)];
-      cols[static_cast<std::size_t>(x)][static_cast<std::size_t>(y)] = std::isfinite(v) ? v : lo - (hi - lo);
+      if (!std::isfinite(v)) continue;
+      p.col1((v - lo) / (hi - lo));
+      rect(p, x, x + 1, y, y + 1);
     }
-    rows[static_cast<std::size_t>(x)] = cols[static_cast<std::size_t>(x)].data();
   }
-  p.image(rows.data(), nx, ny, 0, nx, 0, ny, lo, hi, lo, hi, 0, nx, 0, ny);
   p.col0(kInk);
   p.box("bc", 1, 0, "bc", 1, 0);
   p.lab(map.xlabel.c_str(), map.ylabel.c_str(), map.title.c_str());
   for (PLINT x = 0; x < nx; ++x) {
+    p.col0(kInk);
     p.mtex("b", 1.5, (x + 0.5) / nx, 0.5, map.xs[static_cast<std::size_t>(x)].c_str());
     for (PLINT y = 0; y < ny; ++y) {
       const double v = map.values[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)];
@@ -274,7 +278,7 @@ void heatmap_chart(const fs::path& png, const Heatmap& map, Size size) {
   PLINT n_values[1] = {2};
   PLFLT range[2] = {lo, hi};
   const PLFLT* values[1] = {range};
-  p.colorbar(&w, &h, PL_COLORBAR_IMAGE, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT, 0.02, 0, 0.04,
+  p.colorbar(&w, &h, PL_COLORBAR_GRADIENT, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT, 0.02, 0, 0.04,
              0.8, 0, kInk, 1, 0, 0, 0, 0, 1, label_opts, labels, 1, axis, ticks, sub_ticks, n_values, values);
   page.close();
 }
@@ -318,7 +322,8 @@ void timeline_chart(const fs::path& png, const std::string& title, const std::st
   for (std::size_t i = 0; i < events.size(); ++i) {
     const auto& e = events[i];
     p.join(e.at, 0, e.at, n);
-    p.ptex(e.at, n + 0.04 * n * static_cast<double>(i % 3), 1, 0, 0, e.label.c_str());
+    // Vertical, hanging from the top edge, just right of its line.
+    p.ptex(e.at + 0.004 * end, n - 0.01 * n - 0.12 * static_cast<double>(i % 2), 0, 1, 1.0, e.label.c_str());
   }
   p.lsty(1);
   page.close();

@@ -71,8 +71,7 @@ std::vector<charts::Segment> timeline_segments(const json& trial) {
 }
 
 std::string run_label(const json& trial) {
-  return trial.at("variant").get<std::string>() + ", trial " + std::to_string(trial.at("index").get<int>()) +
-         " (seed " + std::to_string(trial.at("seed").get<std::uint64_t>()) + ")";
+  return trial.at("variant").get<std::string>() + ", trial " + std::to_string(trial.at("index").get<int>());
 }
 
 }  // namespace

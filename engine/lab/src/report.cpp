@@ -211,7 +211,7 @@ void write_report(const fs::path& dir, const Registry& registry) {
     }
     md << "## " << e.name << "\n\n";
     ht << "<section id=\"experiment-" << esc(e.name) << "\">\n<h2>" << esc(e.name) << "</h2>\n";
-    if (!e.description.empty()) md << e.description << "\n\n", ht << "<p>" << esc(e.description) << "</p>\n";
+    if (!e.description.empty() && e.description != plan.description) md << e.description << "\n\n", ht << "<p>" << esc(e.description) << "</p>\n";
     std::string variants;
     for (const auto& v : e.variants) variants += (variants.empty() ? "" : ", ") + v.name;
     const std::string line = "Kind `" + e.kind + "`, file `" + e.file + "`, seed " + std::to_string(e.seed) + ", " +

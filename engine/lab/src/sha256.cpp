@@ -64,7 +64,7 @@ std::string sha256_hex(std::string_view bytes) {
   for (; i + 64 <= bytes.size(); i += 64) compress(h, reinterpret_cast<const unsigned char*>(bytes.data() + i));
   // Padding: 0x80, zeros, the length in bits as a big-endian 64-bit number.
   unsigned char tail[128] = {};
-  const std::size_t rest = bytes.size() - i;
+  const std::size_t rest = (bytes.size() - i) & 63;  // < 64 by the loop above; the mask tells the compiler
   for (std::size_t j = 0; j < rest; ++j) tail[j] = static_cast<unsigned char>(bytes[i + j]);
   tail[rest] = 0x80;
   const std::size_t len = rest + 1 + 8 <= 64 ? 64 : 128;

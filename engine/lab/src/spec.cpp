@@ -153,9 +153,13 @@ struct Loader {
       if (vs.size() == 0) doc.fail(vs, "variants: the list is empty");
       for (const auto& v : vs) {
         doc.expect_map(v, {"name", "description", "params"});
-        Raw r{doc.string(v, "name"), doc.string_or(v, "description", ""), v["params"], v, json::object()};
+        // A fresh node (not the invalid one a missing key gives), so that it can be assigned later.
+        YAML::Node overrides;
+        if (v["params"]) overrides.reset(v["params"]);
+        Raw r{doc.string(v, "name"), doc.string_or(v, "description", ""), overrides, static_cast<const YAML::Node&>(v),
+              json::object()};
         if (!is_safe_name(r.name)) doc.fail(v["name"], "variant name '" + r.name + "': " + kNameRule);
-        if (r.overrides && !r.overrides.IsMap()) doc.fail(r.overrides, "params: expected a map of overrides");
+        if (!r.overrides.IsNull() && !r.overrides.IsMap()) doc.fail(r.overrides, "params: expected a map of overrides");
         raws.push_back(std::move(r));
       }
     } else {
@@ -179,11 +183,12 @@ struct Loader {
               Raw r = g;
               YAML::Node ov(YAML::NodeType::Map);
               detail::set_path(ov, path, value);
-              r.overrides = detail::merge(g.overrides ? g.overrides : YAML::Node(YAML::NodeType::Map), ov);
+              // reset() rebinds the handle; operator= would write through it into the shared node.
+              r.overrides.reset(detail::merge(g.overrides ? g.overrides : YAML::Node(YAML::NodeType::Map), ov));
               const std::string text = value.IsScalar() ? value.Scalar() : std::to_string(next.size());
               r.name += (r.sweep.empty() ? "@" : ",") + path + "=" + text;
               r.sweep[path] = detail::to_json(value);
-              r.mark = value;
+              r.mark.reset(static_cast<const YAML::Node&>(value));
               next.push_back(std::move(r));
             }
           }

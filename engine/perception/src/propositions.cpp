@@ -50,26 +50,29 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     }
   }
   if (const YAML::Node p = root["propositions"]) {
-    doc.expect_map(p, {"door_reach", "door_abreast", "door_facing_width", "door_centred", "door_near_width",
-                       "door_near_range", "door_edge_margin", "door_spread", "door_align", "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing",
-                       "exit_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
+    doc.expect_map(p, {"door_reach", "door_facing_width", "door_centred", "door_near_width",
+                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing",
+                       "door_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
-                       "obstacle", "wall", "object_near", "object_seen"});
+                       "obstacle", "obstacle_release", "wall", "object_near", "object_seen"});
     PropositionThresholds& t = c.thresholds;
     t.door_reach = doc.number_in_or(p, "door_reach", 0.01, 10, t.door_reach);
-    t.door_abreast = doc.number_in_or(p, "door_abreast", 0, kPi, t.door_abreast);
     t.door_facing_width = doc.number_in_or(p, "door_facing_width", 0, 1, t.door_facing_width);
     t.door_centred = doc.number_in_or(p, "door_centred", 0, kPi, t.door_centred);
     t.door_near_width = doc.number_in_or(p, "door_near_width", 0, 1, t.door_near_width);
     t.door_near_range = doc.number_in_or(p, "door_near_range", 0, 10, t.door_near_range);
     t.door_edge_margin = doc.number_in_or(p, "door_edge_margin", 0, 0.5, t.door_edge_margin);
     t.door_spread = doc.number_in_or(p, "door_spread", 0, kPi, t.door_spread);
+    t.door_min_aspect = doc.number_in_or(p, "door_min_aspect", 0, 100, t.door_min_aspect);
+    t.door_ray_gate = doc.number_in_or(p, "door_ray_gate", 0.001, 10, t.door_ray_gate);
+    t.door_ray_fade = doc.number_in_or(p, "door_ray_fade", 0, 1, t.door_ray_fade);
+    t.door_ground_range = doc.number_in_or(p, "door_ground_range", 0, 10, t.door_ground_range);
     t.door_align = doc.number_in_or(p, "door_align", 0, kPi, t.door_align);
     t.door_pass_distance = doc.number_in_or(p, "door_pass_distance", 0, 10, t.door_pass_distance);
     t.door_memory = doc.number_in_or(p, "door_memory", 0, 100, t.door_memory);
     t.door_closed_width = doc.number_in_or(p, "door_closed_width", 0, 1, t.door_closed_width);
     t.door_closed_bearing = doc.number_in_or(p, "door_closed_bearing", 0, kPi, t.door_closed_bearing);
-    t.exit_standoff = doc.number_in_or(p, "exit_standoff", 0, 1, t.exit_standoff);
+    t.door_standoff = doc.number_in_or(p, "door_standoff", 0, 1, t.door_standoff);
     t.waypoint_radius = doc.number_in_or(p, "waypoint_radius", 0.001, 1, t.waypoint_radius);
     t.floor_match_radius = doc.number_in_or(p, "floor_match_radius", 0.001, 1, t.floor_match_radius);
     t.floor_memory = static_cast<int>(doc.number_in_or(p, "floor_memory", 1, 100000, t.floor_memory));
@@ -79,9 +82,11 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.under_light = doc.number_in_or(p, "under_light", 0, 1e6, t.under_light);
     t.object_zone = doc.number_in_or(p, "object_zone", 0, 1e6, t.object_zone);
     t.obstacle = doc.number_in_or(p, "obstacle", 0, 1023, t.obstacle);
+    t.obstacle_release = doc.number_in_or(p, "obstacle_release", 0, 1023, t.obstacle_release);
     t.wall = doc.number_in_or(p, "wall", 0, 1023, t.wall);
     t.object_near = doc.number_in_or(p, "object_near", 0, 1023, t.object_near);
     t.object_seen = doc.number_in_or(p, "object_seen", 0, 1023, t.object_seen);
+    if (t.obstacle_release > t.obstacle) doc.fail(p, "obstacle_release must not exceed obstacle");
     if (t.wall >= t.obstacle) doc.fail(p, "wall must be below obstacle (a wall in following range is farther than an obstacle)");
   }
   return c;
@@ -125,7 +130,6 @@ void Perceiver::set_target(const Target& target) {
   door_ = {};
   exit_ = {};
   exit_room_ = -1;
-  exit_waypoint_done_ = false;
   entered_at_.reset();
   in_room_at_start_ = false;
   first_update_ = true;
@@ -186,6 +190,10 @@ void Perceiver::update_place(const SensorInput& in) {
   for (std::size_t i = 0; i < n; ++i) {
     const FloorSample& s = floor_[(floor_next_ + n - 1 - i) % n];
     if ((s.at - here).norm() <= t.floor_match_radius) {
+      if (place_ == 0 && s.room > 0) {
+        if (entered_by_.size() <= static_cast<std::size_t>(s.room)) entered_by_.resize(s.room + 1);
+        entered_by_[s.room] = Eigen::Vector3d(odo_.x, odo_.y, odo_.theta);
+      }
       place_ = s.room;
       break;
     }
@@ -194,8 +202,11 @@ void Perceiver::update_place(const SensorInput& in) {
 
 std::optional<Eigen::Vector2d> Perceiver::door_normal(const DoorMemory& m) const {
   if (!m.at) return std::nullopt;
+  if (m.fixed_normal) return m.fixed_normal;
   Eigen::Vector2d along;
-  if (m.edge[0] && m.edge[1]) {
+  if (m.frame_close && m.frame_edges) {
+    along = (*m.frame_edges)[1] - (*m.frame_edges)[0];
+  } else if (m.edge[0] && m.edge[1]) {
     along = *m.edge[1] - *m.edge[0];
   } else if (m.frame_edges) {
     along = (*m.frame_edges)[1] - (*m.frame_edges)[0];
@@ -222,9 +233,12 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
     const double bc = std::atan((0.5 - c) * w / focal_);
     m.side = bc >= 0 ? 1 : -1;
     m.seen_at = travelled_;
-    const auto ground = floor_point(c, std::min(s->bottom, 1.0));
-    if (s->left > t.door_edge_margin && s->right < 1.0 - t.door_edge_margin) {
+    const auto ground = m.fixed_normal ? std::nullopt : floor_point(c, std::min(s->bottom, 1.0));
+    const double aspect = (s->width * w) / std::max(1e-9, s->height * robot_.camera.height);
+    if (s->left > t.door_edge_margin && s->right < 1.0 - t.door_edge_margin && aspect >= t.door_min_aspect) {
       whole = bc;
+    }
+    if (whole && !m.fixed_normal) {
       // Bearing rays from the camera to the frame's outer edges (fixed points of the wall): a
       // moving robot's rays to each meet there; the door is midway, its wall runs through both.
       const Eigen::Vector2d o = to_odometry(robot_.camera_mount.translation().head<2>());
@@ -232,9 +246,15 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       for (std::size_t k = 0; k < 2; ++k) {
         const double phi = odo_.theta + std::atan((0.5 - edge[k]) * w / focal_);
         const Eigen::Vector2d n(-std::sin(phi), std::cos(phi));
+        // A ray far from this edge's estimate saw something else (a post alone, another blob).
+        if (m.edge[k] && m.spread_hi[k] - m.spread_lo[k] >= 2.5 * t.door_spread &&
+            std::abs(n.dot(*m.edge[k] - o)) > t.door_ray_gate) {
+          continue;
+        }
+        // Older rays fade (odometry drifts, near rays are better).
         const Eigen::Matrix2d nn = n * n.transpose();
-        m.normal[k] += nn;
-        m.rhs[k] += nn * o;
+        m.normal[k] = t.door_ray_fade * m.normal[k] + nn;
+        m.rhs[k] = t.door_ray_fade * m.rhs[k] + nn * o;
         if (!m.first_ray[k]) m.first_ray[k] = phi;
         const double rel = wrap(phi - *m.first_ray[k]);
         m.spread_lo[k] = std::min(m.spread_lo[k], rel);
@@ -247,7 +267,13 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       const auto gl = floor_point(s->left, std::min(s->bottom_left, 1.0));
       const auto gr = floor_point(s->right, std::min(s->bottom_right, 1.0));
       if (gl && gr) m.frame_edges = std::array<Eigen::Vector2d, 2>{to_odometry(*gl), to_odometry(*gr)};
-      if (m.edge[0] && m.edge[1]) {
+      // Close by, the floor under the posts is the better estimate (its error grows with the
+      // square of the range); farther away, the triangulated edges.
+      const bool close = gl && gr && 0.5 * (gl->norm() + gr->norm()) <= t.door_ground_range;
+      m.frame_close = close;
+      if (close) {
+        m.at = 0.5 * ((*m.frame_edges)[0] + (*m.frame_edges)[1]);
+      } else if (m.edge[0] && m.edge[1]) {
         m.at = 0.5 * (*m.edge[0] + *m.edge[1]);
       } else if (m.frame_edges) {
         m.at = 0.5 * ((*m.frame_edges)[0] + (*m.frame_edges)[1]);
@@ -258,35 +284,59 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       m.at = to_odometry(*ground);
     }
   }
-  if (m.at && s == nullptr && travelled_ - m.seen_at > t.door_memory) {
+  if (m.at && !m.fixed_normal && s == nullptr && travelled_ - m.seen_at > t.door_memory) {
     m = DoorMemory{};
   }
   std::optional<std::pair<double, double>> predicted;
   if (m.at) predicted = bearing_range(*m.at);
-  // Steer by the camera while the whole frame is in view, else by the estimate.
-  if (whole) {
-    out.steer = whole;
-  } else if (predicted) {
-    out.steer = predicted->first;
-  } else if (s != nullptr) {
-    out.steer = s->bearing;
+  const auto normal = door_normal(m);
+  const bool triangulated = m.edge[0].has_value() && m.edge[1].has_value();
+  // First to the stand-off point on the door's normal (once its edges are triangulated), so
+  // that the robot faces the doorway squarely; then at the door itself.
+  bool to_waypoint = false;
+  m.waypoint.reset();
+  if (!m.passing && !m.waypoint_done && normal) {
+    m.waypoint = *m.at + t.door_standoff * *normal;
+    const auto [b, r] = bearing_range(*m.waypoint);
+    if (r <= t.waypoint_radius || (r <= 2 * t.waypoint_radius && std::abs(b) > 0.5 * kPi)) {
+      m.waypoint_done = true;
+    } else {
+      to_waypoint = true;
+      out.steer = b;
+      out.centred = std::abs(b) <= t.door_centred;
+    }
   }
-  out.centred = s != nullptr && out.steer && std::abs(*out.steer) <= t.door_centred;
-  bool near = out.centred && (s->width >= t.door_near_width || (predicted && predicted->second <= t.door_near_range));
-  // Only straight at the doorway: the heading within door_align of the normal into it.
-  if (near) {
-    if (const auto n = door_normal(m)) near = std::abs(wrap(odo_.theta - std::atan2(-n->y(), -n->x()))) <= t.door_align;
+  if (!to_waypoint) {
+    // Steer by the camera while the whole frame is in view, else by the estimate.
+    if (whole) {
+      out.steer = whole;
+    } else if (predicted) {
+      out.steer = predicted->first;
+    } else if (s != nullptr) {
+      out.steer = s->bearing;
+    }
+    out.centred = s != nullptr && out.steer && std::abs(*out.steer) <= t.door_centred;
+    bool near = out.centred && (s->width >= t.door_near_width || (predicted && predicted->second <= t.door_near_range));
+    // Only straight at the doorway: the heading within door_align of the normal into it.
+    if (near && normal) near = std::abs(wrap(odo_.theta - std::atan2(-normal->y(), -normal->x()))) <= t.door_align;
+    if (near && !m.passing) {
+      m.passing = true;
+      m.passing_since = travelled_;
+      m.passing_heading = odo_.theta;
+    }
   }
-  if (near && !m.passing) {
-    m.passing = true;
-    m.passing_since = travelled_;
+  // The passage ends after door_pass_distance, or when something (avoiding an obstacle) turned
+  // the robot off its line: then the approach starts again from the stand-off point.
+  if (m.passing && (travelled_ - m.passing_since > t.door_pass_distance ||
+                    std::abs(wrap(odo_.theta - m.passing_heading)) > t.door_align)) {
+    if (travelled_ - m.passing_since <= t.door_pass_distance) m.waypoint_done = false;
+    m.passing = false;
   }
-  if (m.passing && travelled_ - m.passing_since > t.door_pass_distance) m.passing = false;
   if (m.passing) out.steer = whole ? *whole : 0.0;
   if (commit_rules && !m.committed && predicted) {
-    const bool abreast = predicted->second <= t.door_reach && std::abs(predicted->first) >= t.door_abreast;
+    const bool known = (triangulated || m.frame_edges) && predicted->second <= t.door_reach;
     const bool facing = s != nullptr && s->width >= t.door_facing_width && out.steer && std::abs(*out.steer) <= 3 * t.door_centred;
-    if (abreast || facing) m.committed = true;
+    if (known || facing) m.committed = true;
   }
   if (m.committed && (!predicted || predicted->second > 1.5 * t.door_reach)) m.committed = false;
   return out;
@@ -303,39 +353,33 @@ void Perceiver::update_doors(const SensorInput& in) {
   set(Id::DoorCentred, door_.passing || (door_.committed && d.centred));
   set(Id::DoorNear, door_.passing);
 
-  // The way out of the room the robot is in (its own door), for leave-room: first to a point
-  // inside the room in front of the door it came in by, then through that door.
+  // The way out of the room the robot is in (its own door, by the room's colour), for
+  // leave-room: first to the stand-off point in front of it, then through it.
   if (place_ > 0 && place_ != target_.room) {
     if (exit_room_ != place_) {
       exit_ = {};
       exit_room_ = place_;
-      exit_waypoint_done_ = false;
-    }
-    const Track e = track(exit_, exit_room_, false, in);
-    std::optional<double> bearing;
-    percept_.exit_waypoint.reset();
-    // First to a point in front of the door on its normal (once the frame's edges are
-    // triangulated), then through it.
-    if (const auto n = door_normal(exit_); n && !exit_waypoint_done_ && !exit_.passing) {
-      const Eigen::Vector2d waypoint = *exit_.at + t.exit_standoff * *n;
-      percept_.exit_waypoint = waypoint;
-      const auto [b, r] = bearing_range(waypoint);
-      if (r <= t.waypoint_radius) {
-        exit_waypoint_done_ = true;
-      } else {
-        bearing = b;
+      // Came in by this room's door: leave by the same doorway, known from odometry.
+      if (static_cast<std::size_t>(exit_room_) < entered_by_.size() && entered_by_[exit_room_]) {
+        const Eigen::Vector3d& e = *entered_by_[exit_room_];
+        exit_.at = Eigen::Vector2d(e.x(), e.y());
+        exit_.fixed_normal = Eigen::Vector2d(std::cos(e.z()), std::sin(e.z()));
       }
     }
-    if (!bearing) bearing = e.steer;
+    const Track e = track(exit_, exit_room_, false, in);
+    const std::optional<double> bearing = e.steer;
+    percept_.exit_waypoint = exit_.waypoint;
     percept_.exit = bearing;
     percept_.exit_side = bearing ? (*bearing >= 0 ? 1 : -1) : exit_.side;
   } else {
     percept_.exit.reset();
+    percept_.exit_waypoint.reset();
     exit_room_ = -1;
     exit_.passing = false;
   }
   percept_.passing = door_.passing || exit_.passing;
   percept_.door_at = door_.at;
+  percept_.door_waypoint = door_.waypoint;
   percept_.exit_at = exit_room_ > 0 ? exit_.at : std::nullopt;
 
   // A closed (black) door faced closely while looking for the wanted one.
@@ -406,9 +450,13 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   const double front = std::max(ir[2], ir[3]);
   const double left = zone ? ir[0] : std::max(ir[0], ir[1]);
   const double right = zone ? ir[5] : std::max(ir[4], ir[5]);
-  set(Id::ObstacleFront, !zone && front >= t.obstacle);
-  set(Id::ObstacleLeft, left >= t.obstacle);
-  set(Id::ObstacleRight, right >= t.obstacle);
+  // With hysteresis: an obstacle stays until its reading falls below obstacle_release, so that
+  // avoiding it is not undone by the next step's behaviour turning back into it.
+  const double reading[3] = {zone ? 0.0 : front, left, right};
+  for (int k = 0; k < 3; ++k) obstacle_[k] = reading[k] >= (obstacle_[k] ? t.obstacle_release : t.obstacle);
+  set(Id::ObstacleFront, obstacle_[0]);
+  set(Id::ObstacleLeft, obstacle_[1]);
+  set(Id::ObstacleRight, obstacle_[2]);
   set(Id::WallLeft, ir[0] >= t.wall && ir[0] < t.obstacle);
   set(Id::WallRight, ir[5] >= t.wall && ir[5] < t.obstacle);
   {

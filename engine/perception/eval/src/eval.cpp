@@ -174,6 +174,7 @@ Dataset load_dataset(const std::filesystem::path& dir) {
                b.at(1).get<double>() + b.at(3).get<double>()};
       t.pixels = a.value("pixels", a.value("area", 0));
       t.visible_fraction = a.value("visible_fraction", 1.0);
+      t.truncation = a.value("truncation", 0.0);
       t.distance = a.value("distance_m", std::nan(""));
       t.bearing = a.value("bearing_rad", 0.0);
       t.viewing_angle = a.value("viewing_angle_rad", 0.0);
@@ -279,8 +280,8 @@ Evaluation evaluate(const Dataset& dataset, const std::vector<std::vector<Detect
   for (const auto& im : dataset.images)
     if (std::find(level_names.begin(), level_names.end(), im.level) == level_names.end()) level_names.push_back(im.level);
   struct Errors {
-    std::vector<std::vector<double>> per_category;
-    std::vector<double> open;
+    std::vector<std::vector<double>> per_category, whole_per_category;
+    std::vector<double> open, whole_open;
   };
   std::vector<Errors> errors(level_names.size());
   for (std::size_t l = 0; l < level_names.size(); ++l) {
@@ -292,6 +293,7 @@ Evaluation evaluate(const Dataset& dataset, const std::vector<std::vector<Detect
     lr.open_doors = fresh(Category{0, "open doors (all colours)", 0, false, {}});
     lr.closed_doors = fresh(Category{0, "closed doors", 0, true, {}});
     errors[l].per_category.resize(dataset.categories.size());
+    errors[l].whole_per_category.resize(dataset.categories.size());
     ev.levels.push_back(std::move(lr));
   }
   auto category_index = [&](int id) -> int {
@@ -324,8 +326,12 @@ Evaluation evaluate(const Dataset& dataset, const std::vector<std::vector<Detect
       add(t.category, t.distance, t.viewing_angle, &Counts::tp);
       const int k = category_index(t.category);
       if (k >= 0) {
-        errors[l].per_category[static_cast<std::size_t>(k)].push_back(std::fabs(p.bearing_error));
-        if (!dataset.categories[static_cast<std::size_t>(k)].closed) errors[l].open.push_back(std::fabs(p.bearing_error));
+        const auto ku = static_cast<std::size_t>(k);
+        const bool whole = t.truncation <= config.whole_truncation, open = !dataset.categories[ku].closed;
+        errors[l].per_category[ku].push_back(std::fabs(p.bearing_error));
+        if (whole) errors[l].whole_per_category[ku].push_back(std::fabs(p.bearing_error));
+        if (open) errors[l].open.push_back(std::fabs(p.bearing_error));
+        if (open && whole) errors[l].whole_open.push_back(std::fabs(p.bearing_error));
       }
     }
     for (int t : m.missed) {
@@ -339,14 +345,19 @@ Evaluation evaluate(const Dataset& dataset, const std::vector<std::vector<Detect
   }
   for (std::size_t l = 0; l < ev.levels.size(); ++l) {
     LevelResult& lr = ev.levels[l];
-    std::vector<double> closed;
+    std::vector<double> closed, closed_whole;
     for (std::size_t k = 0; k < lr.categories.size(); ++k) {
       lr.categories[k].bearing = stats_of(errors[l].per_category[k]);
-      if (lr.categories[k].category.closed)
+      lr.categories[k].bearing_whole = stats_of(errors[l].whole_per_category[k]);
+      if (lr.categories[k].category.closed) {
         closed.insert(closed.end(), errors[l].per_category[k].begin(), errors[l].per_category[k].end());
+        closed_whole.insert(closed_whole.end(), errors[l].whole_per_category[k].begin(), errors[l].whole_per_category[k].end());
+      }
     }
     lr.open_doors.bearing = stats_of(errors[l].open);
+    lr.open_doors.bearing_whole = stats_of(errors[l].whole_open);
     lr.closed_doors.bearing = stats_of(closed);
+    lr.closed_doors.bearing_whole = stats_of(closed_whole);
   }
   return ev;
 }
@@ -378,18 +389,22 @@ nlohmann::ordered_json category_json(const CategoryResult& r, const EvalConfig& 
   j["name"] = r.category.name;
   if (!r.category.closed && r.category.room != 0) j["room"] = r.category.room;
   j["closed"] = r.category.closed;
-  for (auto& [k, v] : counts_json(r.all).items()) j[k] = v;
+  const nlohmann::ordered_json all = counts_json(r.all);
+  for (const auto& [k, v] : all.items()) j[k] = v;
   j["bearing_error_deg"] = errors_json(r.bearing);
+  j["bearing_error_whole_deg"] = errors_json(r.bearing_whole);
   auto& bd = j["by_distance"] = nlohmann::ordered_json::array();
   for (std::size_t b = 0; b < r.by_distance.size(); ++b) {
     nlohmann::ordered_json e = {{"from_m", config.distance_edges[b]}, {"to_m", config.distance_edges[b + 1]}};
-    for (auto& [k, v] : counts_json(r.by_distance[b]).items()) e[k] = v;
+    const nlohmann::ordered_json c = counts_json(r.by_distance[b]);
+    for (const auto& [k, v] : c.items()) e[k] = v;
     bd.push_back(e);
   }
   auto& ba = j["by_viewing_angle"] = nlohmann::ordered_json::array();
   for (std::size_t b = 0; b < r.by_angle.size(); ++b) {
     nlohmann::ordered_json e = {{"from_deg", config.angle_edges_deg[b]}, {"to_deg", config.angle_edges_deg[b + 1]}};
-    for (auto& [k, v] : counts_json(r.by_angle[b]).items()) e[k] = v;
+    const nlohmann::ordered_json c = counts_json(r.by_angle[b]);
+    for (const auto& [k, v] : c.items()) e[k] = v;
     ba.push_back(e);
   }
   return j;
@@ -413,6 +428,7 @@ std::string to_json(const Evaluation& ev, const Dataset& dataset) {
   j["images"] = dataset.images.size();
   j["config"] = {{"min_pixels_fraction", ev.config.min_pixels_fraction},
                  {"column_margin_px", ev.config.column_margin},
+                 {"whole_truncation", ev.config.whole_truncation},
                  {"distance_edges_m", ev.config.distance_edges},
                  {"viewing_angle_edges_deg", ev.config.angle_edges_deg}};
   auto& levels = j["levels"] = nlohmann::ordered_json::array();
@@ -439,15 +455,18 @@ std::string report_markdown(const Evaluation& ev, const Dataset& dataset, const 
      << fmt(dataset.camera.intrinsics.horizontal_fov * kDeg, "%.0f") << " degrees). A detection is a true positive when "
      << "its column falls inside a door of its colour's box (+-" << fmt(ev.config.column_margin, "%.0f")
      << " px); doors under " << fmt(ev.config.min_pixels_fraction * 100, "%.1f")
-     << "% of the image are optional. Bearing errors are |detected - true| to the doorway's centre.\n\n";
+     << "% of the image are optional. Bearing errors are |detected - true| to the doorway's centre; "
+        "'whole doors' counts only doors at most " << fmt(ev.config.whole_truncation * 100, "%.0f")
+     << "% cut by the image edge (a cut door's blob is off its centre).\n\n";
   for (const auto& lr : ev.levels) {
     md << "### Level `" << lr.level.name << "` (" << lr.level.effects << "), " << lr.images << " images\n\n";
-    md << "| category | TP | FP | FN | precision | recall | bearing error median (deg) | p95 (deg) |\n";
-    md << "|---|---|---|---|---|---|---|---|\n";
+    md << "| category | TP | FP | FN | precision | recall | bearing error median (deg) | p95 (deg) | median, whole doors (deg) |\n";
+    md << "|---|---|---|---|---|---|---|---|---|\n";
     auto row = [&](const CategoryResult& c) {
       md << "| " << c.category.name << " | " << c.all.tp << " | " << c.all.fp << " | " << c.all.fn << " | "
          << fmt(c.all.precision()) << " | " << fmt(c.all.recall()) << " | " << fmt(c.bearing.median_abs * kDeg, "%.2f")
-         << " | " << fmt(c.bearing.p95_abs * kDeg, "%.2f") << " |\n";
+         << " | " << fmt(c.bearing.p95_abs * kDeg, "%.2f") << " | " << fmt(c.bearing_whole.median_abs * kDeg, "%.2f")
+         << " |\n";
     };
     for (const auto& c : lr.categories) row(c);
     row(lr.open_doors);

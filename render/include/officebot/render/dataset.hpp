@@ -24,7 +24,7 @@ struct DatasetPose {
 enum class PoseMode {
   Random,      ///< uniform over the free floor (rooms and corridor), uniform heading
   Trajectory,  ///< `count` rows evenly spaced along a trace.csv of `officebot drive`
-  Grid,        ///< a square grid over the free floor times 8 headings, thinned evenly to `count`
+  Grid,        ///< a square grid over the free floor: count/8 positions evenly spread, 8 headings each
 };
 
 struct PoseSpec {

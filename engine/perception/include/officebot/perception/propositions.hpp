@@ -31,20 +31,23 @@ namespace officebot::perception {
 struct PropositionThresholds {
   // Camera: the wanted door. Its position is estimated from the blob's bearing and the floor
   // point under its lower edge (ground-plane range) and kept in the odometry frame.
-  double door_reach = 0.45;          ///< m: a door estimated farther than this is not "seen" yet
-  double door_abreast = 0.9;         ///< rad: |bearing| at which a door beside the robot becomes door-seen
+  double door_reach = 0.45;          ///< m: door-seen once the frame's edges are triangulated and the door is this close
   double door_facing_width = 0.5;    ///< blob width (image fraction) of a door faced head-on: door-seen at once
   double door_centred = 0.10;        ///< |bearing| (rad) for door-centred
   double door_near_width = 0.75;     ///< blob width / image width for door-near ...
   double door_near_range = 0.10;     ///< ... or the estimate this close (m)
   double door_edge_margin = 0.02;    ///< a blob this close to the image's side is cut off: no bearing ray from it
-  double door_spread = 0.12;         ///< rad of ray directions needed to triangulate (else ground-plane range)
+  double door_spread = 0.10;         ///< rad of ray directions needed to triangulate (else ground-plane range)
+  double door_min_aspect = 0.45;     ///< blob width / height (in pixels) of a whole frame (a lone post is ≈ 0.3)
+  double door_ray_fade = 0.98;       ///< each new ray scales the older ones by this (recent rays count more)
+  double door_ground_range = 0.35;   ///< m: closer than this the floor under the posts gives the door (not the rays)
+  double door_ray_gate = 0.05;       ///< m: once an edge is well triangulated (2.5 × door_spread), a ray passing farther than this from it is ignored
   double door_align = 0.6;           ///< rad: the passage latches only with the heading this close to the door's normal
   double door_pass_distance = 0.30;  ///< m of odometry the passage through a near door stays latched
   double door_memory = 0.6;          ///< m travelled after which an unseen door estimate is forgotten
   double door_closed_width = 0.30;   ///< a black blob this wide (image fraction) is a closed door
   double door_closed_bearing = 0.35; ///< ... within this |bearing| (rad)
-  double exit_standoff = 0.12;       ///< m in front of the exit door on its normal: where leaving heads first
+  double door_standoff = 0.12;       ///< m in front of a door on its wall's normal: where the approach heads first
   double waypoint_radius = 0.03;     ///< m: a remembered point counts as reached within this
   // Where the robot is.
   double floor_match_radius = 0.02;  ///< m: a floor sample lies under the robot within this distance
@@ -56,7 +59,8 @@ struct PropositionThresholds {
   double under_light = 272;          ///< max reading for under-light
   double object_zone = 230;          ///< max reading near the lamp where front IR hits count as the object
   // IR.
-  double obstacle = 450;             ///< reading for obstacle-* (≈ 20 mm from the sensor)
+  double obstacle = 450;             ///< reading for obstacle-* (≈ 20 mm from the sensor) ...
+  double obstacle_release = 350;     ///< ... which stays true until the reading falls below this (≈ 25 mm)
   double wall = 85;                  ///< reading for wall-left/right (≈ 95 mm from the side sensor)
   double object_near = 400;          ///< front reading (sensors 2, 3) for object-near (object within grip reach)
   double object_seen = 100;          ///< front-arc reading (sensors 1-4) to steer to the object by IR
@@ -105,7 +109,8 @@ struct Percept {
   bool passing = false;                ///< a near door's passage is latched
   std::optional<Eigen::Vector2d> door_at;  ///< the wanted door's estimated position (odometry frame)
   std::optional<Eigen::Vector2d> exit_at;  ///< the exit door's estimated position (odometry frame)
-  std::optional<Eigen::Vector2d> exit_waypoint;  ///< where leaving heads first: in front of the exit door
+  std::optional<Eigen::Vector2d> door_waypoint;  ///< the stand-off point in front of the wanted door
+  std::optional<Eigen::Vector2d> exit_waypoint;  ///< the stand-off point in front of the exit door
 };
 
 /// The stateful perception of one robot. Construct once per episode; call set_target at every
@@ -161,11 +166,17 @@ class Perceiver {
     std::array<std::optional<Eigen::Vector2d>, 2> edge;  ///< triangulated outer edges (left, right in the image)
     /// The outer edges from the floor under the posts in the last frame that showed all of it.
     std::optional<std::array<Eigen::Vector2d, 2>> frame_edges;
+    bool frame_close = false;          ///< the last whole frame was within door_ground_range
+    /// Set from odometry memory (the doorway the robot came in by): sightings do not move it.
+    std::optional<Eigen::Vector2d> fixed_normal;
     double seen_at = 0;                ///< travelled when last seen
     int side = 1;
     bool committed = false;            ///< door-seen was given: keep it while the estimate holds
     bool passing = false;              ///< a near, centred door: its passage is latched
     double passing_since = 0;
+    double passing_heading = 0;        ///< odometry heading when the passage latched
+    bool waypoint_done = false;        ///< the stand-off point in front of it was reached
+    std::optional<Eigen::Vector2d> waypoint;  ///< the stand-off point (odometry frame)
   };
 
   struct Track {
@@ -197,16 +208,20 @@ class Perceiver {
   double travelled_ = 0;               ///< odometry path length, m
   std::optional<Eigen::Vector2d> last_odo_;
 
+  /// Per room id: the odometry pose where the belief turned from corridor to that room (the
+  /// doorway it came in by, heading into the room).
+  std::vector<std::optional<Eigen::Vector3d>> entered_by_;
+
   // Per target.
   DoorMemory door_, exit_;
   int exit_room_ = -1;
-  bool exit_waypoint_done_ = false;
   std::optional<double> entered_at_;   ///< travelled when the belief became the target room
   bool in_room_at_start_ = false;
   bool first_update_ = true;
   bool door_passed_ = false;
   bool released_here_ = false;         ///< deliver: released while under the light
   bool was_held_ = false;
+  std::array<bool, 3> obstacle_{};    ///< front, left, right (with hysteresis)
 };
 
 }  // namespace officebot::perception

@@ -67,7 +67,7 @@ struct TruthDoor {
   bool open = true;
   Box box;
   int pixels = 0;
-  double visible_fraction = 1, distance = 0, bearing = 0, viewing_angle = 0;
+  double visible_fraction = 1, truncation = 0, distance = 0, bearing = 0, viewing_angle = 0;
 };
 
 struct ImageTruth {
@@ -107,7 +107,9 @@ struct EvalConfig {
   /// A detection matches a door of its category when its column (its box's centre, else the
   /// column of its bearing) lies within the door's box widened by this many pixels each side.
   double column_margin = 2.0;
-  std::vector<double> distance_edges{0.0, 0.1, 0.2, 0.3, 0.45, 0.7, 1.0, 1.5, 2.5};  ///< metres
+  std::vector<double> distance_edges{0.0, 0.1, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.3, 2.0};  ///< metres
+  /// Doors cut by the image edge by at most this share count in CategoryResult::bearing_whole.
+  double whole_truncation = 0.05;
   std::vector<double> angle_edges_deg{0, 15, 30, 45, 60, 75, 90};                    ///< viewing angle
 };
 
@@ -150,7 +152,8 @@ struct CategoryResult {
   Counts all;
   std::vector<Counts> by_distance;  ///< EvalConfig::distance_edges bins (false positives by their own distance, if any)
   std::vector<Counts> by_angle;     ///< EvalConfig::angle_edges_deg bins (true positives and misses only)
-  ErrorStats bearing;
+  ErrorStats bearing;        ///< every true positive
+  ErrorStats bearing_whole;  ///< true positives of doors (nearly) whole in the image: the detector's own error
 };
 
 struct LevelResult {

@@ -1,0 +1,119 @@
+// The slow ones: a run killed at a random moment then resumed, mpirun -np 2, the report in headless
+// Chromium. Labelled `long`.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <random>
+#include <thread>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+#include "support.hpp"
+
+namespace officebot::lab {
+namespace {
+
+namespace fs = std::filesystem;
+using officebot::test::read_file;
+using officebot::test::scratch;
+using test::officebot;
+
+std::size_t count_results(const fs::path& dir) {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir / "runs", ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    n += it->path().filename() == "result.json";
+  }
+  return n;
+}
+
+// SIGKILL at a random moment (after a random number of trials are stored), then --resume: the
+// results equal an uninterrupted run's, and the killed folder never looked like a report.
+TEST(LabLong, ARunKilledAtARandomMomentAndResumedEqualsAnUninterruptedOne) {
+  const auto dir = scratch("lablong_kill");
+  const auto file = test::table1_experiment(dir, 300);  // 600 trials, a few seconds
+  ASSERT_EQ(officebot("run " + file.string() + " -q --jobs 2 --out " + (dir / "whole").string()).code, 0);
+  std::mt19937 pick(static_cast<unsigned>(std::random_device{}()));
+  const std::size_t kill_after = std::uniform_int_distribution<std::size_t>(5, 400)(pick);
+  const fs::path out = dir / "killed";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    execl(OFFICEBOT_BIN, OFFICEBOT_BIN, "run", file.c_str(), "-q", "--jobs", "2", "--out", out.c_str(), nullptr);
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (count_results(out) < kill_after && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed (after " << kill_after << " trials)";
+  EXPECT_TRUE(fs::exists(out / ".incomplete"));
+  EXPECT_FALSE(fs::exists(out / "results.json"));
+  EXPECT_FALSE(fs::exists(out / "report.html"));
+  const std::size_t stored = count_results(out);
+  EXPECT_GE(stored, kill_after);
+  EXPECT_LT(stored, 600u);
+
+  const auto r = officebot("run " + file.string() + " --resume --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("kept from before"), std::string::npos);
+  EXPECT_EQ(read_file(out / "results.json"), read_file(dir / "whole/results.json")) << "killed after " << stored;
+  EXPECT_FALSE(fs::exists(out / ".incomplete"));
+}
+
+TEST(LabLong, MpirunWithTwoRanksEqualsALocalRun) {
+  const std::string mpiexec = OFFICEBOT_MPIEXEC;
+  if (mpiexec.empty() || !fs::exists(mpiexec)) GTEST_SKIP() << "mpirun is not installed";
+  const auto dir = scratch("lablong_mpi");
+  const auto file = test::table1_experiment(dir, 9);
+  ASSERT_EQ(officebot("run " + file.string() + " -q --jobs 1 --out " + (dir / "local").string()).code, 0);
+  const auto r = test::shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " +
+                             mpiexec + " --allow-run-as-root --oversubscribe -np 2 " + OFFICEBOT_BIN + " run " +
+                             file.string() + " --jobs 1 --out " + (dir / "mpi").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("on 2 MPI ranks"), std::string::npos) << r.output;
+  EXPECT_EQ(read_file(dir / "mpi/results.json"), read_file(dir / "local/results.json"));
+  EXPECT_EQ(read_file(dir / "mpi/runs/t1/adjustment/0005/trace.csv"), read_file(dir / "local/runs/t1/adjustment/0005/trace.csv"));
+  const auto prov = nlohmann::json::parse(read_file(dir / "mpi/provenance.json"));
+  EXPECT_EQ(prov.at("ranks"), 2);
+}
+
+// report.html in Debian's headless Chromium: every image decodes, every table is there.
+TEST(LabLong, TheHtmlReportOpensInHeadlessChromium) {
+  std::string chromium;
+  for (const char* c : {"/usr/bin/chromium", "/usr/bin/chromium-browser"}) {
+    if (fs::exists(c)) chromium = c;
+  }
+  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed";
+  const auto dir = scratch("lablong_chromium");
+  const auto file = test::table1_experiment(dir, 4);
+  ASSERT_EQ(officebot("run " + file.string() + " -q --out " + (dir / "out").string()).code, 0);
+  // A copy of the report with a check that writes what the browser decoded into the DOM.
+  std::string html = read_file(dir / "out/report.html");
+  const std::string check =
+      "<script>window.addEventListener('load',()=>{const i=[...document.images];const d=document.createElement('pre');"
+      "d.textContent='CHECK'+'[images='+i.length+';decoded='+i.filter(x=>x.complete&&x.naturalWidth>0).length+"
+      "';tables='+document.querySelectorAll('table').length+';ids='+[...document.querySelectorAll('table')].map(t=>t.id)"
+      ".join(',')+']';document.body.appendChild(d);});</script>";
+  html.insert(html.rfind("</body>"), check);
+  const auto page = officebot::test::write_file(dir / "check.html", html);
+  const auto r = test::shell(chromium + " --headless --no-sandbox --disable-gpu --disable-background-networking "
+                             "--disable-component-update --disable-sync --no-first-run --user-data-dir=" +
+                             (dir / "profile").string() + " --virtual-time-budget=10000 --dump-dom file://" +
+                             page.string() + " 2>/dev/null");
+  const auto at = r.output.find("CHECK[images=");
+  ASSERT_NE(at, std::string::npos) << r.output.substr(0, 2000);
+  const std::string line = r.output.substr(at, r.output.find(']', at) - at + 1);
+  EXPECT_EQ(line, "CHECK[images=3;decoded=3;tables=4;ids=table1,table1-1,outcomes,spread]");
+}
+
+}  // namespace
+}  // namespace officebot::lab

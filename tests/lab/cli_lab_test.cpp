@@ -1,0 +1,79 @@
+// officebot validate / run / merge / report as a user runs them: exit codes, messages, files.
+#include <gtest/gtest.h>
+
+#include "cli_support.hpp"
+#include "support.hpp"
+
+namespace officebot::lab {
+namespace {
+
+namespace fs = std::filesystem;
+using officebot::test::read_file;
+using officebot::test::scratch;
+using test::officebot;
+
+TEST(LabCli, ValidateDescribesTheShippedExample) {
+  const auto file = officebot::test::source_dir() / "experiments/examples/abstract-table1.yaml";
+  const auto r = officebot("validate " + file.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find(": valid"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 experiment(s), 60 trial(s)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 variant(s) x 30 repetition(s): no-adjustment, adjustment"), std::string::npos) << r.output;
+}
+
+TEST(LabCli, BadInputIsRefusedWithItsPlaceAndNothingIsWritten) {
+  const auto dir = scratch("labcli_bad");
+  std::string text = read_file(test::table1_experiment(dir, 2));
+  text.replace(text.find("metric: steps, baseline"), 13, "metric: steps, baseline: nope, b");
+  const auto file = officebot::test::write_file(dir / "bad.yaml", text);
+  const auto v = officebot("validate " + file.string());
+  EXPECT_EQ(v.code, 2);
+  EXPECT_NE(v.output.find(file.string() + ":"), std::string::npos) << v.output;
+  const auto r = officebot("run " + file.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const auto shard = officebot("run " + (dir / "t1.yaml").string() + " --shard 2/2 --out " + (dir / "out").string());
+  EXPECT_EQ(shard.code, 2) << shard.output;
+  EXPECT_NE(shard.output.find("expected i/N with 0 <= i < N"), std::string::npos) << shard.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(LabCli, RunThenReportRebuildsTheSameReport) {
+  const auto dir = scratch("labcli_run");
+  const auto file = test::table1_experiment(dir, 4);
+  const auto out = dir / "out";
+  const auto r = officebot("run " + file.string() + " --out " + out.string() + " --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("8 of 8 trial(s) run, 0 kept from before"), std::string::npos) << r.output;
+  // stderr is not a terminal here: no progress bar.
+  EXPECT_EQ(r.output.find("trials  "), std::string::npos) << r.output;
+  const std::string md = read_file(out / "report.md");
+  EXPECT_NE(md.find("Bullet "), std::string::npos);  // the app's versions in the provenance
+  // A second run into the same folder needs --resume.
+  const auto again = officebot("run " + file.string() + " --out " + out.string());
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.output.find("add --resume to continue it"), std::string::npos) << again.output;
+  fs::remove(out / "report.md");
+  fs::remove(out / "report.html");
+  const auto rep = officebot("report " + out.string());
+  ASSERT_EQ(rep.code, 0) << rep.output;
+  EXPECT_EQ(read_file(out / "report.md"), md);
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+}
+
+TEST(LabCli, ShardsMergedByTheCommandEqualALocalRun) {
+  const auto dir = scratch("labcli_shards");
+  const auto file = test::table1_experiment(dir, 5);
+  ASSERT_EQ(officebot("run " + file.string() + " -q --out " + (dir / "local").string()).code, 0);
+  for (int i = 0; i < 2; ++i) {
+    const auto r = officebot("run " + file.string() + " -q --shard " + std::to_string(i) + "/2 --out " +
+                             (dir / ("s" + std::to_string(i))).string());
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  const auto m = officebot("merge " + (dir / "all").string() + " " + (dir / "s0").string() + " " + (dir / "s1").string());
+  ASSERT_EQ(m.code, 0) << m.output;
+  EXPECT_EQ(read_file(dir / "all/results.json"), read_file(dir / "local/results.json"));
+}
+
+}  // namespace
+}  // namespace officebot::lab

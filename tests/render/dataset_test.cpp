@@ -1,0 +1,182 @@
+// Labelled datasets (render/dataset.*) and charts (render/chart.*): poses, the files written and
+// their encodings, and the chart's pixels.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "officebot/render/camera.hpp"
+#include "officebot/render/chart.hpp"
+#include "officebot/render/dataset.hpp"
+#include "officebot/render/png.hpp"
+#include "officebot/world/world.hpp"
+#include "render/render_support.hpp"
+
+namespace officebot::render {
+namespace {
+
+using test::builtin_office;
+
+bool on_floor(const world::OfficeModel& office, const robot::Pose2& p) {
+  for (const auto& part : office.parts) {
+    if (!office.is_floor(part.node)) continue;
+    if (p.x >= part.bounds.min().x() && p.x <= part.bounds.max().x() && p.y >= part.bounds.min().y() &&
+        p.y <= part.bounds.max().y())
+      return true;
+  }
+  return false;
+}
+
+// Random poses: on the floor, 4 cm from any wall (16 rays), the same for one seed, different
+// for another; about closed_probability of the doors closed.
+TEST(DatasetPoses, RandomPosesAreFreeAndSeeded) {
+  const auto& office = builtin_office();
+  PoseSpec spec;
+  spec.count = 200;
+  spec.seed = 11;
+  const auto a = make_poses(office, spec);
+  ASSERT_EQ(a.size(), 200u);
+  world::World world(office);
+  int closed = 0, doors = 0;
+  for (const auto& p : a) {
+    EXPECT_TRUE(on_floor(office, p.base)) << p.base.x << ", " << p.base.y;
+    for (int k = 0; k < 16; ++k) {
+      const double t = 2 * M_PI * k / 16;
+      const Eigen::Vector3d from(p.base.x, p.base.y, 0.015);
+      // All doors open here: positions were tested with the frame's own doors, which can only add walls.
+      EXPECT_TRUE(world.clear_line(from, from + 0.039 * Eigen::Vector3d(std::cos(t), std::sin(t), 0), world::kGroupStatic))
+          << p.base.x << ", " << p.base.y;
+    }
+    ASSERT_EQ(p.door_open.size(), office.doors.size());
+    for (bool open : p.door_open) {
+      ++doors;
+      closed += open ? 0 : 1;
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(closed) / doors, 0.25, 0.05);
+  const auto again = make_poses(office, spec);
+  EXPECT_EQ(again.back().base.x, a.back().base.x);
+  EXPECT_EQ(again.back().door_open, a.back().door_open);
+  spec.seed = 12;
+  EXPECT_NE(make_poses(office, spec).back().base.x, a.back().base.x);
+}
+
+TEST(DatasetPoses, TrajectoryTakesEvenlySpacedRowsOfATrace) {
+  const auto dir = test::scratch("dataset-trace");
+  std::string csv = "step,time,x,y,theta,odo_x\n";
+  for (int i = 1; i <= 11; ++i)
+    csv += std::to_string(i) + ",0," + std::to_string(0.1 * i) + ",0.6," + std::to_string(0.01 * i) + ",0\n";
+  test::write_file(dir / "trace.csv", csv);
+  PoseSpec spec;
+  parse_pose_mode("trajectory:" + (dir / "trace.csv").string(), spec);
+  EXPECT_EQ(spec.mode, PoseMode::Trajectory);
+  spec.count = 3;
+  const auto poses = make_poses(builtin_office(), spec);
+  ASSERT_EQ(poses.size(), 3u);
+  EXPECT_NEAR(poses[0].base.x, 0.1, 1e-9);
+  EXPECT_NEAR(poses[1].base.x, 0.6, 1e-9);
+  EXPECT_NEAR(poses[2].base.x, 1.1, 1e-9);
+  EXPECT_NEAR(poses[2].base.theta, 0.11, 1e-9);
+  spec.count = 50;
+  EXPECT_EQ(make_poses(builtin_office(), spec).size(), 11u);
+  test::write_file(dir / "bad.csv", "step,time,y,theta\n1,0,0.5,0\n");
+  spec.trace = dir / "bad.csv";
+  try {
+    (void)make_poses(builtin_office(), spec);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:1: no column 'x'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_pose_mode("spiral", spec), std::invalid_argument);
+}
+
+TEST(DatasetPoses, GridGivesTheCountWithEightHeadings) {
+  PoseSpec spec;
+  spec.mode = PoseMode::Grid;
+  spec.count = 120;
+  const auto poses = make_poses(builtin_office(), spec);
+  ASSERT_EQ(poses.size(), 120u);
+  std::set<long> headings;
+  for (const auto& p : poses) {
+    EXPECT_TRUE(on_floor(builtin_office(), p.base));
+    headings.insert(std::lround(p.base.theta * 1000));
+  }
+  EXPECT_EQ(headings.size(), 8u);
+}
+
+// The files: label and depth PNGs decode to the ground truth (depth in mm), annotations.json
+// names every file, and one annotation per door in view per image.
+TEST(Dataset, FilesEncodeTheGroundTruth) {
+  const auto& office = builtin_office();
+  const auto dir = test::scratch("dataset-files");
+  PoseSpec poses;
+  poses.count = 4;
+  poses.seed = 2;
+  auto list = make_poses(office, poses);
+  // One pose known to face door 0 from the corridor.
+  const auto& door = office.doors[0];
+  const Eigen::Vector2d eye = door.centre - 0.22 * door.into_room;
+  list[0].base = {eye.x() - 0.02 * door.into_room.x(), eye.y() - 0.02 * door.into_room.y(),
+                  std::atan2(door.into_room.y(), door.into_room.x())};
+  list[0].door_open.assign(office.doors.size(), true);
+  DatasetSpec spec;
+  spec.out = dir;
+  spec.camera_mount = robot::load_robot(test::asset("robots/khepera2.yaml")).camera_mount;
+  spec.levels = {parse_effect_level("clean"), parse_effect_level("noisy:gaussian_sigma=5")};
+  const DatasetSummary s = write_dataset(office, list, spec);
+  EXPECT_EQ(s.frames, 4);
+  EXPECT_EQ(s.images, 8);
+  for (const char* f : {"annotations.json", "images/clean/000001.png", "images/noisy/000004.png", "labels/000002.png",
+                        "depth/000003.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  // Re-render pose 0 and compare with the files.
+  OsmesaCamera camera(office);
+  world::SceneState scene = camera.renderer().start_state();
+  scene.door_open = list[0].door_open;
+  const Eigen::Isometry3d base = Eigen::Translation3d(list[0].base.x, list[0].base.y, 0.0) *
+                                 Eigen::AngleAxisd(list[0].base.theta, Eigen::Vector3d::UnitZ());
+  LabelledFrame frame;
+  camera.capture_labelled(scene, base * spec.camera_mount, spec.intrinsics, frame);
+  int w = 0, h = 0;
+  EXPECT_EQ(read_png16(dir / "labels/000001.png", w, h), frame.labels);
+  EXPECT_EQ(w, 160);
+  EXPECT_EQ(h, 120);
+  const std::vector<std::uint16_t> depth = read_png16(dir / "depth/000001.png", w, h);
+  for (std::size_t i = 0; i < depth.size(); i += 97) EXPECT_NEAR(depth[i], frame.depth[i] * 1000.0, 0.5) << i;
+  EXPECT_EQ(read_png(dir / "images/clean/000001.png").rgb, frame.colour.rgb);
+  EXPECT_NE(read_png(dir / "images/noisy/000001.png").rgb, frame.colour.rgb);
+  const std::string json = test::read_file(dir / "annotations.json");
+  EXPECT_NE(json.find("\"file_name\": \"images/noisy/000004.png\""), std::string::npos);
+  EXPECT_NE(json.find("\"format\": \"officebot-frames/1\""), std::string::npos);
+  ASSERT_FALSE(frame.doors.empty());
+  EXPECT_EQ(s.annotations % 2, 0);  // the same doors in both levels' images
+}
+
+// A chart's series are drawn in their colours inside the panel; axes and text in dark ink.
+TEST(Chart, SeriesAreDrawnInTheirColours) {
+  ChartPanel p;
+  p.title = "recall";
+  p.x_label = "distance (m)";
+  p.series.push_back({"red", {{0.0, 0.0}, {1.0, 1.0}}, {0.85f, 0.08f, 0.08f}, 3.0f, true});
+  p.series.push_back({"blue", {{0.0, 1.0}, {1.0, 0.0}}, {0.10f, 0.22f, 0.90f}, 3.0f, true});
+  ChartFigure chart;
+  const Image im = chart.render({p, p}, "title");
+  write_png(im, test::scratch("chart") / "chart.png");
+  EXPECT_EQ(im.width, 2 * 420 + 190);
+  EXPECT_EQ(im.height, 36 + 320);
+  int red = 0, blue = 0, ink = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const auto* q = im.at(x, y);
+      if (test::channel_error(q, {0.85f, 0.08f, 0.08f}) < 10) ++red;
+      if (test::channel_error(q, {0.10f, 0.22f, 0.90f}) < 10) ++blue;
+      if (q[0] < 80 && q[1] < 80 && q[2] < 80) ++ink;
+    }
+  EXPECT_GT(red, 1000);
+  EXPECT_GT(blue, 1000);
+  EXPECT_GT(ink, 500);
+  EXPECT_THROW((void)chart.render({}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace officebot::render
