@@ -1,5 +1,6 @@
 # Common module "avoid obstacles" (paper Fig. 2): turn away from an obstacle on the left, in
-# front or on the right. The side behaviours come first so that, with an obstacle both in front
+# front or on the right, backing off a little while turning (so a turn that the task module undoes
+# next step still leaves the robot farther from the obstacle). The side behaviours come first so that, with an obstacle both in front
 # and on a side, the tie goes to turning away from the side (ties go to the earlier behaviour).
 format: officebot-network/1
 kind: module
@@ -18,16 +19,16 @@ behaviours:
     preconditions: [obstacle-left]
     add: [path-clear]
     delete: [obstacle-left]
-    action: {primitive: turn, speed: -4}
+    action: {primitive: turn, speed: -4, forward: -1.5}
   - name: turn-from-right
     doc: Obstacle on the right; turn left.
     preconditions: [obstacle-right]
     add: [path-clear]
     delete: [obstacle-right]
-    action: {primitive: turn, speed: 4}
+    action: {primitive: turn, speed: 4, forward: -1.5}
   - name: turn-from-front
     doc: Obstacle ahead only; turn left.
     preconditions: [obstacle-front]
     add: [path-clear]
     delete: [obstacle-front]
-    action: {primitive: turn, speed: 4}
+    action: {primitive: turn, speed: 4, forward: -1.5}

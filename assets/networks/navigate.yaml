@@ -25,12 +25,12 @@ behaviours:
     doc: Travel the corridor along its right wall.
     preconditions: [in-corridor, wall-right]
     add: [door-seen]
-    action: {primitive: follow_wall, side: right, distance: 0.04, speed: 6, gain: 150}
+    action: {primitive: follow_wall, side: right, distance: 0.06, speed: 6, gain: 150}
   - name: follow-left-wall
     doc: Travel the corridor along its left wall.
     preconditions: [in-corridor, wall-left]
     add: [door-seen]
-    action: {primitive: follow_wall, side: left, distance: 0.04, speed: 6, gain: 150}
+    action: {primitive: follow_wall, side: left, distance: 0.06, speed: 6, gain: 150}
   - name: travel-corridor
     doc: No wall in range; drive straight on.
     preconditions: [in-corridor, path-clear]

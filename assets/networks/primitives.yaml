@@ -15,9 +15,10 @@ primitives:
       - {name: speed, unit: rad/s, min: -10, max: 10, default: 5, doc: wheel speed}
 
   - name: turn
-    doc: Spin on the spot; left wheel at -speed, right wheel at +speed.
+    doc: Spin on the spot (left wheel at -speed, right wheel at +speed), optionally while creeping forward or back.
     parameters:
       - {name: speed, unit: rad/s, min: -10, max: 10, default: 3, doc: "wheel speed; > 0 turns left (counter-clockwise)"}
+      - {name: forward, unit: rad/s, min: -10, max: 10, default: 0, doc: "added to both wheels: < 0 backs away while turning"}
 
   - name: follow_wall
     doc: >-

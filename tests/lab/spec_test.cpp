@@ -61,6 +61,16 @@ TEST(Spec, TheShippedExampleLoads) {
   EXPECT_EQ(plan.files[0].sha256.size(), 64u);
 }
 
+TEST(Spec, TheShippedSweepIsAFourByFiveGrid) {
+  const Plan plan = load_plan(officebot::test::source_dir() / "experiments/examples/abstract-sweep.yaml", test::registry());
+  const auto& vs = plan.experiments.at(0).variants;
+  ASSERT_EQ(vs.size(), 20u);
+  EXPECT_EQ(vs[0].name, "default@switch_slack_steps=0,deadline_unit_steps=250");
+  EXPECT_EQ(vs[19].params.at("deadline_unit_steps"), 2000);
+  EXPECT_EQ(vs[19].params.at("switch_slack_steps"), 2000);
+  EXPECT_EQ(plan.trials().size(), 200u);
+}
+
 TEST(Spec, EveryErrorNamesItsPlace) {
   EXPECT_EQ(error_of("format", "format: officebot-experiment/2\nkind: abstract-tasks\n"),
             "x.yaml:1:9: format version 2 is not supported (this build reads version 1)");

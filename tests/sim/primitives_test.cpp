@@ -44,10 +44,13 @@ TEST(Primitives, ForwardAndTurnSetTheWheels) {
   const MotorCommand fw = f.run("forward", {5});
   EXPECT_DOUBLE_EQ(fw.left, 5);
   EXPECT_DOUBLE_EQ(fw.right, 5);
-  const MotorCommand t = f.run("turn", {3});  // > 0 turns left: left wheel back, right forward
+  const MotorCommand t = f.run("turn", {3, 0});  // > 0 turns left: left wheel back, right forward
   EXPECT_DOUBLE_EQ(t.left, -3);
   EXPECT_DOUBLE_EQ(t.right, 3);
   EXPECT_FALSE(t.arm_down.has_value());
+  const MotorCommand back = f.run("turn", {4, -1.5});  // turning while backing off
+  EXPECT_DOUBLE_EQ(back.left, -5.5);
+  EXPECT_DOUBLE_EQ(back.right, 2.5);
 }
 
 // The IR calibration table inverted: 450 is 20 mm, 275 is 30 mm, halfway 362.5 is 25 mm.

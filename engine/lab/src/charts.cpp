@@ -242,7 +242,7 @@ void heatmap_chart(const fs::path& png, const Heatmap& map, Size size) {
   // cmap1: a light-to-dark blue ramp (RGB, linear).
   PLFLT pos[2] = {0, 1}, r[2] = {0.94, 0.03}, g[2] = {0.96, 0.19}, b[2] = {1.0, 0.42};
   p.scmap1l(true, 2, pos, r, g, b);
-  p.vpor(0.14, 0.84, 0.12, 0.9);
+  p.vpor(0.17, 0.84, 0.12, 0.9);
   p.wind(0, nx, 0, ny);
   // One filled cell per value, coloured from cmap1 by its place in [lo, hi]; NaN cells stay blank.
   for (PLINT x = 0; x < nx; ++x) {
@@ -255,7 +255,8 @@ void heatmap_chart(const fs::path& png, const Heatmap& map, Size size) {
   }
   p.col0(kInk);
   p.box("bc", 1, 0, "bc", 1, 0);
-  p.lab(map.xlabel.c_str(), map.ylabel.c_str(), map.title.c_str());
+  p.lab(map.xlabel.c_str(), "", map.title.c_str());
+  p.mtex("l", 6.0, 0.5, 0.5, map.ylabel.c_str());  // clear of the row labels
   for (PLINT x = 0; x < nx; ++x) {
     p.col0(kInk);
     p.mtex("b", 1.5, (x + 0.5) / nx, 0.5, map.xs[static_cast<std::size_t>(x)].c_str());

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 #ifdef OFFICEBOT_HAVE_MPI
 #include <mpi.h>
@@ -18,6 +19,16 @@ bool Cluster::built_with_mpi() {
 }
 
 Cluster::Cluster() {
+#ifndef OFFICEBOT_HAVE_MPI
+  // Started by mpirun with several ranks but built without MPI: every rank would run every trial
+  // into the same folder. Refuse instead.
+  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+    if (const char* n = std::getenv(var); n != nullptr && std::atoi(n) > 1) {
+      throw std::runtime_error("started by mpirun with " + std::string(n) +
+                               " ranks, but this officebot was built without MPI (install libopenmpi-dev and rebuild)");
+    }
+  }
+#endif
 #ifdef OFFICEBOT_HAVE_MPI
   const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr ||
                         std::getenv("PMI_SIZE") != nullptr;

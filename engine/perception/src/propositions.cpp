@@ -290,7 +290,6 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   std::optional<std::pair<double, double>> predicted;
   if (m.at) predicted = bearing_range(*m.at);
   const auto normal = door_normal(m);
-  const bool triangulated = m.edge[0].has_value() && m.edge[1].has_value();
   // First to the stand-off point on the door's normal (once its edges are triangulated), so
   // that the robot faces the doorway squarely; then at the door itself.
   bool to_waypoint = false;
@@ -334,7 +333,8 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   }
   if (m.passing) out.steer = whole ? *whole : 0.0;
   if (commit_rules && !m.committed && predicted) {
-    const bool known = (triangulated || m.frame_edges) && predicted->second <= t.door_reach;
+    // Committed once the frame's edges are known (triangulated, or the floor under its posts).
+    const bool known = (m.edge[0] || m.frame_edges) && predicted->second <= t.door_reach;
     const bool facing = s != nullptr && s->width >= t.door_facing_width && out.steer && std::abs(*out.steer) <= 3 * t.door_centred;
     if (known || facing) m.committed = true;
   }

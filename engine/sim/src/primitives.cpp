@@ -21,7 +21,7 @@ struct Spec {
 const Spec kSpecs[] = {
     {"stop", {}},
     {"forward", {"speed"}},
-    {"turn", {"speed"}},
+    {"turn", {"speed", "forward"}},
     {"follow_wall", {"side", "distance", "speed", "gain"}},
     {"approach_bearing", {"target", "speed", "gain"}},
     {"follow_light", {"speed", "gain"}},
@@ -83,7 +83,7 @@ MotorCommand MotorPrimitives::execute(const behaviour::Action* action, const Pri
     case Kind::Forward:
       return {p[0], p[0], {}, {}};
     case Kind::Turn:
-      return {-p[0], p[0], {}, {}};
+      return {p[1] - p[0], p[1] + p[0], {}, {}};
     case Kind::FollowWall:
       return follow_wall(*action, in);
     case Kind::ApproachBearing:
