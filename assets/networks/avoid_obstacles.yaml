@@ -19,16 +19,16 @@ behaviours:
     preconditions: [obstacle-left]
     add: [path-clear]
     delete: [obstacle-left]
-    action: {primitive: turn, speed: -4, forward: -1.5}
+    action: {primitive: turn, speed: -4, forward: -1}
   - name: turn-from-right
     doc: Obstacle on the right; turn left.
     preconditions: [obstacle-right]
     add: [path-clear]
     delete: [obstacle-right]
-    action: {primitive: turn, speed: 4, forward: -1.5}
+    action: {primitive: turn, speed: 4, forward: -1}
   - name: turn-from-front
     doc: Obstacle ahead only; turn left.
     preconditions: [obstacle-front]
     add: [path-clear]
     delete: [obstacle-front]
-    action: {primitive: turn, speed: 4, forward: -1.5}
+    action: {primitive: turn, speed: 4, forward: -1}

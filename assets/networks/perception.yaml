@@ -42,7 +42,7 @@ propositions:
   floor_match_radius: 0.02  # m
   floor_memory: 400         # samples kept
   floor_sample_spacing: 0.004  # m between samples
-  clear_distance: 0.10      # m travelled inside the wanted room before at-goal-room
+  clear_distance: 0.10      # m travelled inside the wanted room before at-goal-room, and into the corridor before a door is taken on
   # Light sensors (ambient 5).
   light_seen: 20            # max reading above ambient: light-seen
   under_light: 272          # max reading: under-light

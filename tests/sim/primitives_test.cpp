@@ -48,9 +48,9 @@ TEST(Primitives, ForwardAndTurnSetTheWheels) {
   EXPECT_DOUBLE_EQ(t.left, -3);
   EXPECT_DOUBLE_EQ(t.right, 3);
   EXPECT_FALSE(t.arm_down.has_value());
-  const MotorCommand back = f.run("turn", {4, -1.5});  // turning while backing off
-  EXPECT_DOUBLE_EQ(back.left, -5.5);
-  EXPECT_DOUBLE_EQ(back.right, 2.5);
+  const MotorCommand back = f.run("turn", {4, -1});  // turning while backing off
+  EXPECT_DOUBLE_EQ(back.left, -5);
+  EXPECT_DOUBLE_EQ(back.right, 3);
 }
 
 // The IR calibration table inverted: 450 is 20 mm, 275 is 30 mm, halfway 362.5 is 25 mm.

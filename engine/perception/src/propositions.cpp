@@ -194,6 +194,7 @@ void Perceiver::update_place(const SensorInput& in) {
         if (entered_by_.size() <= static_cast<std::size_t>(s.room)) entered_by_.resize(s.room + 1);
         entered_by_[s.room] = Eigen::Vector3d(odo_.x, odo_.y, odo_.theta);
       }
+      if (s.room != place_) place_since_ = travelled_;
       place_ = s.room;
       break;
     }
@@ -332,7 +333,9 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
     m.passing = false;
   }
   if (m.passing) out.steer = whole ? *whole : 0.0;
-  if (commit_rules && !m.committed && predicted) {
+  // Not while still in a doorway: only once the robot is clear_distance into the corridor (or room).
+  const bool clear = travelled_ - place_since_ >= t.clear_distance;
+  if (commit_rules && !m.committed && predicted && clear) {
     // Committed once the frame's edges are known (triangulated, or the floor under its posts).
     const bool known = (m.edge[0] || m.frame_edges) && predicted->second <= t.door_reach;
     const bool facing = s != nullptr && s->width >= t.door_facing_width && out.steer && std::abs(*out.steer) <= 3 * t.door_centred;

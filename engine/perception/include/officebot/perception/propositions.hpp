@@ -53,7 +53,7 @@ struct PropositionThresholds {
   double floor_match_radius = 0.02;  ///< m: a floor sample lies under the robot within this distance
   int floor_memory = 400;            ///< floor samples kept
   double floor_sample_spacing = 0.004;  ///< m between stored samples
-  double clear_distance = 0.10;      ///< m travelled inside the wanted room for at-goal-room
+  double clear_distance = 0.10;      ///< m travelled inside the wanted room for at-goal-room (and into the corridor before a door is taken on)
   // Light sensors.
   double light_seen = 20;            ///< max reading minus ambient for light-seen
   double under_light = 272;          ///< max reading for under-light
@@ -205,6 +205,7 @@ class Perceiver {
   std::size_t floor_next_ = 0;
   std::optional<Eigen::Vector2d> last_sample_;
   int place_ = -1;                     ///< believed room (0 corridor, -1 unknown)
+  double place_since_ = 0;             ///< travelled when the belief last changed
   double travelled_ = 0;               ///< odometry path length, m
   std::optional<Eigen::Vector2d> last_odo_;
 
