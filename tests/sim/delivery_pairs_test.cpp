@@ -43,10 +43,10 @@ std::vector<std::tuple<int, int, int>> pairs() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Rooms, AllPairs, ::testing::ValuesIn(pairs()),
-                         [](const ::testing::TestParamInfo<std::tuple<int, int, int>>& info) {
-                           return "from" + std::to_string(std::get<0>(info.param)) + "to" +
-                                  std::to_string(std::get<1>(info.param)) + "seed" +
-                                  std::to_string(std::get<2>(info.param));
+                         [](const ::testing::TestParamInfo<std::tuple<int, int, int>>& param) {
+                           return "from" + std::to_string(std::get<0>(param.param)) + "to" +
+                                  std::to_string(std::get<1>(param.param)) + "seed" +
+                                  std::to_string(std::get<2>(param.param));
                          });
 
 }  // namespace

@@ -203,10 +203,11 @@ void Perceiver::update_place(const SensorInput& in) {
 
 std::optional<Eigen::Vector2d> Perceiver::door_normal(const DoorMemory& m) const {
   if (!m.at) return std::nullopt;
-  if (m.fixed_normal) return m.fixed_normal;
   Eigen::Vector2d along;
   if (m.frame_close && m.frame_edges) {
     along = (*m.frame_edges)[1] - (*m.frame_edges)[0];
+  } else if (m.fixed_normal) {
+    return m.fixed_normal;
   } else if (m.edge[0] && m.edge[1]) {
     along = *m.edge[1] - *m.edge[0];
   } else if (m.frame_edges) {
@@ -238,6 +239,13 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
     const double aspect = (s->width * w) / std::max(1e-9, s->height * robot_.camera.height);
     if (s->left > t.door_edge_margin && s->right < 1.0 - t.door_edge_margin && aspect >= t.door_min_aspect) {
       whole = bc;
+    }
+    if (whole && m.fixed_normal) {
+      // Position from odometry memory; the wall's direction from the floor under the posts.
+      const auto gl = floor_point(s->left, std::min(s->bottom_left, 1.0));
+      const auto gr = floor_point(s->right, std::min(s->bottom_right, 1.0));
+      if (gl && gr) m.frame_edges = std::array<Eigen::Vector2d, 2>{to_odometry(*gl), to_odometry(*gr)};
+      m.frame_close = gl && gr && 0.5 * (gl->norm() + gr->norm()) <= t.door_ground_range;
     }
     if (whole && !m.fixed_normal) {
       // Bearing rays from the camera to the frame's outer edges (fixed points of the wall): a

@@ -171,4 +171,30 @@ void PlannerSubGoals::settle(long step) {
   }
 }
 
+TasksResult run_tasks(DeliveryParts parts, PlannerSubGoals& goals, const DeliveryConfig& config,
+                      const std::vector<DeliveryObserver*>& observers) {
+  TasksResult out;
+  // The delivery loop judges one task from the world; here the planner's outcomes count, so the
+  // task given to it only has to name rooms with an object and a place.
+  const auto& office = parts.world.office();
+  DeliveryTask any;
+  for (const auto& r : office.rooms) {
+    if (object_of_room(office, r.id) >= 0 && any.from == 0) any.from = r.id;
+    if (place_of_room(office, r.id) >= 0) any.to = r.id;
+  }
+  out.episode = run_delivery(parts, any, config, observers);
+  out.tasks = goals.outcomes();
+  for (const auto& t : out.tasks) {
+    if (t.state == "done") ++out.done;
+    if (t.state == "failed") ++out.failed;
+    if (t.state == "refused") ++out.refused;
+    if (t.state == "pending") ++out.pending;
+  }
+  out.episode.success = out.episode.finished && out.pending == 0 && out.failed == 0 && out.refused == 0;
+  out.episode.outcome = std::to_string(out.done) + " of " + std::to_string(out.tasks.size()) + " tasks done, " +
+                        std::to_string(out.failed) + " failed, " + std::to_string(out.refused) + " refused" +
+                        (out.episode.finished ? "" : " (step cap reached)");
+  return out;
+}
+
 }  // namespace officebot::sim

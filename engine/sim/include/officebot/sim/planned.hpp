@@ -58,7 +58,18 @@ class PlannerSubGoals final : public SubGoalSource {
   std::vector<long> delivered_at_;     ///< per object: step of its last delivery (-1: never)
   std::vector<std::string> log_;
   std::optional<planner::TaskId> active_;
-  bool was_holding_ = false;
 };
+
+struct TasksResult {
+  DeliveryResult episode;          ///< steps, path, module sequence of the whole episode
+  std::vector<TaskOutcome> tasks;
+  int done = 0, failed = 0, refused = 0, pending = 0;
+};
+
+/// Runs every task of the task file in one episode, sequenced by the planner (`parts.goals`
+/// must be `goals`). Ends when the planner has nothing left and the file's events are used up,
+/// or at config.max_steps.
+TasksResult run_tasks(DeliveryParts parts, PlannerSubGoals& goals, const DeliveryConfig& config,
+                      const std::vector<DeliveryObserver*>& observers = {});
 
 }  // namespace officebot::sim
