@@ -15,7 +15,10 @@
 #include "officebot/render/camera.hpp"
 #include "officebot/render/png.hpp"
 #include "officebot/render/top_down.hpp"
+#include "officebot/planner/library.hpp"
+#include "officebot/planner/settings.hpp"
 #include "officebot/sim/delivery.hpp"
+#include "officebot/sim/planned.hpp"
 #include "officebot/sim/primitives.hpp"
 
 namespace officebot::app {
@@ -23,6 +26,8 @@ namespace {
 
 struct EpisodeArgs {
   std::string office, robot, modules, perception, out = "out/episode", start = "corridor";
+  std::string tasks, planner, library;
+  bool no_adjustment = false;
   int from = 0, to = 0;
   long max_steps = 12000;
   std::uint64_t seed = 1;
@@ -130,6 +135,92 @@ void run_episode_command(const EpisodeArgs& a) {
   std::printf("%s\n", result.outcome.c_str());
 }
 
+// officebot episode --tasks FILE: every task of a task file in one episode, sequenced by the
+// deliberative planner (Eq. (3)-(5), feedback, scripted events).
+void run_tasks_command(const EpisodeArgs& a) {
+  const world::OfficeModel office = world::load_office(a.office);
+  const robot::RobotModel model = robot::load_robot(a.robot);
+  behaviour::ModuleSet modules = behaviour::load_module_set(a.modules);
+  const perception::PerceptionConfig perception_config = perception::load_perception_config(a.perception);
+  const robot::Pose2 start = parse_pose(a.start, office);
+  planner::PlannerSettings settings = planner::PlannerSettings::load(a.planner);
+  if (a.no_adjustment) settings.adjustment = false;
+  planner::BehaviourLibrary library = planner::BehaviourLibrary::load(a.library);
+  const planner::TaskFile tasks = planner::TaskFile::load(a.tasks);
+  std::optional<perception::Perceiver> perceiver;
+  std::optional<sim::MotorPrimitives> primitives;
+  try {
+    perceiver.emplace(modules.vocabulary(), model, perception_config);
+    primitives.emplace(modules.vocabulary().primitives, model);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--modules", e.what());
+  }
+  const std::filesystem::path out = a.out;
+  prepare_out_dir(out);
+
+  std::vector<int> rooms;
+  for (const auto& r : office.rooms) rooms.push_back(r.id);
+  planner::Planner plan(settings, library, rooms);
+  world::World world(office);
+  robot::Robot robot(model, world, start);
+  render::OsmesaCamera camera(office);
+  const perception::DoorDetector detector(office, model.camera, perception_config.detector);
+  sim::PlannerSubGoals goals(plan, tasks, world, robot);
+  std::ostringstream trace_text;
+  sim::DeliveryCsvTrace trace(trace_text);
+  sim::DeliveryConfig config;
+  config.max_steps = a.max_steps;
+  config.seed = a.seed;
+  const sim::TasksResult result =
+      sim::run_tasks({world, robot, camera, detector, *perceiver, modules, *primitives, goals}, goals, config, {&trace});
+  write_atomically(out / "trace.csv", trace_text.str());
+  std::string log;
+  for (const auto& line : goals.log()) log += line + "\n";
+  write_atomically(out / "planner.log", log);
+
+  render::TopDownOptions figure_options;
+  figure_options.legend_width = 340;
+  render::TopDownFigure figure(office, figure_options);
+  render::Trajectory path{tasks.name + (settings.adjustment ? ", adjustment on" : ", adjustment off") + ", seed " +
+                              std::to_string(a.seed),
+                          result.episode.path, {0.1f, 0.1f, 0.1f}, {}};
+  for (int m : result.episode.path_module) {
+    path.segment_colours.push_back(m < 0 ? world::Rgb{0.1f, 0.1f, 0.1f} : kModuleColours[m % std::size(kModuleColours)]);
+  }
+  const std::string title = office.name + ": " + tasks.name + ", " + std::to_string(result.episode.steps) + " steps, " +
+                            result.episode.outcome;
+  render::write_png(figure.render({path}, world.scene(), title), out / "trajectory.png");
+
+  nlohmann::ordered_json summary;
+  summary["command"] = "episode";
+  summary["tasks_file"] = tasks.name;
+  summary["adjustment"] = settings.adjustment;
+  summary["seed"] = a.seed;
+  summary["start"] = {start.x, start.y, start.theta};
+  summary["steps"] = result.episode.steps;
+  summary["max_steps"] = a.max_steps;
+  summary["success"] = result.episode.success;
+  summary["finished"] = result.episode.finished;
+  summary["outcome"] = result.episode.outcome;
+  nlohmann::ordered_json per_task = nlohmann::ordered_json::array();
+  for (const auto& t : result.tasks) {
+    per_task.push_back({{"task", t.task}, {"from", t.from}, {"to", t.to}, {"outcome", t.state}, {"reason", t.reason},
+                        {"started", t.started}, {"finished", t.finished},
+                        {"steps", t.finished > 0 && t.started > 0 ? t.finished - t.started : 0},
+                        {"object_distance_to_place_m", t.object_distance}});
+  }
+  summary["tasks"] = per_task;
+  nlohmann::ordered_json seq = nlohmann::ordered_json::array();
+  for (const auto& m : result.episode.modules) seq.push_back({{"step", m.step}, {"module", m.label}});
+  summary["module_sequence"] = seq;
+  summary["simulated_time_s"] = world.time();
+  summary["path_length_m"] = result.episode.path_length;
+  write_atomically(out / "summary.json", summary.dump(2) + "\n");
+  std::printf("%s (%s): %s in %ld steps; wrote %s/{trace.csv,planner.log,trajectory.png,summary.json}\n", tasks.name.c_str(),
+              settings.adjustment ? "adjustment on" : "adjustment off", result.episode.outcome.c_str(), result.episode.steps,
+              out.string().c_str());
+}
+
 }  // namespace
 
 void add_episode_command(CLI::App& app) {
@@ -139,8 +230,16 @@ void add_episode_command(CLI::App& app) {
   args->modules = (assets_dir() / "networks/paper.yaml").string();
   args->perception = (assets_dir() / "networks/perception.yaml").string();
   CLI::App* cmd = app.add_subcommand("episode", "Run one delivery (fetch in room --from, deliver to room --to) with the behaviour networks; write a trace, a trajectory figure and a summary");
-  cmd->add_option("--from", args->from, "Departure room: its object is fetched")->required();
-  cmd->add_option("--to", args->to, "Destination room: the object is delivered under its light")->required();
+  args->planner = (assets_dir() / "library/planner.yaml").string();
+  args->library = (assets_dir() / "library/library.yaml").string();
+  auto* from = cmd->add_option("--from", args->from, "Departure room: its object is fetched");
+  auto* to = cmd->add_option("--to", args->to, "Destination room: the object is delivered under its light");
+  auto* tasks = cmd->add_option("--tasks", args->tasks, "Task file: run all its tasks in one episode, sequenced by the planner")
+                    ->check(CLI::ExistingFile);
+  tasks->excludes(from)->excludes(to);
+  cmd->add_flag("--no-adjustment", args->no_adjustment, "With --tasks: plain priority order (the paper's baseline)");
+  cmd->add_option("--planner", args->planner, "Planner settings file")->check(CLI::ExistingFile)->capture_default_str();
+  cmd->add_option("--library", args->library, "Behaviour library file")->check(CLI::ExistingFile)->capture_default_str();
   cmd->add_option("--start", args->start, "Start pose: x,y,heading (m, m, degrees) or a start pose name (corridor, room-k, ...)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of every random stream (sensor noise)")->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
@@ -149,7 +248,16 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--robot", args->robot, "Robot YAML file")->check(CLI::ExistingFile)->capture_default_str();
   cmd->add_option("--modules", args->modules, "Module-set file (behaviour networks)")->check(CLI::ExistingFile)->capture_default_str();
   cmd->add_option("--perception", args->perception, "Perception thresholds file")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->callback([args] { run_episode_command(*args); });
+  cmd->callback([args, from, to] {
+    if (!args->tasks.empty()) {
+      run_tasks_command(*args);
+      return;
+    }
+    if (from->count() == 0 || to->count() == 0) {
+      throw CLI::ValidationError("episode", "give --from and --to (one delivery), or --tasks FILE");
+    }
+    run_episode_command(*args);
+  });
 }
 
 }  // namespace officebot::app

@@ -5,7 +5,7 @@ target_include_directories(officebot_sim_test PRIVATE ${PROJECT_SOURCE_DIR}/test
 
 # Real delivery episodes (Bullet + OSMesa + OpenCV + behaviour networks): 2 -> 1 and determinism.
 officebot_add_test(officebot_delivery_test
-  SOURCES delivery_test.cpp
+  SOURCES delivery_test.cpp planned_test.cpp
   LIBS officebot::sim officebot::render)
 target_include_directories(officebot_delivery_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 

@@ -101,7 +101,13 @@ void PlannerSubGoals::ensure_object_at(int room) {
 SubGoalUpdate PlannerSubGoals::check(const SubGoalCheck& in) {
   SubGoalUpdate up;
   const std::size_t log_before = log_.size();
-  if (in.room >= 0) last_room_ = in.room;
+  // The room the planner hears: the believed room, except while go-to-room runs and has not yet
+  // reached its goal (clear of the doorway, at-goal-room): a robot still in the doorway would make
+  // the planner call the sub-goal achieved and start find-objects too early.
+  bool achieved = false;
+  for (const auto& e : in.events) achieved = achieved || e.kind == SubGoalEvent::Kind::Achieved;
+  const bool going = running_ && running_->module == "go-to-room" && !achieved;
+  if (in.room >= 0 && !going) last_room_ = in.room;
   planner::CheckInput ci{in.step, last_room_, {}};
   // The active module's report first, then the scripted events due by now.
   for (const auto& e : in.events) {
@@ -127,6 +133,7 @@ SubGoalUpdate PlannerSubGoals::check(const SubGoalCheck& in) {
     }
   }
   up.changed = d.module_changed;
+  if (d.module_changed) running_ = up.active;
   settle(in.step);
   up.finished = planner_->finished() && next_ >= timeline_.size();
   up.records.assign(log_.begin() + static_cast<long>(log_before), log_.end());

@@ -58,6 +58,7 @@ class PlannerSubGoals final : public SubGoalSource {
   std::vector<long> delivered_at_;     ///< per object: step of its last delivery (-1: never)
   std::vector<std::string> log_;
   std::optional<planner::TaskId> active_;
+  std::optional<SubGoal> running_;     ///< the task module running now
 };
 
 struct TasksResult {
