@@ -8,7 +8,7 @@
 
 #include "cli_common.hpp"
 #include "officebot/perception/eval.hpp"
-#include "officebot/render/chart.hpp"
+#include "officebot/lab/charts.hpp"
 #include "officebot/render/png.hpp"
 
 namespace officebot::app {
@@ -21,105 +21,72 @@ struct PerceiveArgs {
   double min_pixels_fraction = 0.002, column_margin = 2.0;
 };
 
-world::Rgb series_colour(const ev::Category& c) {
-  return c.closed ? world::Rgb{0.12f, 0.12f, 0.12f} : c.colour;
-}
-
-// One series per category (colours, then closed) of a value over the distance or angle bins.
-std::vector<render::ChartSeries> by_bins(const ev::LevelResult& lr, const std::vector<double>& edges, bool angle,
-                                         bool precision) {
-  std::vector<render::ChartSeries> out;
+// One line per category (colours, then closed) of a value over the distance or angle bins.
+std::vector<lab::charts::Line> by_bins(const ev::LevelResult& lr, const std::vector<double>& edges, bool angle,
+                                       bool precision, const std::string& prefix) {
+  std::vector<lab::charts::Line> out;
   for (const auto& c : lr.categories) {
-    render::ChartSeries s;
-    s.label = c.category.name;
-    s.colour = series_colour(c.category);
+    lab::charts::Line line;
+    line.name = prefix + c.category.name;
     const auto& bins = angle ? c.by_angle : c.by_distance;
     for (std::size_t b = 0; b < bins.size(); ++b) {
-      const double x = 0.5 * (edges[b] + edges[b + 1]);
-      s.points.emplace_back(x, precision ? bins[b].precision() : bins[b].recall());
+      line.x.push_back(0.5 * (edges[b] + edges[b + 1]));
+      line.y.push_back(precision ? bins[b].precision() : bins[b].recall());
     }
-    out.push_back(std::move(s));
+    out.push_back(std::move(line));
   }
   return out;
 }
 
+// The figures, drawn with PLplot (engine/lab's charts): one file per effect level for the
+// by-distance and by-angle curves (the first level keeps the plain name), and the metrics
+// against the effect level.
 std::vector<std::string> write_figures(const ev::Evaluation& e, const std::filesystem::path& dir) {
   std::vector<std::string> files;
   const auto& config = e.config;
-  {
-    std::vector<render::ChartPanel> panels;
-    for (const auto& lr : e.levels) {
-      for (bool precision : {true, false}) {
-        render::ChartPanel p;
-        p.title = std::string(precision ? "precision" : "recall") + " by distance - " + lr.level.name;
-        p.x_label = "distance to the doorway (m)";
-        p.y_label = precision ? "precision" : "recall";
-        p.y_min = 0;
-        p.y_max = 1;
-        p.x_min = config.distance_edges.front();
-        p.x_max = config.distance_edges.back();
-        p.series = by_bins(lr, config.distance_edges, false, precision);
-        panels.push_back(std::move(p));
-      }
-    }
-    render::ChartOptions o;
-    o.columns = 2;
-    render::ChartFigure chart(o);
-    render::write_png(chart.render(panels, "Door detection: precision and recall by distance"), dir / "pr_by_distance.png");
-    files.push_back("figures/pr_by_distance.png");
+  std::filesystem::create_directories(dir);
+  for (std::size_t l = 0; l < e.levels.size(); ++l) {
+    const auto& lr = e.levels[l];
+    const std::string suffix = l == 0 ? "" : "_" + lr.level.name;
+    std::vector<lab::charts::Line> lines = by_bins(lr, config.distance_edges, false, true, "precision ");
+    for (auto& line : by_bins(lr, config.distance_edges, false, false, "recall ")) lines.push_back(std::move(line));
+    const std::string pr = "pr_by_distance" + suffix + ".png";
+    lab::charts::line_chart(dir / pr, "Door detection by distance - " + lr.level.name, "distance to the doorway (m)",
+                            "precision, recall", lines, {});
+    files.push_back("figures/" + pr);
+    const std::string angle = "recall_by_viewing_angle" + suffix + ".png";
+    lab::charts::line_chart(dir / angle, "Recall by viewing angle - " + lr.level.name,
+                            "viewing angle from the door's normal (deg)", "recall",
+                            by_bins(lr, config.angle_edges_deg, true, false, ""), {});
+    files.push_back("figures/" + angle);
   }
-  {
-    std::vector<render::ChartPanel> panels;
-    for (const auto& lr : e.levels) {
-      render::ChartPanel p;
-      p.title = "recall by viewing angle - " + lr.level.name;
-      p.x_label = "viewing angle from the door's normal (deg)";
-      p.y_label = "recall";
-      p.y_min = 0;
-      p.y_max = 1;
-      p.x_min = config.angle_edges_deg.front();
-      p.x_max = config.angle_edges_deg.back();
-      p.series = by_bins(lr, config.angle_edges_deg, true, false);
-      panels.push_back(std::move(p));
+  if (!e.levels.empty()) {
+    // x: the effect level's index (0 = the first level named in the dataset).
+    std::string levels;
+    for (std::size_t l = 0; l < e.levels.size(); ++l) {
+      levels += (l ? ", " : "") + std::to_string(l) + " " + e.levels[l].level.name;
     }
-    render::ChartOptions o;
-    o.columns = 3;
-    render::ChartFigure chart(o);
-    render::write_png(chart.render(panels, "Door detection: recall by viewing angle"), dir / "recall_by_viewing_angle.png");
-    files.push_back("figures/recall_by_viewing_angle.png");
-  }
-  {
-    std::vector<std::string> levels;
-    for (const auto& lr : e.levels) levels.push_back(lr.level.name);
-    auto panel = [&](const std::string& title, const std::string& y, auto value, bool unit_range) {
-      render::ChartPanel p;
-      p.title = title;
-      p.x_label = "camera-effect level";
-      p.y_label = y;
-      p.x_categories = levels;
-      if (unit_range) {
-        p.y_min = 0;
-        p.y_max = 1;
+    const std::size_t n = e.levels.front().categories.size();
+    std::vector<lab::charts::Line> recall, bearing;
+    for (std::size_t k = 0; k < n; ++k) {
+      lab::charts::Line r, b;
+      r.name = b.name = e.levels.front().categories[k].category.name;
+      for (std::size_t l = 0; l < e.levels.size(); ++l) {
+        const ev::CategoryResult& c = e.levels[l].categories[k];
+        r.x.push_back(static_cast<double>(l));
+        r.y.push_back(c.all.recall());
+        b.x.push_back(static_cast<double>(l));
+        b.y.push_back(c.bearing.median_abs * 180.0 / M_PI);
       }
-      const std::size_t n = e.levels.empty() ? 0 : e.levels.front().categories.size();
-      for (std::size_t k = 0; k < n; ++k) {
-        render::ChartSeries s;
-        s.label = e.levels.front().categories[k].category.name;
-        s.colour = series_colour(e.levels.front().categories[k].category);
-        for (std::size_t l = 0; l < e.levels.size(); ++l)
-          s.points.emplace_back(static_cast<double>(l), value(e.levels[l].categories[k]));
-        p.series.push_back(std::move(s));
-      }
-      return p;
-    };
-    std::vector<render::ChartPanel> panels{
-        panel("precision vs noise", "precision", [](const ev::CategoryResult& c) { return c.all.precision(); }, true),
-        panel("recall vs noise", "recall", [](const ev::CategoryResult& c) { return c.all.recall(); }, true),
-        panel("bearing error vs noise", "median |bearing error| (deg)",
-              [](const ev::CategoryResult& c) { return c.bearing.median_abs * 180.0 / M_PI; }, false)};
-    render::ChartFigure chart;
-    render::write_png(chart.render(panels, "Door detection against camera effects"), dir / "error_vs_noise.png");
+      recall.push_back(std::move(r));
+      bearing.push_back(std::move(b));
+    }
+    lab::charts::line_chart(dir / "error_vs_noise.png", "Recall against camera effects", "effect level (" + levels + ")",
+                            "recall", recall, {});
     files.push_back("figures/error_vs_noise.png");
+    lab::charts::line_chart(dir / "bearing_error_vs_noise.png", "Bearing error against camera effects",
+                            "effect level (" + levels + ")", "median |bearing error| (deg)", bearing, {});
+    files.push_back("figures/bearing_error_vs_noise.png");
   }
   return files;
 }

@@ -12,8 +12,7 @@ add_library(officebot_render
   src/png.cpp
   src/ground_truth.cpp
   src/camera_effects.cpp
-  src/dataset.cpp
-  src/chart.cpp)
+  src/dataset.cpp)
 add_library(officebot::render ALIAS officebot_render)
 target_include_directories(officebot_render PUBLIC include)
 

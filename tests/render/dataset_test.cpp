@@ -1,12 +1,10 @@
-// Labelled datasets (render/dataset.*) and charts (render/chart.*): poses, the files written and
-// their encodings, and the chart's pixels.
+// Labelled datasets (render/dataset.*): poses, the files written and their encodings.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
 #include "officebot/render/camera.hpp"
-#include "officebot/render/chart.hpp"
 #include "officebot/render/dataset.hpp"
 #include "officebot/render/png.hpp"
 #include "officebot/world/world.hpp"
@@ -152,31 +150,6 @@ TEST(Dataset, FilesEncodeTheGroundTruth) {
   EXPECT_EQ(s.annotations % 2, 0);  // the same doors in both levels' images
 }
 
-// A chart's series are drawn in their colours inside the panel; axes and text in dark ink.
-TEST(Chart, SeriesAreDrawnInTheirColours) {
-  ChartPanel p;
-  p.title = "recall";
-  p.x_label = "distance (m)";
-  p.series.push_back({"red", {{0.0, 0.0}, {1.0, 1.0}}, {0.85f, 0.08f, 0.08f}, 3.0f, true});
-  p.series.push_back({"blue", {{0.0, 1.0}, {1.0, 0.0}}, {0.10f, 0.22f, 0.90f}, 3.0f, true});
-  ChartFigure chart;
-  const Image im = chart.render({p, p}, "title");
-  write_png(im, test::scratch("chart") / "chart.png");
-  EXPECT_EQ(im.width, 2 * 420 + 190);
-  EXPECT_EQ(im.height, 36 + 320);
-  int red = 0, blue = 0, ink = 0;
-  for (int y = 0; y < im.height; ++y)
-    for (int x = 0; x < im.width; ++x) {
-      const auto* q = im.at(x, y);
-      if (test::channel_error(q, {0.85f, 0.08f, 0.08f}) < 10) ++red;
-      if (test::channel_error(q, {0.10f, 0.22f, 0.90f}) < 10) ++blue;
-      if (q[0] < 80 && q[1] < 80 && q[2] < 80) ++ink;
-    }
-  EXPECT_GT(red, 1000);
-  EXPECT_GT(blue, 1000);
-  EXPECT_GT(ink, 500);
-  EXPECT_THROW((void)chart.render({}), std::invalid_argument);
-}
 
 }  // namespace
 }  // namespace officebot::render

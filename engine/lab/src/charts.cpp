@@ -342,7 +342,12 @@ void line_chart(const fs::path& png, const std::string& title, const std::string
   if (!std::isfinite(x0)) x0 = 0, x1 = 1;
   if (!std::isfinite(y0)) y0 = 0, y1 = 1;
   if (!(x1 > x0)) x1 = x0 + 1;
-  const auto [ylo, yhi] = nice_range(y0, y1 + 0.15 * (y1 - y0), false);
+  auto [ylo, yhi] = nice_range(y0, y1 + 0.15 * (y1 - y0), false);
+  // Rates (precision, recall, success) keep their natural axis.
+  if (y0 >= 0.0 && y1 <= 1.0) {
+    ylo = 0.0;
+    yhi = 1.3;
+  }
   Page page(png, size);
   plstream& p = *page;
   p.vpor(0.1, 0.96, 0.12, 0.9);
