@@ -39,13 +39,47 @@ const world::Rgb kModuleColours[] = {
     {0.17f, 0.63f, 0.17f}, {0.55f, 0.34f, 0.29f}, {0.89f, 0.47f, 0.76f}, {0.50f, 0.50f, 0.50f},
 };
 
+// What both forms of the command load and check before the output folder is touched. Built in
+// place and never moved: the perceiver and the primitives keep references into it.
+struct Loaded {
+  world::OfficeModel office;
+  robot::RobotModel model;
+  behaviour::ModuleSet modules;
+  perception::PerceptionConfig perception_config;
+  robot::Pose2 start;
+  std::optional<perception::Perceiver> perceiver;
+  std::optional<sim::MotorPrimitives> primitives;
+
+  explicit Loaded(const EpisodeArgs& a)
+      : office(world::load_office(a.office)),
+        model(robot::load_robot(a.robot)),
+        modules(behaviour::load_module_set(a.modules)),
+        perception_config(perception::load_perception_config(a.perception)),
+        start(parse_pose(a.start, office)) {
+    if (!modules.find("go-to-room") || !modules.find("find-objects")) {
+      throw CLI::ValidationError("--modules", a.modules + " lacks the task modules go-to-room and find-objects");
+    }
+    // Vocabulary mismatches (a proposition perception does not compute, an unknown primitive).
+    try {
+      perceiver.emplace(modules.vocabulary(), model, perception_config);
+      primitives.emplace(modules.vocabulary().primitives, model);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--modules", e.what());
+    }
+  }
+  Loaded(const Loaded&) = delete;
+  Loaded& operator=(const Loaded&) = delete;
+};
+
 void run_episode_command(const EpisodeArgs& a) {
-  // Everything is loaded and checked before the output folder is touched.
-  const world::OfficeModel office = world::load_office(a.office);
-  const robot::RobotModel model = robot::load_robot(a.robot);
-  behaviour::ModuleSet modules = behaviour::load_module_set(a.modules);
-  const perception::PerceptionConfig perception_config = perception::load_perception_config(a.perception);
-  const robot::Pose2 start = parse_pose(a.start, office);
+  Loaded loaded(a);
+  const world::OfficeModel& office = loaded.office;
+  const robot::RobotModel& model = loaded.model;
+  behaviour::ModuleSet& modules = loaded.modules;
+  const perception::PerceptionConfig& perception_config = loaded.perception_config;
+  const robot::Pose2 start = loaded.start;
+  perception::Perceiver* perceiver = &*loaded.perceiver;
+  const sim::MotorPrimitives* primitives = &*loaded.primitives;
   if (office.room_index(a.from) < 0) throw CLI::ValidationError("--from", "no room " + std::to_string(a.from) + " in " + a.office);
   if (office.room_index(a.to) < 0) throw CLI::ValidationError("--to", "no room " + std::to_string(a.to) + " in " + a.office);
   if (a.from == a.to) throw CLI::ValidationError("--to", "the destination must differ from the departure room");
@@ -54,18 +88,6 @@ void run_episode_command(const EpisodeArgs& a) {
   }
   if (sim::place_of_room(office, a.to) < 0) {
     throw CLI::ValidationError("--to", "room " + std::to_string(a.to) + " has no place to deliver to");
-  }
-  if (!modules.find("go-to-room") || !modules.find("find-objects")) {
-    throw CLI::ValidationError("--modules", a.modules + " lacks the task modules go-to-room and find-objects");
-  }
-  // Vocabulary mismatches (a proposition perception does not compute, an unknown primitive).
-  std::optional<perception::Perceiver> perceiver;
-  std::optional<sim::MotorPrimitives> primitives;
-  try {
-    perceiver.emplace(modules.vocabulary(), model, perception_config);
-    primitives.emplace(modules.vocabulary().primitives, model);
-  } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError("--modules", e.what());
   }
   const std::filesystem::path out = a.out;
   prepare_out_dir(out);
@@ -138,23 +160,18 @@ void run_episode_command(const EpisodeArgs& a) {
 // officebot episode --tasks FILE: every task of a task file in one episode, sequenced by the
 // deliberative planner (Eq. (3)-(5), feedback, scripted events).
 void run_tasks_command(const EpisodeArgs& a) {
-  const world::OfficeModel office = world::load_office(a.office);
-  const robot::RobotModel model = robot::load_robot(a.robot);
-  behaviour::ModuleSet modules = behaviour::load_module_set(a.modules);
-  const perception::PerceptionConfig perception_config = perception::load_perception_config(a.perception);
-  const robot::Pose2 start = parse_pose(a.start, office);
+  Loaded loaded(a);
+  const world::OfficeModel& office = loaded.office;
+  const robot::RobotModel& model = loaded.model;
+  behaviour::ModuleSet& modules = loaded.modules;
+  const perception::PerceptionConfig& perception_config = loaded.perception_config;
+  const robot::Pose2 start = loaded.start;
+  perception::Perceiver* perceiver = &*loaded.perceiver;
+  const sim::MotorPrimitives* primitives = &*loaded.primitives;
   planner::PlannerSettings settings = planner::PlannerSettings::load(a.planner);
   if (a.no_adjustment) settings.adjustment = false;
   planner::BehaviourLibrary library = planner::BehaviourLibrary::load(a.library);
   const planner::TaskFile tasks = planner::TaskFile::load(a.tasks);
-  std::optional<perception::Perceiver> perceiver;
-  std::optional<sim::MotorPrimitives> primitives;
-  try {
-    perceiver.emplace(modules.vocabulary(), model, perception_config);
-    primitives.emplace(modules.vocabulary().primitives, model);
-  } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError("--modules", e.what());
-  }
   const std::filesystem::path out = a.out;
   prepare_out_dir(out);
 
