@@ -73,13 +73,7 @@ struct Loaded {
 
 void run_episode_command(const EpisodeArgs& a) {
   Loaded loaded(a);
-  const world::OfficeModel& office = loaded.office;
-  const robot::RobotModel& model = loaded.model;
-  behaviour::ModuleSet& modules = loaded.modules;
-  const perception::PerceptionConfig& perception_config = loaded.perception_config;
-  const robot::Pose2 start = loaded.start;
-  perception::Perceiver* perceiver = &*loaded.perceiver;
-  const sim::MotorPrimitives* primitives = &*loaded.primitives;
+  auto& [office, model, modules, perception_config, start, perceiver, primitives] = loaded;
   if (office.room_index(a.from) < 0) throw CLI::ValidationError("--from", "no room " + std::to_string(a.from) + " in " + a.office);
   if (office.room_index(a.to) < 0) throw CLI::ValidationError("--to", "no room " + std::to_string(a.to) + " in " + a.office);
   if (a.from == a.to) throw CLI::ValidationError("--to", "the destination must differ from the departure room");
@@ -161,13 +155,7 @@ void run_episode_command(const EpisodeArgs& a) {
 // deliberative planner (Eq. (3)-(5), feedback, scripted events).
 void run_tasks_command(const EpisodeArgs& a) {
   Loaded loaded(a);
-  const world::OfficeModel& office = loaded.office;
-  const robot::RobotModel& model = loaded.model;
-  behaviour::ModuleSet& modules = loaded.modules;
-  const perception::PerceptionConfig& perception_config = loaded.perception_config;
-  const robot::Pose2 start = loaded.start;
-  perception::Perceiver* perceiver = &*loaded.perceiver;
-  const sim::MotorPrimitives* primitives = &*loaded.primitives;
+  auto& [office, model, modules, perception_config, start, perceiver, primitives] = loaded;
   planner::PlannerSettings settings = planner::PlannerSettings::load(a.planner);
   if (a.no_adjustment) settings.adjustment = false;
   planner::BehaviourLibrary library = planner::BehaviourLibrary::load(a.library);
