@@ -98,12 +98,14 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
                             const std::vector<DeliveryObserver*>& observers) {
   const world::OfficeModel& office = parts.world.office();
   DeliveryResult result;
-  result.object = object_of_room(office, task.from);
-  const int place = place_of_room(office, task.to);
-  if (result.object < 0) throw std::invalid_argument("room " + std::to_string(task.from) + " has no object to fetch");
-  if (place < 0) throw std::invalid_argument("room " + std::to_string(task.to) + " has no place to deliver to");
-  const Eigen::Vector2d place_at = office.places[place].position;
-  result.place_radius = office.places[place].radius;
+  // DeliveryTask{} names no single task: the sub-goal source judges (planner episodes).
+  const bool judged = task.from != 0 || task.to != 0;
+  result.object = judged ? object_of_room(office, task.from) : -1;
+  const int place = judged ? place_of_room(office, task.to) : -1;
+  if (judged && result.object < 0) throw std::invalid_argument("room " + std::to_string(task.from) + " has no object to fetch");
+  if (judged && place < 0) throw std::invalid_argument("room " + std::to_string(task.to) + " has no place to deliver to");
+  const Eigen::Vector2d place_at = judged ? office.places[place].position : Eigen::Vector2d::Zero();
+  result.place_radius = judged ? office.places[place].radius : 0.0;
 
   const Rng seed(config.seed);
   Rng ir_noise = seed.derive("ir");
@@ -238,6 +240,12 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
     }
   }
 
+  if (!judged) {
+    result.success = result.finished;
+    result.outcome = result.finished ? "the sub-goal source has nothing left to do"
+                                     : "step cap " + std::to_string(config.max_steps) + " reached";
+    return result;
+  }
   // Judge from the world: the departure room's object, released, within the place's radius.
   const Eigen::Isometry3d obj = parts.world.object_pose(result.object);
   result.object_position = obj.translation().head<2>();

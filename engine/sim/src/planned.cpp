@@ -181,15 +181,8 @@ void PlannerSubGoals::settle(long step) {
 TasksResult run_tasks(DeliveryParts parts, PlannerSubGoals& goals, const DeliveryConfig& config,
                       const std::vector<DeliveryObserver*>& observers) {
   TasksResult out;
-  // The delivery loop judges one task from the world; here the planner's outcomes count, so the
-  // task given to it only has to name rooms with an object and a place.
-  const auto& office = parts.world.office();
-  DeliveryTask any;
-  for (const auto& r : office.rooms) {
-    if (object_of_room(office, r.id) >= 0 && any.from == 0) any.from = r.id;
-    if (place_of_room(office, r.id) >= 0) any.to = r.id;
-  }
-  out.episode = run_delivery(parts, any, config, observers);
+  // No single task for the loop to judge: the planner's outcomes count.
+  out.episode = run_delivery(parts, DeliveryTask{}, config, observers);
   out.tasks = goals.outcomes();
   for (const auto& t : out.tasks) {
     if (t.state == "done") ++out.done;

@@ -96,6 +96,8 @@ class FixedSubGoals final : public SubGoalSource {
   bool started_ = false;
 };
 
+/// The delivery whose outcome run_delivery judges from the world. Both rooms 0: no single task
+/// (the sub-goal source keeps its own outcomes, as the planner's adapter does).
 struct DeliveryTask {
   int from = 0;                        ///< departure room (its object is fetched)
   int to = 0;                          ///< destination room (delivered under its light)
