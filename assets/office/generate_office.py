@@ -140,9 +140,9 @@ def build():
         frame = Mesh(f"door{rid}_frame", f"door{rid}_frame")
         d0, d1 = door_x - DOOR_W / 2, door_x + DOOR_W / 2
         py0, py1 = wall_y - POST_D / 2, wall_y + POST_D / 2
-        frame.box(d0 - POST_W, d0, py0, py1, 0.0, WALL_H + 0.01)
-        frame.box(d1, d1 + POST_W, py0, py1, 0.0, WALL_H + 0.01)
-        frame.box(d0, d1, py0, py1, LINTEL_Z, WALL_H + 0.01)
+        frame.box(d0 - POST_W, d0, py0, py1, 0.0, WALL_H)
+        frame.box(d1, d1 + POST_W, py0, py1, 0.0, WALL_H)
+        frame.box(d0, d1, py0, py1, LINTEL_Z, WALL_H)
         meshes.append(frame)
 
         panel = Mesh(f"door{rid}_panel", "door_panel")

@@ -166,15 +166,17 @@ TEST(Perceiver, ObjectHandledFollowsTheMode) {
 // Driving east along the corridor past door 2 (x = 1.05 on the north wall): door-seen comes
 // before the robot is beside the door, and the frame's edges, triangulated from the moving robot,
 // put the door within 3 cm of its centre, with the stand-off point 0.12 m in front of it.
-// KNOWN DEFECT (disabled until fixed): the estimate ends 0.10 m short of the door (x = 0.953);
-// in episodes the approach recovers, see docs/episode.md "Known problems".
-TEST(Perceiver, DISABLED_TheWantedDoorIsTriangulatedAndApproachedFromInFront) {
+// (The frame once stood 10 mm above the walls: its top's far corner, seen over the wall, pulled
+// the left edge's rays and the estimate ended 0.10 m short. docs/office.md has the geometry.)
+TEST(Perceiver, TheWantedDoorIsTriangulatedAndApproachedFromInFront) {
   Rig& r = rig();
   Perceiver p(*r.vocab, r.khepera, r.config);
   p.set_target({Target::Kind::GoToRoom, 2, false});
   const Eigen::Vector2d door = r.office.doors[1].centre;
-  double first_seen_x = -1;
-  for (double x = 0.40; x <= 0.95; x += 0.005) {
+  double first_seen_x = -1, last_x = 0;
+  for (int i = 0; i <= 110; ++i) {
+    const double x = 0.40 + 0.005 * i;
+    last_x = x;
     SensorInput in = quiet();
     const Findings f = r.look({x, 0.60, 0.0});
     in.findings = &f;
@@ -193,7 +195,7 @@ TEST(Perceiver, DISABLED_TheWantedDoorIsTriangulatedAndApproachedFromInFront) {
   EXPECT_NEAR(p.percept().door_waypoint->y(), door.y() - r.config.thresholds.door_standoff, 0.03);
   // The robot steers to the stand-off point first.
   ASSERT_TRUE(p.percept().door);
-  const Eigen::Vector2d to = *p.percept().door_waypoint - Eigen::Vector2d(0.95, 0.60);
+  const Eigen::Vector2d to = *p.percept().door_waypoint - Eigen::Vector2d(last_x, 0.60);
   EXPECT_NEAR(*p.percept().door, std::atan2(to.y(), to.x()), 0.01);
   EXPECT_FALSE(r.is(p, "door-near"));
 }

@@ -192,7 +192,17 @@ void Perceiver::update_place(const SensorInput& in) {
     if ((s.at - here).norm() <= t.floor_match_radius) {
       if (place_ == 0 && s.room > 0) {
         if (entered_by_.size() <= static_cast<std::size_t>(s.room)) entered_by_.resize(s.room + 1);
-        entered_by_[s.room] = Eigen::Vector3d(odo_.x, odo_.y, odo_.theta);
+        const Eigen::Vector2d heading(std::cos(odo_.theta), std::sin(odo_.theta));
+        Entry e{here, heading};
+        // By the door it was tracking: the door's own estimate (centre, wall normal) is better
+        // than the pose of the moment the floor changed, which an oblique passage skews.
+        if (s.room == target_.room && door_.at && (*door_.at - here).norm() <= 2 * t.door_near_range + 0.1) {
+          if (const auto n = door_normal(door_)) {
+            e.at = *door_.at;
+            e.into = n->dot(heading) >= 0 ? *n : Eigen::Vector2d(-*n);
+          }
+        }
+        entered_by_[s.room] = e;
       }
       if (s.room != place_) place_since_ = travelled_;
       place_ = s.room;
@@ -372,9 +382,9 @@ void Perceiver::update_doors(const SensorInput& in) {
       exit_room_ = place_;
       // Came in by this room's door: leave by the same doorway, known from odometry.
       if (static_cast<std::size_t>(exit_room_) < entered_by_.size() && entered_by_[exit_room_]) {
-        const Eigen::Vector3d& e = *entered_by_[exit_room_];
-        exit_.at = Eigen::Vector2d(e.x(), e.y());
-        exit_.fixed_normal = Eigen::Vector2d(std::cos(e.z()), std::sin(e.z()));
+        const Entry& e = *entered_by_[exit_room_];
+        exit_.at = e.at;
+        exit_.fixed_normal = e.into;
       }
     }
     const Track e = track(exit_, exit_room_, false, in);

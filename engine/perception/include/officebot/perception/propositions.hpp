@@ -209,9 +209,15 @@ class Perceiver {
   double travelled_ = 0;               ///< odometry path length, m
   std::optional<Eigen::Vector2d> last_odo_;
 
-  /// Per room id: the odometry pose where the belief turned from corridor to that room (the
-  /// doorway it came in by, heading into the room).
-  std::vector<std::optional<Eigen::Vector3d>> entered_by_;
+  /// The doorway a room was entered by (odometry frame): the door's estimated centre and the unit
+  /// normal of its wall into the room, when the robot came in by the door it was tracking; else
+  /// the pose where the belief turned from corridor to room, heading into it.
+  struct Entry {
+    Eigen::Vector2d at{0, 0};
+    Eigen::Vector2d into{1, 0};
+  };
+  /// Per room id.
+  std::vector<std::optional<Entry>> entered_by_;
 
   // Per target.
   DoorMemory door_, exit_;
