@@ -32,6 +32,7 @@ propositions:
   door_ground_range: 0.35   # m: closer than this the floor under the two posts gives the door, not the rays
   door_ray_gate: 0.05       # m: a ray passing farther from a well-triangulated edge is ignored
   door_align: 0.6           # rad: the passage latches only with the heading this close to the door's normal
+  door_lateral: 0.04        # m off the door's normal line (after the stand-off point): approach the stand-off point again
   door_pass_distance: 0.30  # m of odometry the passage (door-near, door-centred) stays latched
   door_memory: 0.6          # m travelled after which an unseen door estimate is dropped
   door_closed_width: 0.30   # black blob this wide, and

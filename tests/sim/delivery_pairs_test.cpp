@@ -13,24 +13,10 @@ namespace {
 
 constexpr long kCap = 12000;
 
-// Known failures (issue 3 stays open for them): the robot hits the cap inside a go-to-room, mostly
-// because the door estimate from the corridor ends about 0.10 m short (see docs/episode.md). They
-// are skipped with this reason, so the suite guards the 17 pairs that work; remove an entry when
-// its pair is fixed.
-bool known_failure(int from, int to, int seed) {
-  static const std::vector<std::tuple<int, int, int>> known = {
-      {1, 2, 2}, {1, 3, 2}, {1, 4, 2}, {2, 3, 2}, {3, 1, 1}, {3, 1, 2}, {4, 2, 1}};
-  for (const auto& k : known) {
-    if (k == std::tuple<int, int, int>(from, to, seed)) return true;
-  }
-  return false;
-}
-
 class AllPairs : public ::testing::TestWithParam<std::tuple<int, int, int>> {};
 
 TEST_P(AllPairs, DeliversFromTheCorridor) {
   const auto [from, to, seed] = GetParam();
-  if (known_failure(from, to, seed)) GTEST_SKIP() << "known failure, issue 3: door estimate from the corridor";
   const test::Run run = test::deliver(from, to, static_cast<std::uint64_t>(seed), kCap);
   const DeliveryResult& r = run.result;
   std::printf("pair %d->%d seed %d: %s, %ld steps, object %.3f m from the place\n", from, to, seed,

@@ -51,7 +51,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   }
   if (const YAML::Node p = root["propositions"]) {
     doc.expect_map(p, {"door_reach", "door_facing_width", "door_centred", "door_near_width",
-                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing",
+                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing",
                        "door_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
                        "obstacle", "obstacle_release", "wall", "object_near", "object_seen"});
@@ -68,6 +68,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.door_ray_fade = doc.number_in_or(p, "door_ray_fade", 0, 1, t.door_ray_fade);
     t.door_ground_range = doc.number_in_or(p, "door_ground_range", 0, 10, t.door_ground_range);
     t.door_align = doc.number_in_or(p, "door_align", 0, kPi, t.door_align);
+    t.door_lateral = doc.number_in_or(p, "door_lateral", 0.001, 1, t.door_lateral);
     t.door_pass_distance = doc.number_in_or(p, "door_pass_distance", 0, 10, t.door_pass_distance);
     t.door_memory = doc.number_in_or(p, "door_memory", 0, 100, t.door_memory);
     t.door_closed_width = doc.number_in_or(p, "door_closed_width", 0, 1, t.door_closed_width);
@@ -197,9 +198,9 @@ void Perceiver::update_place(const SensorInput& in) {
         // By the door it was tracking: the door's own estimate (centre, wall normal) is better
         // than the pose of the moment the floor changed, which an oblique passage skews.
         if (s.room == target_.room && door_.at && (*door_.at - here).norm() <= 2 * t.door_near_range + 0.1) {
-          if (const auto n = door_normal(door_)) {
+          if (const auto normal = door_normal(door_)) {
             e.at = *door_.at;
-            e.into = n->dot(heading) >= 0 ? *n : Eigen::Vector2d(-*n);
+            e.into = normal->dot(heading) >= 0 ? *normal : Eigen::Vector2d(-*normal);
           }
         }
         entered_by_[s.room] = e;
@@ -313,6 +314,12 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   // that the robot faces the doorway squarely; then at the door itself.
   bool to_waypoint = false;
   m.waypoint.reset();
+  // Off the door's normal line by more than door_lateral (knocked aside, or the estimate moved):
+  // the final approach would hit a post, so the stand-off point is approached again.
+  if (m.waypoint_done && !m.passing && normal) {
+    const Eigen::Vector2d along(-normal->y(), normal->x());
+    if (std::abs(along.dot(Eigen::Vector2d(odo_.x, odo_.y) - *m.at)) > t.door_lateral) m.waypoint_done = false;
+  }
   if (!m.passing && !m.waypoint_done && normal) {
     m.waypoint = *m.at + t.door_standoff * *normal;
     const auto [b, r] = bearing_range(*m.waypoint);

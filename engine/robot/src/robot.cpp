@@ -28,7 +28,7 @@ Robot::Robot(const RobotModel& model, world::World& world, const Pose2& start) :
   info.m_startWorldTransform = btTransform(btQuaternion(btVector3(0, 0, 1), btScalar(start.theta)),
                                            btVector3(btScalar(start.x * S), btScalar(start.y * S),
                                                      btScalar((0.5 * model.height + kClearance) * S)));
-  info.m_friction = 0.3;
+  info.m_friction = 0.05;
   body_ = std::make_unique<btRigidBody>(info);
   // Planar: x, y and yaw only.
   body_->setLinearFactor(btVector3(1, 1, 0));

@@ -43,6 +43,7 @@ struct PropositionThresholds {
   double door_ground_range = 0.35;   ///< m: closer than this the floor under the posts gives the door (not the rays)
   double door_ray_gate = 0.05;       ///< m: once an edge is well triangulated (2.5 × door_spread), a ray passing farther than this from it is ignored
   double door_align = 0.6;           ///< rad: the passage latches only with the heading this close to the door's normal
+  double door_lateral = 0.04;        ///< m off the door's normal line: the stand-off point is approached again
   double door_pass_distance = 0.30;  ///< m of odometry the passage through a near door stays latched
   double door_memory = 0.6;          ///< m travelled after which an unseen door estimate is forgotten
   double door_closed_width = 0.30;   ///< a black blob this wide (image fraction) is a closed door
