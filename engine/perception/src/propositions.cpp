@@ -13,8 +13,20 @@ namespace officebot::perception {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// m: closer than this to a door's wall line, which side the robot is on is not trusted.
+constexpr double kWallSideBand = 0.03;
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
+
+// A bearing to steer by, kept on the side it was last on while the target stays nearly behind
+// the robot: wrapped to (-pi, pi] it would flip sign each step and the robot would rock on the spot.
+std::optional<double> steady(std::optional<double> b, std::optional<double> previous) {
+  constexpr double kBehind = 0.85 * kPi;
+  if (b && previous && std::abs(*b) > kBehind && std::abs(*previous) > kBehind && (*b > 0) != (*previous > 0)) {
+    return *b > 0 ? *b - 2 * kPi : *b + 2 * kPi;
+  }
+  return b;
+}
 
 // The names of the propositions the Perceiver computes, in Perceiver::Id order.
 constexpr std::string_view kNames[] = {
@@ -198,7 +210,9 @@ void Perceiver::update_place(const SensorInput& in) {
         // By the door it was tracking: the door's own estimate (centre, wall normal) is better
         // than the pose of the moment the floor changed, which an oblique passage skews.
         if (s.room == target_.room && door_.at && (*door_.at - here).norm() <= 2 * t.door_near_range + 0.1) {
-          if (const auto normal = door_normal(door_)) {
+          // The normal of the moment the passage latched (the frame whole in view, from the
+          // stand-off point), not of now: in the doorway the frame is half out of view.
+          if (const auto normal = door_.passing_normal ? door_.passing_normal : door_normal(door_)) {
             e.at = *door_.at;
             e.into = normal->dot(heading) >= 0 ? *normal : Eigen::Vector2d(-*normal);
           }
@@ -214,11 +228,12 @@ void Perceiver::update_place(const SensorInput& in) {
 
 std::optional<Eigen::Vector2d> Perceiver::door_normal(const DoorMemory& m) const {
   if (!m.at) return std::nullopt;
+  // A doorway known from odometry keeps the normal it was passed with: from inside the doorway
+  // the floor under the posts (the frame half out of view) gives no usable wall direction.
+  if (m.fixed_normal) return m.fixed_normal;
   Eigen::Vector2d along;
   if (m.frame_close && m.frame_edges) {
     along = (*m.frame_edges)[1] - (*m.frame_edges)[0];
-  } else if (m.fixed_normal) {
-    return m.fixed_normal;
   } else if (m.edge[0] && m.edge[1]) {
     along = *m.edge[1] - *m.edge[0];
   } else if (m.frame_edges) {
@@ -229,8 +244,14 @@ std::optional<Eigen::Vector2d> Perceiver::door_normal(const DoorMemory& m) const
   if (along.norm() < 1e-3) return std::nullopt;
   Eigen::Vector2d n(-along.y(), along.x());
   n.normalize();
-  // Towards the robot's side of the wall.
-  if (n.dot(Eigen::Vector2d(odo_.x, odo_.y) - *m.at) < 0) n = -n;
+  // Towards the robot's side of the wall. Near the wall's line that side is uncertain: there the last normal's side is kept,
+  // or the waypoint in front of the door would jump across the wall as the robot turns.
+  const double side = n.dot(Eigen::Vector2d(odo_.x, odo_.y) - *m.at);
+  if (std::abs(side) < kWallSideBand && m.last_normal) {
+    if (n.dot(*m.last_normal) < 0) n = -n;
+  } else if (side < 0) {
+    n = -n;
+  }
   return n;
 }
 
@@ -310,15 +331,21 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   std::optional<std::pair<double, double>> predicted;
   if (m.at) predicted = bearing_range(*m.at);
   const auto normal = door_normal(m);
+  if (normal) m.last_normal = normal;
   // First to the stand-off point on the door's normal (once its edges are triangulated), so
   // that the robot faces the doorway squarely; then at the door itself.
   bool to_waypoint = false;
   m.waypoint.reset();
-  // Off the door's normal line by more than door_lateral (knocked aside, or the estimate moved):
-  // the final approach would hit a post, so the stand-off point is approached again.
+  // Off the door's normal line by more than door_lateral (knocked aside, or the estimate moved),
+  // or close to the doorway (within half the stand-off) without facing it: the final approach
+  // would hit a post, so the stand-off point is approached again.
   if (m.waypoint_done && !m.passing && normal) {
     const Eigen::Vector2d along(-normal->y(), normal->x());
-    if (std::abs(along.dot(Eigen::Vector2d(odo_.x, odo_.y) - *m.at)) > t.door_lateral) m.waypoint_done = false;
+    const Eigen::Vector2d rel = Eigen::Vector2d(odo_.x, odo_.y) - *m.at;
+    const bool aside = std::abs(along.dot(rel)) > t.door_lateral;
+    const bool askew = normal->dot(rel) < 0.5 * t.door_standoff &&
+                       std::abs(wrap(odo_.theta - std::atan2(-normal->y(), -normal->x()))) > t.door_align;
+    if (aside || askew) m.waypoint_done = false;
   }
   if (!m.passing && !m.waypoint_done && normal) {
     m.waypoint = *m.at + t.door_standoff * *normal;
@@ -332,22 +359,27 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
     }
   }
   if (!to_waypoint) {
-    // Steer by the camera while the whole frame is in view, else by the estimate.
-    if (whole) {
+    // From the stand-off point, along the door's normal: steer at a point on the normal half a
+    // stand-off beyond the doorway, so that the robot stays on the line through the door's
+    // centre. Without a normal: by the camera while the whole frame is in view, else by the estimate.
+    if (normal && m.waypoint_done) {
+      out.steer = bearing_range(*m.at - 0.5 * t.door_standoff * *normal).first;
+    } else if (whole) {
       out.steer = whole;
     } else if (predicted) {
       out.steer = predicted->first;
     } else if (s != nullptr) {
       out.steer = s->bearing;
     }
-    out.centred = s != nullptr && out.steer && std::abs(*out.steer) <= t.door_centred;
-    bool near = out.centred && (s->width >= t.door_near_width || (predicted && predicted->second <= t.door_near_range));
+    out.centred = (s != nullptr || m.fixed_normal) && out.steer && std::abs(*out.steer) <= t.door_centred;
+    bool near = out.centred && ((s != nullptr && s->width >= t.door_near_width) || (predicted && predicted->second <= t.door_near_range));
     // Only straight at the doorway: the heading within door_align of the normal into it.
     if (near && normal) near = std::abs(wrap(odo_.theta - std::atan2(-normal->y(), -normal->x()))) <= t.door_align;
     if (near && !m.passing) {
       m.passing = true;
       m.passing_since = travelled_;
       m.passing_heading = odo_.theta;
+      m.passing_normal = normal;
     }
   }
   // The passage ends after door_pass_distance, or when something (avoiding an obstacle) turned
@@ -375,7 +407,7 @@ void Perceiver::update_doors(const SensorInput& in) {
   // The wanted door (the target room's).
   const Track d = track(door_, target_.room, true, in);
   const DoorSighting* s = d.sighting;
-  percept_.door = d.steer;
+  percept_.door = steady(d.steer, percept_.door);
   percept_.door_side = d.steer ? (*d.steer >= 0 ? 1 : -1) : door_.side;
   set(Id::DoorSeen, door_.committed || door_.passing);
   set(Id::DoorCentred, door_.passing || (door_.committed && d.centred));
@@ -395,7 +427,7 @@ void Perceiver::update_doors(const SensorInput& in) {
       }
     }
     const Track e = track(exit_, exit_room_, false, in);
-    const std::optional<double> bearing = e.steer;
+    const std::optional<double> bearing = steady(e.steer, percept_.exit);
     percept_.exit_waypoint = exit_.waypoint;
     percept_.exit = bearing;
     percept_.exit_side = bearing ? (*bearing >= 0 ? 1 : -1) : exit_.side;

@@ -126,6 +126,8 @@ SubGoalUpdate PlannerSubGoals::check(const SubGoalCheck& in) {
   const planner::PlannerDecision d = planner_->check(ci);
   for (const auto& r : d.records) log_.push_back(std::string(planner::to_string(r.kind)) + ": " + r.text);
   active_ = d.active_task;
+  // Outcomes first: a parcel just delivered is taken by its user before a fetch here starts.
+  settle(in.step);
   if (d.module) {
     up.active = to_subgoal(*d.module);
     if (d.module_changed && d.module->module == planner::Module::FindObjects && d.module->mode == planner::FindMode::Fetch) {
@@ -134,7 +136,6 @@ SubGoalUpdate PlannerSubGoals::check(const SubGoalCheck& in) {
   }
   up.changed = d.module_changed;
   if (d.module_changed) running_ = up.active;
-  settle(in.step);
   up.finished = planner_->finished() && next_ >= timeline_.size();
   up.records.assign(log_.begin() + static_cast<long>(log_before), log_.end());
   return up;
@@ -160,6 +161,13 @@ void PlannerSubGoals::settle(long step) {
       const Eigen::Vector2d at = world_->object_pose(o->object).translation().head<2>();
       o->object_distance = (at - office.places[place].position).norm();
       delivered_at_[o->object] = step;
+      // The user takes it (it leaves the floor: the gripper must not fetch it again here); it
+      // is back in the pool ensure_object_at draws from.
+      if (!world_->object_carried(o->object)) {
+        world_->set_object_pose(o->object, Eigen::Isometry3d(Eigen::Translation3d(-1.0 - 0.1 * o->object, -1.0, 0.0)));
+        log_.push_back("world: the user of task " + std::to_string(o->task) + " takes " + office.objects[o->object].id +
+                       " in room " + std::to_string(o->to));
+      }
     }
   }
   for (const auto& [id, why] : planner_->failed()) {

@@ -170,12 +170,15 @@ class Perceiver {
     bool frame_close = false;          ///< the last whole frame was within door_ground_range
     /// Set from odometry memory (the doorway the robot came in by): sightings do not move it.
     std::optional<Eigen::Vector2d> fixed_normal;
+    /// The normal of the last step (its side is kept while the robot is near the wall's line).
+    std::optional<Eigen::Vector2d> last_normal;
     double seen_at = 0;                ///< travelled when last seen
     int side = 1;
     bool committed = false;            ///< door-seen was given: keep it while the estimate holds
     bool passing = false;              ///< a near, centred door: its passage is latched
     double passing_since = 0;
     double passing_heading = 0;        ///< odometry heading when the passage latched
+    std::optional<Eigen::Vector2d> passing_normal;  ///< the door's normal when the passage latched
     bool waypoint_done = false;        ///< the stand-off point in front of it was reached
     std::optional<Eigen::Vector2d> waypoint;  ///< the stand-off point (odometry frame)
   };
