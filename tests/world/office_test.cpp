@@ -18,11 +18,11 @@ TEST(Office, BuiltInOfficeHasFourRoomsWithDoorsLightsAndObjects) {
   ASSERT_EQ(office.doors.size(), 4u);
   ASSERT_EQ(office.lights.size(), 4u);
   ASSERT_EQ(office.objects.size(), 4u);
-  // Outer walls: 1.6 x 1.2 m between centre lines, 20 mm thick, 0.11 m high door frames.
+  // Outer walls: 1.6 x 1.2 m between centre lines, 20 mm thick, 0.10 m high (door frames flush).
   EXPECT_NEAR(office.bounds.min().x(), -0.01, 1e-5);
   EXPECT_NEAR(office.bounds.max().x(), 1.61, 1e-5);
   EXPECT_NEAR(office.bounds.max().y(), 1.21, 1e-5);
-  EXPECT_NEAR(office.bounds.max().z(), 0.11, 1e-5);
+  EXPECT_NEAR(office.bounds.max().z(), 0.10, 1e-5);
   // Doorways 0.14 m wide, centred where the generator put them, opening north (rooms 1, 2) or south.
   EXPECT_NEAR(office.doors[0].width, 0.14, 1e-5);
   EXPECT_NEAR(office.doors[0].centre.x(), 0.55, 1e-5);
