@@ -37,6 +37,7 @@ propositions:
   door_memory: 0.6          # m travelled after which an unseen door estimate is dropped
   door_closed_width: 0.30   # black blob this wide, and
   door_closed_bearing: 0.35 # this centred (rad), faced from the corridor: door-closed
+  door_closed_search: 1.2   # m searched in the corridor without the wanted colour before a black door counts as the wanted one
   door_standoff: 0.12       # m in front of a door, on its wall's normal: where an approach heads first
   waypoint_radius: 0.03     # m: a remembered point counts as reached within this
   # Where the robot is: the floor class the camera saw, once the robot stands on that spot.

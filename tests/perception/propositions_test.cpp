@@ -254,3 +254,44 @@ TEST(Perceiver, InAnotherRoomTheExitIsItsOwnDoor) {
 
 }  // namespace
 }  // namespace officebot::perception
+
+namespace officebot::perception {
+namespace {
+
+// Door 2 (x = 1.05, north wall) closed, faced from the corridor 0.15 m away while looking for
+// room 2: a black door has no colour to say whose it is, so door-closed waits until the search
+// has gone door_closed_search (1.2 m) without green in view; then the same view gives it.
+TEST(Perceiver, AClosedDoorCountsAsTheWantedOneOnlyAfterASearch) {
+  Rig& r = rig();
+  r.world.set_door_open(1, false);
+  const robot::Pose2 facing{1.05, 0.60, kPi / 2};
+  const Findings f = r.look(facing);
+  r.world.set_door_open(1, true);
+  ASSERT_FALSE(f.closed.empty());
+  EXPECT_EQ(f.door(2), nullptr);
+
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  SensorInput in = quiet();
+  in.findings = &f;
+  in.odometry = facing;
+  p.update(in);
+  EXPECT_TRUE(r.is(p, "in-corridor"));
+  EXPECT_FALSE(r.is(p, "door-closed"));
+  // Odometry says the robot has travelled 1.25 m (back and forth along the corridor) since the
+  // target was set, with nothing green in view; then it faces the black door again.
+  const Findings none{};
+  for (int i = 1; i <= 25; ++i) {
+    SensorInput step = quiet();
+    step.findings = &none;
+    step.odometry = {1.05 - 0.05 * (i % 2), 0.60, kPi / 2};
+    p.update(step);
+    EXPECT_FALSE(r.is(p, "door-closed")) << i;
+  }
+  in.odometry = {1.05, 0.60, kPi / 2};
+  p.update(in);
+  EXPECT_TRUE(r.is(p, "door-closed"));
+}
+
+}  // namespace
+}  // namespace officebot::perception

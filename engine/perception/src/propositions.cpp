@@ -63,7 +63,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   }
   if (const YAML::Node p = root["propositions"]) {
     doc.expect_map(p, {"door_reach", "door_facing_width", "door_centred", "door_near_width",
-                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing",
+                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing", "door_closed_search",
                        "door_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
                        "obstacle", "obstacle_release", "wall", "object_near", "object_seen"});
@@ -85,6 +85,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.door_memory = doc.number_in_or(p, "door_memory", 0, 100, t.door_memory);
     t.door_closed_width = doc.number_in_or(p, "door_closed_width", 0, 1, t.door_closed_width);
     t.door_closed_bearing = doc.number_in_or(p, "door_closed_bearing", 0, kPi, t.door_closed_bearing);
+    t.door_closed_search = doc.number_in_or(p, "door_closed_search", 0, 100, t.door_closed_search);
     t.door_standoff = doc.number_in_or(p, "door_standoff", 0, 1, t.door_standoff);
     t.waypoint_radius = doc.number_in_or(p, "waypoint_radius", 0.001, 1, t.waypoint_radius);
     t.floor_match_radius = doc.number_in_or(p, "floor_match_radius", 0.001, 1, t.floor_match_radius);
@@ -142,6 +143,7 @@ void Perceiver::set_target(const Target& target) {
   target_ = target;
   door_ = {};
   exit_ = {};
+  search_start_ = travelled_;
   exit_room_ = -1;
   entered_at_.reset();
   in_room_at_start_ = false;
@@ -442,10 +444,13 @@ void Perceiver::update_doors(const SensorInput& in) {
   percept_.door_waypoint = door_.waypoint;
   percept_.exit_at = exit_room_ > 0 ? exit_.at : std::nullopt;
 
-  // A closed (black) door faced closely while looking for the wanted one.
+  // A closed (black) door faced closely while looking for the wanted one, once the search has
+  // gone door_closed_search through the corridor without the wanted colour in view: a black door
+  // has no colour to tell which it is, and before that it is more likely another room's.
   bool closed = false;
+  const double searched = travelled_ - std::max(search_start_, door_.seen_at);
   if (in.findings != nullptr && !in.findings->closed.empty() && s == nullptr && target_.kind == Target::Kind::GoToRoom &&
-      place_ == 0) {
+      place_ == 0 && searched >= t.door_closed_search) {
     const ClosedDoorSighting& c = in.findings->closed.front();
     closed = c.width >= t.door_closed_width && std::abs(c.bearing) <= t.door_closed_bearing;
   }

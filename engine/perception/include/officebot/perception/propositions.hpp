@@ -48,6 +48,7 @@ struct PropositionThresholds {
   double door_memory = 0.6;          ///< m travelled after which an unseen door estimate is forgotten
   double door_closed_width = 0.30;   ///< a black blob this wide (image fraction) is a closed door
   double door_closed_bearing = 0.35; ///< ... within this |bearing| (rad)
+  double door_closed_search = 1.2;   ///< m searched in the corridor without the wanted colour before a black door counts as it
   double door_standoff = 0.12;       ///< m in front of a door on its wall's normal: where the approach heads first
   double waypoint_radius = 0.03;     ///< m: a remembered point counts as reached within this
   // Where the robot is.
@@ -226,6 +227,7 @@ class Perceiver {
   // Per target.
   DoorMemory door_, exit_;
   int exit_room_ = -1;
+  double search_start_ = 0;            ///< travelled when the target was set
   std::optional<double> entered_at_;   ///< travelled when the belief became the target room
   bool in_room_at_start_ = false;
   bool first_update_ = true;
