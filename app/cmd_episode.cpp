@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "episode_setup.hpp"
 #include "officebot/behaviour/loader.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/perception/propositions.hpp"
@@ -39,41 +40,18 @@ const world::Rgb kModuleColours[] = {
     {0.17f, 0.63f, 0.17f}, {0.55f, 0.34f, 0.29f}, {0.89f, 0.47f, 0.76f}, {0.50f, 0.50f, 0.50f},
 };
 
-// What both forms of the command load and check before the output folder is touched. Built in
-// place and never moved: the perceiver and the primitives keep references into it.
-struct Loaded {
-  world::OfficeModel office;
-  robot::RobotModel model;
-  behaviour::ModuleSet modules;
-  perception::PerceptionConfig perception_config;
-  robot::Pose2 start;
-  std::optional<perception::Perceiver> perceiver;
-  std::optional<sim::MotorPrimitives> primitives;
-
-  explicit Loaded(const EpisodeArgs& a)
-      : office(world::load_office(a.office)),
-        model(robot::load_robot(a.robot)),
-        modules(behaviour::load_module_set(a.modules)),
-        perception_config(perception::load_perception_config(a.perception)),
-        start(parse_pose(a.start, office)) {
-    if (!modules.find("go-to-room") || !modules.find("find-objects")) {
-      throw CLI::ValidationError("--modules", a.modules + " lacks the task modules go-to-room and find-objects");
-    }
-    // Vocabulary mismatches (a proposition perception does not compute, an unknown primitive).
-    try {
-      perceiver.emplace(modules.vocabulary(), model, perception_config);
-      primitives.emplace(modules.vocabulary().primitives, model);
-    } catch (const std::invalid_argument& e) {
-      throw CLI::ValidationError("--modules", e.what());
-    }
-  }
-  Loaded(const Loaded&) = delete;
-  Loaded& operator=(const Loaded&) = delete;
-};
+// What both forms of the command load and check before the output folder is touched
+// (episode_setup.hpp); a module set that does not fit is the --modules option's fault.
+Loaded load_checked(const EpisodeArgs& a) try {
+  return Loaded(EpisodeFiles{a.office, a.robot, a.modules, a.perception});
+} catch (const SetupError& e) {
+  throw CLI::ValidationError("--modules", e.what());
+}
 
 void run_episode_command(const EpisodeArgs& a) {
-  Loaded loaded(a);
-  auto& [office, model, modules, perception_config, start, perceiver, primitives] = loaded;
+  Loaded loaded = load_checked(a);
+  auto& [office, model, modules, perception_config, perceiver, primitives] = loaded;
+  const robot::Pose2 start = parse_pose(a.start, office);
   if (office.room_index(a.from) < 0) throw CLI::ValidationError("--from", "no room " + std::to_string(a.from) + " in " + a.office);
   if (office.room_index(a.to) < 0) throw CLI::ValidationError("--to", "no room " + std::to_string(a.to) + " in " + a.office);
   if (a.from == a.to) throw CLI::ValidationError("--to", "the destination must differ from the departure room");
@@ -154,8 +132,9 @@ void run_episode_command(const EpisodeArgs& a) {
 // officebot episode --tasks FILE: every task of a task file in one episode, sequenced by the
 // deliberative planner (Eq. (3)-(5), feedback, scripted events).
 void run_tasks_command(const EpisodeArgs& a) {
-  Loaded loaded(a);
-  auto& [office, model, modules, perception_config, start, perceiver, primitives] = loaded;
+  Loaded loaded = load_checked(a);
+  auto& [office, model, modules, perception_config, perceiver, primitives] = loaded;
+  const robot::Pose2 start = parse_pose(a.start, office);
   planner::PlannerSettings settings = planner::PlannerSettings::load(a.planner);
   if (a.no_adjustment) settings.adjustment = false;
   planner::BehaviourLibrary library = planner::BehaviourLibrary::load(a.library);

@@ -1,15 +1,22 @@
 // Registers the lab's trial kinds and figure makers; the app's dependency versions.
 #include "lab_setup.hpp"
 
+#include <memory>
+
 #include <CLI/Version.hpp>
+
+#include "trajectory_figure.hpp"
+#include "trial_kinds.hpp"
 
 namespace officebot::app {
 
 void register_lab(lab::Registry& registry) {
   lab::register_builtin_kinds(registry);
-  // Kinds that need the simulator or the renderer are added here as they are written, e.g.
-  //   registry.add_kind(std::make_unique<DeliveryEpisodeKind>());
-  //   registry.add_figure(std::make_unique<TrajectoryFigure>());
+  // The simulator-backed kinds and the figure drawn from their runs' paths; the kinds tell the
+  // figure which office files they ran in.
+  auto offices = std::make_shared<OfficeCatalogue>();
+  register_trial_kinds(registry, offices);
+  registry.add_figure(make_trajectory_figure(offices));
 }
 
 lab::AppInfo lab_app_info(const std::string& command) {

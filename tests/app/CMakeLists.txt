@@ -12,3 +12,11 @@ officebot_add_test(officebot_frames_cli_test
 target_include_directories(officebot_frames_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(officebot_frames_cli_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
 add_dependencies(officebot_frames_cli_test officebot)
+# The lab's simulator-backed trial kinds (delivery, tasks) and the trajectory figure, run through
+# the lab's runner on tests/data/lab/*.yaml (real episodes, capped at a few hundred steps).
+officebot_add_test(officebot_lab_kinds_test
+  SOURCES lab_kinds_test.cpp
+  LIBS officebot::app)
+target_include_directories(officebot_lab_kinds_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(officebot_lab_kinds_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
+add_dependencies(officebot_lab_kinds_test officebot)

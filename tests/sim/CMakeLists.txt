@@ -15,3 +15,17 @@ officebot_add_test(officebot_delivery_pairs_test
   LIBS officebot::sim officebot::render
   LABELS long)
 target_include_directories(officebot_delivery_pairs_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# Random free start poses (engine/sim/src/start_pose.cpp): areas, clearance by rays, determinism.
+officebot_add_test(officebot_start_pose_test
+  SOURCES start_pose_test.cpp
+  LIBS officebot::sim)
+target_include_directories(officebot_start_pose_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# Table 1's seven tasks through the planner in one episode, and with a door closed mid-episode
+# (label "long": about a minute).
+officebot_add_test(officebot_table1_episode_test
+  SOURCES planned_table1_test.cpp
+  LIBS officebot::sim officebot::render officebot::planner
+  LABELS long)
+target_include_directories(officebot_table1_episode_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

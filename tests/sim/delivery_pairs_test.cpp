@@ -31,6 +31,19 @@ TEST_P(AllPairs, DeliversFromTheCorridor) {
   EXPECT_LE(r.object_distance, r.place_radius);
 }
 
+// From inside a room that is neither the departure nor the destination (start poses room-1 and
+// room-4, facing the room's door wall): the robot first finds its own room's door by colour and
+// leaves by it.
+TEST(RoomStarts, DeliversFromInsideAnotherRoom) {
+  for (const auto& [from, to, start] : {std::tuple<int, int, const char*>{2, 3, "room-1"}, {3, 1, "room-4"}}) {
+    const test::Run run = test::deliver(from, to, 1, kCap, start);
+    std::printf("pair %d->%d from %s: %s, %ld steps\n", from, to, start, run.result.success ? "success" : "FAILURE",
+                run.result.steps);
+    EXPECT_TRUE(run.result.success) << start << ": " << run.result.outcome;
+    EXPECT_LE(run.result.object_distance, run.result.place_radius) << start;
+  }
+}
+
 std::vector<std::tuple<int, int, int>> pairs() {
   std::vector<std::tuple<int, int, int>> out;
   for (int from = 1; from <= 4; ++from) {

@@ -1,0 +1,630 @@
+// The trial kinds `delivery` and `tasks`: real episodes (Bullet, OSMesa, OpenCV, the behaviour
+// networks) as lab trials. Parameters and metrics: docs/experiments.md §2.
+#include "trial_kinds.hpp"
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "episode_setup.hpp"
+#include "officebot/core/rng.hpp"
+#include "officebot/perception/doors.hpp"
+#include "officebot/planner/library.hpp"
+#include "officebot/planner/planner.hpp"
+#include "officebot/planner/settings.hpp"
+#include "officebot/planner/task_file.hpp"
+#include "officebot/render/camera.hpp"
+#include "officebot/sim/delivery.hpp"
+#include "officebot/sim/planned.hpp"
+#include "officebot/sim/start_pose.hpp"
+
+namespace officebot::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kStartMargin = 0.01;     // m of clearance around a random or jittered start
+constexpr double kMaxJitterXy = 0.10;     // m
+constexpr int kJitterDraws = 100;         // jitters tried before the unjittered start is kept
+
+// --- files ------------------------------------------------------------------------------------
+
+fs::path asset(const lab::Experiment& e, const char* key) {
+  const auto it = e.assets.find(key);
+  return it == e.assets.end() ? fs::path() : it->second;
+}
+
+// The four files of an episode: the experiment's office, robot and modules, a `modules` param
+// overriding the last, and `perception` (default: perception.yaml beside the module-set file).
+EpisodeFiles files_of(const lab::Experiment& e, const std::string& modules, const std::string& perception) {
+  EpisodeFiles f;
+  f.office = asset(e, "office");
+  f.robot = asset(e, "robot");
+  f.modules = modules.empty() ? asset(e, "modules") : e.folder / modules;
+  f.perception = perception.empty() ? f.modules.parent_path() / "perception.yaml" : e.folder / perception;
+  return f;
+}
+
+EpisodeFiles files_of(const lab::Experiment& e, const json& p) {
+  return files_of(e, p.value("modules", std::string()), p.value("perception", std::string()));
+}
+
+using FilesKey = std::array<std::string, 4>;
+FilesKey key_of(const EpisodeFiles& f) {
+  return {f.office.string(), f.robot.string(), f.modules.string(), f.perception.string()};
+}
+
+std::string rooms_text(const world::OfficeModel& office) {
+  std::string s;
+  for (const auto& r : office.rooms) s += (s.empty() ? "" : ", ") + std::to_string(r.id);
+  return s;
+}
+
+std::string starts_text(const world::OfficeModel& office) {
+  std::string s;
+  for (const auto& st : office.starts) s += (s.empty() ? "" : ", ") + st.name;
+  return s;
+}
+
+// --- per-worker resources ---------------------------------------------------------------------
+
+// What one worker thread loads once and reuses: per set of files, the loaded episode parts, a
+// camera (an OSMesa context made on this thread) and the door detector; the planner files.
+class SimContext final : public lab::WorkerContext {
+ public:
+  struct Setup {
+    Loaded loaded;
+    render::OsmesaCamera camera;
+    perception::DoorDetector detector;
+    explicit Setup(const EpisodeFiles& f)
+        : loaded(f), camera(loaded.office), detector(loaded.office, loaded.model.camera, loaded.perception_config.detector) {}
+  };
+
+  Setup& setup(const EpisodeFiles& f) {
+    auto& slot = setups_[key_of(f)];
+    if (!slot) slot = std::make_unique<Setup>(f);
+    return *slot;
+  }
+  const planner::PlannerSettings& settings(const fs::path& p) {
+    return get(settings_, p, [&] { return planner::PlannerSettings::load(p); });
+  }
+  const planner::BehaviourLibrary& library(const fs::path& p) {
+    return get(libraries_, p, [&] { return planner::BehaviourLibrary::load(p); });
+  }
+  const planner::TaskFile& tasks(const fs::path& p) {
+    return get(tasks_, p, [&] { return planner::TaskFile::load(p); });
+  }
+
+ private:
+  template <class T, class F>
+  static const T& get(std::map<fs::path, T>& m, const fs::path& p, F load) {
+    auto it = m.find(p);
+    if (it == m.end()) it = m.emplace(p, load()).first;
+    return it->second;
+  }
+  std::map<FilesKey, std::unique_ptr<Setup>> setups_;
+  std::map<fs::path, planner::PlannerSettings> settings_;
+  std::map<fs::path, planner::BehaviourLibrary> libraries_;
+  std::map<fs::path, planner::TaskFile> tasks_;
+};
+
+// --- load-time checks -------------------------------------------------------------------------
+
+// Offices, robots and module sets loaded while validating (each variant is checked, and a sweep
+// can make many): loaded once per set of files, with a world for the free-pose checks.
+class ValidationCache {
+ public:
+  struct Entry {
+    std::unique_ptr<Loaded> loaded;
+    std::unique_ptr<world::World> world;
+  };
+  const Entry& get(const EpisodeFiles& f) {
+    std::lock_guard lock(mutex_);
+    auto& e = entries_[key_of(f)];
+    if (!e.loaded) {
+      e.loaded = std::make_unique<Loaded>(f);
+      e.world = std::make_unique<world::World>(e.loaded->office);
+    }
+    return e;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<FilesKey, Entry> entries_;
+};
+
+// Checks of one variant's params, failing at the bad node (or, for a missing key, at the
+// experiment's params block: a merged map carries no line of its own).
+struct ParamCheck {
+  const YamlDoc& doc;
+  const YAML::Node& p;
+  const lab::Experiment& e;
+  std::string kind;
+
+  [[noreturn]] void fail_at(const char* key, const std::string& message) const {
+    if (p.IsMap() && p[key]) doc.fail(p[key], message);
+    fail_here(message);
+  }
+  [[noreturn]] void fail_here(const std::string& message) const {
+    const YAML::Node params = doc.root()["params"];
+    doc.fail(params ? params : doc.root(), message);
+  }
+
+  // The experiment's asset `key` must be given.
+  void need_asset(const char* key, const char* what) const {
+    if (asset(e, key).empty()) doc.fail(doc.root(), kind + " needs '" + key + "' (" + what + ")");
+  }
+
+  // A file named by a string param, relative to the experiment file; "" when absent.
+  std::string file_param(const char* key, const char* what) const {
+    if (!p[key]) return "";
+    const std::string s = doc.string(p, key);
+    const fs::path f = e.folder / s;
+    std::error_code ec;
+    if (!fs::is_regular_file(f, ec)) doc.fail(p[key], std::string(what) + " '" + f.string() + "' does not exist");
+    return s;
+  }
+
+  // The episode's files, loaded and checked to fit together.
+  const ValidationCache::Entry& episode(ValidationCache& cache, OfficeCatalogue& offices) const {
+    need_asset("office", "an office file");
+    need_asset("robot", "a robot file");
+    need_asset("modules", "a module-set file, e.g. ../../assets/networks/paper.yaml");
+    const std::string modules = file_param("modules", "module-set file");
+    const std::string perception = file_param("perception", "perception file");
+    const EpisodeFiles files = files_of(e, modules, perception);
+    std::error_code ec;
+    if (!fs::is_regular_file(files.modules, ec)) {
+      const YAML::Node at = p["modules"] ? p["modules"] : doc.root()["modules"];
+      doc.fail(at ? at : doc.root(), "modules: '" + files.modules.string() + "' is not a module-set file");
+    }
+    if (perception.empty() && !fs::is_regular_file(files.perception, ec)) {
+      fail_here("no perception file: give 'perception' (default: perception.yaml beside the module set, " +
+                files.perception.string() + ")");
+    }
+    try {
+      const auto& entry = cache.get(files);
+      offices.add(files.office);
+      return entry;
+    } catch (const SetupError& ex) {
+      const YAML::Node at = p["modules"] ? p["modules"] : doc.root()["modules"];
+      doc.fail(at ? at : doc.root(), ex.what());
+    }
+  }
+
+  long max_steps(long fallback) const {
+    if (!p["max_steps"]) return fallback;
+    const long v = doc.integer(p, "max_steps");
+    if (v < 1 || v > 100000000) doc.fail(p["max_steps"], "max_steps: expected an integer in 1..100000000");
+    return v;
+  }
+
+  // start, start_area, start_jitter.
+  void start(const ValidationCache::Entry& entry) const {
+    const world::OfficeModel& office = entry.loaded->office;
+    bool random = false;
+    if (p["start"]) {
+      const YAML::Node s = p["start"];
+      if (s.IsScalar()) {
+        random = s.Scalar() == "random";
+        if (!random && office.start(s.Scalar()) == nullptr) {
+          doc.fail(s, "unknown start '" + s.Scalar() + "' (expected random, [x, y, heading_deg] or a start pose of the office: " +
+                          starts_text(office) + ")");
+        }
+      } else {
+        const auto v = doc.numbers(s, 3, "start: [x, y, heading_deg]");
+        if (!office.bounds.cast<double>().contains(Eigen::Vector3d(v[0], v[1], office.bounds.center().z()))) {
+          doc.fail(s, "start: (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ") lies outside the office");
+        }
+        sim::FreePoseOptions o;
+        o.radius = entry.loaded->model.radius;
+        o.margin = 0;
+        if (!sim::pose_is_free(*entry.world, {v[0], v[1]}, o)) {
+          doc.fail(s, "start: the robot (radius " + std::to_string(o.radius) + " m) at (" + std::to_string(v[0]) + ", " +
+                          std::to_string(v[1]) + ") would overlap a wall, a door frame or an object");
+        }
+      }
+    }
+    if (p["start_area"]) {
+      if (!random) doc.fail(p["start_area"], "start_area is for start: random");
+      try {
+        (void)sim::area_rectangles(office, sim::StartArea::parse(doc.string(p, "start_area")));
+      } catch (const std::invalid_argument& ex) {
+        doc.fail(p["start_area"], std::string(ex.what()) + " (rooms: " + rooms_text(office) + ")");
+      }
+    }
+    if (p["start_jitter"]) {
+      const YAML::Node j = p["start_jitter"];
+      doc.expect_map(j, {"xy", "heading"});
+      (void)doc.number_in_or(j, "xy", 0, kMaxJitterXy, 0);
+      (void)doc.number_in_or(j, "heading", 0, 180, 0);
+    }
+  }
+};
+
+// --- trial helpers ----------------------------------------------------------------------------
+
+robot::Pose2 named_or_given_start(const json& p, const world::OfficeModel& office) {
+  const json s = p.value("start", json("corridor"));
+  if (s.is_array()) return {s.at(0).get<double>(), s.at(1).get<double>(), s.at(2).get<double>() * std::numbers::pi / 180.0};
+  const auto* st = office.start(s.get<std::string>());
+  if (st == nullptr) throw std::invalid_argument("no start pose '" + s.get<std::string>() + "'");  // validated at load
+  return {st->pose.x(), st->pose.y(), st->pose.z()};
+}
+
+// The start: named, given, or random free (stream "start"); then the jitter (stream "jitter"),
+// redrawn while the jittered pose is not free.
+robot::Pose2 start_pose(const json& p, const Loaded& l, const world::World& world, const Rng& trial) {
+  sim::FreePoseOptions free;
+  free.radius = l.model.radius;
+  free.margin = kStartMargin;
+  robot::Pose2 pose;
+  if (p.value("start", json("corridor")) == "random") {
+    Rng stream = trial.derive("start");
+    pose = sim::random_free_pose(world, l.office, stream, sim::StartArea::parse(p.value("start_area", "anywhere")), free);
+  } else {
+    pose = named_or_given_start(p, l.office);
+  }
+  if (!p.contains("start_jitter")) return pose;
+  const double xy = p.at("start_jitter").value("xy", 0.0);
+  const double heading = p.at("start_jitter").value("heading", 0.0) * std::numbers::pi / 180.0;
+  Rng stream = trial.derive("jitter");
+  for (int i = 0; i < kJitterDraws; ++i) {
+    const robot::Pose2 j{pose.x + stream.uniform(-xy, xy), pose.y + stream.uniform(-xy, xy),
+                         pose.theta + stream.uniform(-heading, heading)};
+    if (xy == 0 || sim::pose_is_free(world, {j.x, j.y}, free)) return j;
+  }
+  return pose;
+}
+
+// Records each step's events (sub-goal and planner records, gripper events) with its step.
+class EventLog final : public sim::DeliveryObserver {
+ public:
+  void on_step(const sim::DeliveryRecord& r) override {
+    for (const auto& e : r.events) events.emplace_back(r.step, e);
+  }
+  std::vector<std::pair<long, std::string>> events;
+};
+
+// Writes the episode's trace.csv straight into the run folder.
+class TraceFile {
+ public:
+  TraceFile(const fs::path& path, bool on) : path_(path) {
+    if (!on) return;
+    file_.open(path, std::ios::binary | std::ios::trunc);
+    if (!file_) throw std::runtime_error("cannot write " + path.string());
+    trace_.emplace(file_);
+  }
+  void add_to(std::vector<sim::DeliveryObserver*>& observers) {
+    if (trace_) observers.push_back(&*trace_);
+  }
+  void close(lab::TrialResult& out) {
+    if (!trace_) return;
+    if (!file_.flush()) throw std::runtime_error("cannot write " + path_.string());
+    file_.close();
+    out.artefacts.push_back(path_.filename().string());
+  }
+
+ private:
+  fs::path path_;
+  std::ofstream file_;
+  std::optional<sim::DeliveryCsvTrace> trace_;
+};
+
+std::string module_of(const std::string& label) { return label.substr(0, label.find(' ')); }
+
+// module_sequence [[step, label], ...] and the timeline's segments [[start, end, lane, label], ...]:
+// each sub-goal lasts until the next one starts (the last until the episode's end).
+void module_metrics(const sim::DeliveryResult& r, json& m, json& segments) {
+  json seq = json::array();
+  for (std::size_t i = 0; i < r.modules.size(); ++i) {
+    const auto& s = r.modules[i];
+    seq.push_back({s.step, s.label});
+    const long end = i + 1 < r.modules.size() ? r.modules[i + 1].step : r.steps;
+    const std::string lane = module_of(s.label);
+    segments.push_back({s.step, end, lane, s.label.size() > lane.size() ? s.label.substr(lane.size() + 1) : ""});
+  }
+  m["module_sequence"] = seq;
+}
+
+void write_path(const lab::Trial& t, const sim::DeliveryResult& r, const world::OfficeModel& office,
+                OfficeCatalogue& offices, lab::TrialResult& out) {
+  RunPath path;
+  path.office = office.name;
+  path.office_sha256 = offices.sha256(office.source);
+  path.points = r.path;
+  path.module = r.path_module;
+  for (const auto& s : r.modules) {
+    path.labels.push_back(s.label);
+    path.starts.push_back(s.step);
+  }
+  std::ofstream f(t.run_dir / "path.json", std::ios::binary | std::ios::trunc);
+  f << path.to_json().dump() << "\n";
+  if (!f.flush()) throw std::runtime_error("cannot write " + (t.run_dir / "path.json").string());
+  out.artefacts.push_back("path.json");
+}
+
+json pose_json(const robot::Pose2& p) { return {p.x, p.y, p.theta}; }
+
+// --- delivery ---------------------------------------------------------------------------------
+
+class DeliveryKind final : public lab::TrialKind {
+ public:
+  explicit DeliveryKind(std::shared_ptr<OfficeCatalogue> offices) : offices_(std::move(offices)) {}
+
+  std::string_view name() const override { return "delivery"; }
+  std::string_view description() const override {
+    return "one delivery (fetch in room `from`, deliver to room `to`) with the behaviour networks in the simulator";
+  }
+
+  void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
+    doc.expect_map(p, {"from", "to", "start", "start_area", "start_jitter", "max_steps", "trace", "modules", "perception"});
+    const ParamCheck c{doc, p, e, "delivery"};
+    const auto& entry = c.episode(cache_, *offices_);
+    const world::OfficeModel& office = entry.loaded->office;
+    int from = 0, to = 0;
+    for (const char* key : {"from", "to"}) {
+      if (!p[key]) c.fail_here(std::string("delivery needs '") + key + "' (a room id or random)");
+      const YAML::Node n = p[key];
+      if (n.IsScalar() && n.Scalar() == "random") continue;
+      const double v = doc.as_number(n, std::string(key) + " (a room id or random)");
+      if (v != std::floor(v) || office.room_index(static_cast<int>(v)) < 0) {
+        doc.fail(n, std::string(key) + ": no room " + n.Scalar() + " in " + office.name + " (rooms: " + rooms_text(office) +
+                        ", or random)");
+      }
+      const int room = static_cast<int>(v);
+      if (key[0] == 'f' && sim::object_of_room(office, room) < 0) doc.fail(n, "from: room " + n.Scalar() + " has no object to fetch");
+      if (key[0] == 't' && sim::place_of_room(office, room) < 0) doc.fail(n, "to: room " + n.Scalar() + " has no place to deliver to");
+      (key[0] == 'f' ? from : to) = room;
+    }
+    if (from != 0 && from == to) doc.fail(p["to"], "to: the destination must differ from the departure room");
+    if (from == 0 && random_from(office, to).empty()) c.fail_at("from", "no room other than 'to' has an object to fetch");
+    if (from != 0 && to == 0 && to_candidates(office, from).empty()) {
+      c.fail_at("to", "no room other than 'from' has a place to deliver to");
+    }
+    c.start(entry);
+    (void)c.max_steps(12000);
+    (void)doc.boolean_or(p, "trace", false);
+  }
+
+  std::unique_ptr<lab::WorkerContext> make_worker_context(const lab::Experiment&) const override {
+    return std::make_unique<SimContext>();
+  }
+
+  lab::TrialResult run(const lab::Trial& t, lab::WorkerContext* context) const override {
+    auto& ctx = dynamic_cast<SimContext&>(*context);
+    const json& p = t.params;
+    SimContext::Setup& s = ctx.setup(files_of(t.experiment, p));
+    Loaded& l = s.loaded;
+    const Rng rng(t.seed);
+
+    // The rooms: given, or drawn (stream "rooms") among those with an object / a place.
+    int from = p.at("from").is_number() ? p.at("from").get<int>() : 0;
+    int to = p.at("to").is_number() ? p.at("to").get<int>() : 0;
+    Rng rooms = rng.derive("rooms");
+    if (from == 0) from = pick(random_from(l.office, to), rooms);
+    if (to == 0) to = pick(to_candidates(l.office, from), rooms);
+
+    world::World world(l.office);
+    const robot::Pose2 start = start_pose(p, l, world, rng);
+    robot::Robot robot(l.model, world, start);
+    perception::Perceiver& perceiver = l.fresh_perceiver();
+    behaviour::ModuleSet modules = l.modules;  // this trial's own network states
+    sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(from, to);
+    sim::DeliveryConfig config;
+    config.max_steps = p.value("max_steps", 12000L);
+    config.seed = t.seed;
+
+    lab::TrialResult out;
+    TraceFile trace(t.run_dir / "trace.csv", p.value("trace", false));
+    EventLog log;
+    std::vector<sim::DeliveryObserver*> observers{&log};
+    trace.add_to(observers);
+    const sim::DeliveryResult r = sim::run_delivery({world, robot, s.camera, s.detector, perceiver, modules, *l.primitives, goals},
+                                                    {from, to}, config, observers);
+    trace.close(out);
+
+    json& m = out.metrics;
+    m["steps"] = r.steps;
+    m["max_steps"] = config.max_steps;
+    m["success"] = r.success;
+    m["finished"] = r.finished;
+    m["outcome"] = r.outcome;
+    m["from"] = from;
+    m["to"] = to;
+    m["start"] = pose_json(start);
+    m["start_room"] = l.office.room_at({start.x, start.y});
+    m["path_length"] = r.path_length;
+    m["object_distance"] = r.object_distance;
+    json segments = json::array();
+    module_metrics(r, m, segments);
+    // Events: what the segments do not show (gripper, doors found closed).
+    json events = json::array();
+    for (const auto& [step, text] : log.events) {
+      if (text.rfind("activate ", 0) == 0 || text.rfind("achieved ", 0) == 0) continue;
+      events.push_back({step, text.rfind("gripped ", 0) == 0 ? std::string("gripped") : text});
+    }
+    m["timeline"] = {{"segments", segments}, {"events", events}};
+    write_path(t, r, l.office, *offices_, out);
+    return out;
+  }
+
+ private:
+  // Departures a random `from` is drawn among: rooms with an object, other than `to` (0: none
+  // fixed), from which some other room has a place to deliver to.
+  static std::vector<int> random_from(const world::OfficeModel& office, int to) {
+    std::vector<int> out;
+    for (const auto& r : office.rooms) {
+      if (r.id == to || sim::object_of_room(office, r.id) < 0) continue;
+      if (to != 0 || !to_candidates(office, r.id).empty()) out.push_back(r.id);
+    }
+    return out;
+  }
+  static std::vector<int> to_candidates(const world::OfficeModel& office, int not_room) {
+    std::vector<int> out;
+    for (const auto& r : office.rooms) {
+      if (r.id != not_room && sim::place_of_room(office, r.id) >= 0) out.push_back(r.id);
+    }
+    return out;
+  }
+  static int pick(const std::vector<int>& rooms, Rng& rng) {
+    const auto k = static_cast<std::size_t>(rng.uniform() * static_cast<double>(rooms.size()));
+    return rooms.at(std::min(k, rooms.size() - 1));
+  }
+
+  std::shared_ptr<OfficeCatalogue> offices_;
+  mutable ValidationCache cache_;
+};
+
+// --- tasks ------------------------------------------------------------------------------------
+
+class TasksKind final : public lab::TrialKind {
+ public:
+  explicit TasksKind(std::shared_ptr<OfficeCatalogue> offices) : offices_(std::move(offices)) {}
+
+  std::string_view name() const override { return "tasks"; }
+  std::string_view description() const override {
+    return "a task file in one simulated episode, sequenced by the deliberative planner (Table 1)";
+  }
+
+  void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
+    doc.expect_map(p, {"tasks", "adjustment", "switch_slack_steps", "deadline_unit_steps", "start", "start_area",
+                       "start_jitter", "max_steps", "trace", "modules", "perception"});
+    const ParamCheck c{doc, p, e, "tasks"};
+    c.need_asset("planner", "a planner settings file");
+    c.need_asset("library", "a behaviour library file");
+    (void)planner::PlannerSettings::load(asset(e, "planner"));
+    (void)planner::BehaviourLibrary::load(asset(e, "library"));
+    const auto& entry = c.episode(cache_, *offices_);
+    const world::OfficeModel& office = entry.loaded->office;
+    if (!p["tasks"]) c.fail_here("tasks needs 'tasks' (a task file, format officebot-tasks/1)");
+    const std::string file = c.file_param("tasks", "task file");
+    const planner::TaskFile tasks = planner::TaskFile::load(e.folder / file);
+    for (const auto& t : tasks.tasks) {
+      for (int room : {t.departure, t.destination}) {
+        if (office.room_index(room) < 0) {
+          doc.fail(p["tasks"], "task " + std::to_string(t.id) + " of " + file + " names room " + std::to_string(room) +
+                                   ", which " + office.name + " lacks (rooms: " + rooms_text(office) + ")");
+        }
+      }
+    }
+    (void)doc.boolean_or(p, "adjustment", true);
+    (void)doc.number_in_or(p, "switch_slack_steps", 0, 1e9, 0);
+    (void)doc.number_in_or(p, "deadline_unit_steps", 1, 1e9, 1);
+    c.start(entry);
+    (void)c.max_steps(30000);
+    (void)doc.boolean_or(p, "trace", false);
+  }
+
+  std::unique_ptr<lab::WorkerContext> make_worker_context(const lab::Experiment&) const override {
+    return std::make_unique<SimContext>();
+  }
+
+  lab::TrialResult run(const lab::Trial& t, lab::WorkerContext* context) const override {
+    auto& ctx = dynamic_cast<SimContext&>(*context);
+    const json& p = t.params;
+    SimContext::Setup& s = ctx.setup(files_of(t.experiment, p));
+    Loaded& l = s.loaded;
+    const Rng rng(t.seed);
+
+    planner::PlannerSettings settings = ctx.settings(asset(t.experiment, "planner"));
+    if (p.contains("adjustment")) settings.adjustment = p.at("adjustment").get<bool>();
+    if (p.contains("switch_slack_steps")) settings.switch_slack_steps = p.at("switch_slack_steps").get<long>();
+    if (p.contains("deadline_unit_steps")) settings.deadline_unit_steps = p.at("deadline_unit_steps").get<long>();
+    const planner::TaskFile& tasks = ctx.tasks(t.experiment.folder / p.at("tasks").get<std::string>());
+    std::vector<int> rooms;
+    for (const auto& r : l.office.rooms) rooms.push_back(r.id);
+    planner::Planner plan(settings, ctx.library(asset(t.experiment, "library")), rooms);
+
+    world::World world(l.office);
+    const robot::Pose2 start = start_pose(p, l, world, rng);
+    robot::Robot robot(l.model, world, start);
+    perception::Perceiver& perceiver = l.fresh_perceiver();
+    behaviour::ModuleSet modules = l.modules;
+    sim::PlannerSubGoals goals(plan, tasks, world, robot);
+    sim::DeliveryConfig config;
+    config.max_steps = p.value("max_steps", 30000L);
+    config.seed = t.seed;
+
+    lab::TrialResult out;
+    const bool traced = p.value("trace", false);
+    TraceFile trace(t.run_dir / "trace.csv", traced);
+    EventLog log;
+    std::vector<sim::DeliveryObserver*> observers{&log};
+    trace.add_to(observers);
+    const sim::TasksResult r = sim::run_tasks({world, robot, s.camera, s.detector, perceiver, modules, *l.primitives, goals},
+                                              goals, config, observers);
+    trace.close(out);
+    if (traced) {
+      std::ofstream f(t.run_dir / "planner.log", std::ios::binary | std::ios::trunc);
+      for (const auto& line : goals.log()) f << line << "\n";
+      if (!f.flush()) throw std::runtime_error("cannot write " + (t.run_dir / "planner.log").string());
+      out.artefacts.push_back("planner.log");
+    }
+
+    json& m = out.metrics;
+    const sim::DeliveryResult& ep = r.episode;
+    m["steps"] = ep.steps;
+    m["max_steps"] = config.max_steps;
+    m["adjustment"] = settings.adjustment;
+    m["success"] = ep.success;
+    m["finished"] = ep.finished;
+    m["outcome"] = ep.success ? "done" : !ep.finished ? "timed out" : "failed";
+    m["summary"] = ep.outcome;
+    m["done"] = r.done;
+    m["failed"] = r.failed;
+    m["refused"] = r.refused;
+    m["pending"] = r.pending;
+    json per_task = json::array();
+    json events = json::array();
+    std::vector<std::pair<long, planner::TaskId>> finished_order;
+    for (const auto& o : r.tasks) {
+      per_task.push_back({{"task", o.task}, {"from", o.from}, {"to", o.to}, {"state", o.state}, {"reason", o.reason},
+                          {"started", o.started}, {"finished", o.finished}});
+      if (o.state == "done") finished_order.emplace_back(o.finished, o.task);
+    }
+    m["tasks"] = per_task;
+    std::stable_sort(finished_order.begin(), finished_order.end());
+    std::string order;
+    for (const auto& [step, id] : finished_order) order += (order.empty() ? "" : " ") + std::to_string(id);
+    m["order"] = order;
+    m["start"] = pose_json(start);
+    m["start_room"] = l.office.room_at({start.x, start.y});
+    m["path_length"] = ep.path_length;
+    json segments = json::array();
+    module_metrics(ep, m, segments);
+    // Events: the planner's switches and exceptions, and each task's end.
+    long switches = 0, exceptions = 0;
+    for (const auto& [step, text] : log.events) {
+      if (text.rfind("switch: ", 0) == 0) ++switches, events.push_back({step, "switch"});
+      if (text.rfind("exception: ", 0) == 0) ++exceptions, events.push_back({step, "exception"});
+    }
+    for (const auto& o : r.tasks) {
+      if (o.finished > 0) events.push_back({o.finished, "t" + std::to_string(o.task) + " " + o.state});
+    }
+    m["switches"] = switches;
+    m["exceptions"] = exceptions;
+    m["timeline"] = {{"segments", segments}, {"events", events}};
+    write_path(t, ep, l.office, *offices_, out);
+    return out;
+  }
+
+ private:
+  std::shared_ptr<OfficeCatalogue> offices_;
+  mutable ValidationCache cache_;
+};
+
+}  // namespace
+
+void register_trial_kinds(lab::Registry& registry, std::shared_ptr<OfficeCatalogue> offices) {
+  registry.add_kind(std::make_unique<DeliveryKind>(offices));
+  registry.add_kind(std::make_unique<TasksKind>(std::move(offices)));
+}
+
+}  // namespace officebot::app

@@ -1,0 +1,55 @@
+# Fig. 4 of Yoon & Cho (2012): the robot's trajectory for one delivery from room 2 to room 1 (a)
+# and one from room 4 to room 3 (b), both starting in the corridor (trial kind delivery: the
+# simulator, the camera, perception and the behaviour networks, sequenced by the fixed sub-goal
+# list go-to-room F, find-objects fetch, go-to-room T, find-objects deliver). Takes seconds:
+#   officebot run experiments/paper/fig4.yaml --out out/fig4
+format: officebot-experiment/1
+name: fig4
+description: >-
+  Fig. 4: trajectories of single deliveries 2 -> 1 and 4 -> 3 from the corridor, each segment
+  coloured by the task module active then.
+office: ../../assets/office/office.yaml
+robot: ../../assets/robots/khepera2.yaml
+modules: ../../assets/networks/paper.yaml
+kind: delivery
+seed: 2012
+repetitions: 1
+params:
+  perception: ../../assets/networks/perception.yaml
+  start: corridor
+  max_steps: 12000
+  trace: true
+variants:
+  - name: 2to1
+    description: "Fig. 4(a): from room 2 to room 1"
+    params: {from: 2, to: 1}
+  - name: 4to3
+    description: "Fig. 4(b): from room 4 to room 3"
+    params: {from: 4, to: 3}
+tables:
+  - id: fig4-steps
+    title: "Fig. 4: steps and outcome of each delivery"
+    type: summary
+    metric: steps
+  - id: fig4-outcomes
+    title: "Fig. 4: deliveries that succeeded"
+    type: outcomes
+    metric: success
+figures:
+  - id: fig4a
+    type: trajectory
+    title: "Fig. 4(a): delivery from room 2 to room 1, from the corridor"
+    variant: 2to1
+    run: 0
+    colour_by: module
+  - id: fig4b
+    type: trajectory
+    title: "Fig. 4(b): delivery from room 4 to room 3, from the corridor"
+    variant: 4to3
+    run: 0
+    colour_by: module
+  - id: fig4a-timeline
+    type: timeline
+    title: "Fig. 4(a): module timeline"
+    variant: 2to1
+    run: 0

@@ -1,0 +1,80 @@
+# Table 1 of Yoon & Cho (2012) in the simulator: the seven tasks of experiments/paper/tasks/table1.yaml
+# in one episode, sequenced by the deliberative planner, without and with sequence adjustment
+# (Eq. (4)-(5)); 30 seeds, trial i of both variants sharing its seed (start jitter, sensor noise),
+# so the comparison is paired. The paper: 3,956 steps without adjustment, 3,264 with (17.5 % fewer).
+# The slowest study of the paper (up to 2 x 30 x 30,000 steps); spread it over cores or shards:
+#   officebot run experiments/paper/table1.yaml --out out/table1 --jobs 8
+format: officebot-experiment/1
+name: table1
+description: >-
+  Table 1: the seven delivery tasks in one simulated episode through the planner, without and with
+  sequence adjustment, 30 seeds (start jitter in the corridor and sensor noise).
+office: ../../assets/office/office.yaml
+robot: ../../assets/robots/khepera2.yaml
+modules: ../../assets/networks/paper.yaml
+planner: ../../assets/library/planner.yaml
+library: ../../assets/library/library.yaml
+kind: tasks
+seed: 2012
+repetitions: 30
+params:
+  tasks: tasks/table1.yaml
+  perception: ../../assets/networks/perception.yaml
+  start: corridor
+  start_jitter: {xy: 0.02, heading: 10}
+  max_steps: 30000
+  trace: false
+variants:
+  - name: no-adjustment
+    description: plain priority order (Eq. (3) plus feedback), the paper's baseline
+    params: {adjustment: false}
+  - name: adjustment
+    description: Eq. (4) position bonus and Eq. (5) switches
+    params: {adjustment: true}
+tables:
+  - id: table1
+    title: "Table 1: steps to complete the seven tasks, without and with sequence adjustment"
+    type: compare
+    metric: steps
+    baseline: no-adjustment
+    treatment: adjustment
+  - id: table1-outcomes
+    title: "Table 1: outcome of each episode"
+    type: outcomes
+    metric: outcome
+  - id: table1-done
+    title: "Table 1: tasks done per episode (of 7)"
+    type: summary
+    metric: done
+paper:
+  table1:
+    no-adjustment: 3956
+    adjustment: 3264
+    source: Yoon & Cho (2012), Table 1 and section 3.2 (simulated Khepera II, Webots)
+figures:
+  - id: table1-steps
+    type: bars
+    title: "Steps for Table 1's tasks (mean, 95 % CI) beside the paper's"
+    metric: steps
+    paper: table1
+  - id: table1-histogram
+    type: histogram
+    title: "Steps for Table 1's tasks over 30 seeds"
+    metric: steps
+    bins: 12
+  - id: table1-timeline
+    type: timeline
+    title: "Module timeline with adjustment (median run)"
+    variant: adjustment
+    run: median
+  - id: table1-timeline-plain
+    type: timeline
+    title: "Module timeline without adjustment (median run)"
+    variant: no-adjustment
+    run: median
+  - id: table1-trajectory
+    type: trajectory
+    title: "Table 1 with adjustment: the median run's path"
+    variant: adjustment
+    run: median
+    colour_by: module

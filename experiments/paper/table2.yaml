@@ -1,0 +1,59 @@
+# Table 2 and Fig. 5 of Yoon & Cho (2012): 30 random deliveries, each from a random free start pose
+# (anywhere: the corridor or a room) between two distinct random rooms (trial kind delivery). The
+# paper reports min / mean / max steps 804 / 1,930 / 5,370, and draws the trajectories of the
+# maximum (a) and the minimum (b) run. Each trial's seed draws its rooms (stream "rooms"), its start
+# (stream "start") and the sensor noise. About a minute per 10 trials on one core:
+#   officebot run experiments/paper/table2.yaml --out out/table2
+format: officebot-experiment/1
+name: table2
+description: >-
+  Table 2: steps of 30 random deliveries (random rooms, random free start pose), beside the paper's
+  minimum, average and maximum; Fig. 5: the trajectories of the longest and the shortest run.
+office: ../../assets/office/office.yaml
+robot: ../../assets/robots/khepera2.yaml
+modules: ../../assets/networks/paper.yaml
+kind: delivery
+seed: 2012
+repetitions: 30
+params:
+  perception: ../../assets/networks/perception.yaml
+  from: random
+  to: random
+  start: random
+  start_area: anywhere
+  max_steps: 12000
+  trace: false
+tables:
+  - id: table2
+    title: "Table 2: minimum, average and maximum steps of 30 random deliveries"
+    type: summary
+    metric: steps
+  - id: table2-success
+    title: "Table 2: deliveries that succeeded within 12,000 steps"
+    type: outcomes
+    metric: success
+paper:
+  table2:
+    default: {min: 804, mean: 1930, max: 5370}
+    source: Yoon & Cho (2012), Table 2 and section 3.3 (simulated Khepera II, Webots)
+figures:
+  - id: table2-histogram
+    type: histogram
+    title: "Steps of 30 random deliveries"
+    metric: steps
+    bins: 12
+  - id: fig5
+    type: trajectory
+    title: "Fig. 5: trajectories of the runs with the most (a) and the fewest (b) steps"
+    runs: [max, min]
+    colour_by: run
+  - id: fig5a
+    type: trajectory
+    title: "Fig. 5(a): the run with the most steps"
+    run: max
+    colour_by: module
+  - id: fig5b
+    type: trajectory
+    title: "Fig. 5(b): the run with the fewest steps"
+    run: min
+    colour_by: module

@@ -1,0 +1,340 @@
+// Tests app/trial_kinds.cpp and app/trajectory_figure.cpp: the simulator-backed trial kinds run
+// through the lab's runner (real episodes: Bullet, OSMesa, OpenCV, the behaviour networks), their
+// metrics and artefacts, their independence of the job count, the trajectory figure, and the
+// refusal of bad parameters at their file:line:column.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "lab_setup.hpp"
+#include "officebot/core/error.hpp"
+#include "officebot/lab/cluster.hpp"
+#include "officebot/lab/runner.hpp"
+#include "officebot/lab/spec.hpp"
+#include "officebot/render/png.hpp"
+#include "officebot/sim/start_pose.hpp"
+#include "support/paths.hpp"
+#include "trajectory_figure.hpp"
+
+namespace officebot::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using officebot::test::read_file;
+
+fs::path data(const std::string& name) { return officebot::test::source_dir() / "tests/data/lab" / name; }
+
+lab::RunSummary run(const fs::path& file, const fs::path& out, int jobs) {
+  lab::Registry registry;
+  register_lab(registry);
+  const lab::Plan plan = lab::load_plan(file, registry);
+  lab::RunOptions o;
+  o.out = out;
+  o.jobs = jobs;
+  o.progress = false;
+  o.experiment_file = file;
+  lab::Cluster one;
+  return lab::run_plan(plan, registry, o, one);
+}
+
+const json& trial(const json& results, const std::string& variant, int index) {
+  for (const auto& t : results.at("trials")) {
+    if (t.at("variant") == variant && t.at("index") == index) return t;
+  }
+  throw std::runtime_error("no trial " + variant + "/" + std::to_string(index));
+}
+
+const world::OfficeModel& office() {
+  static const world::OfficeModel o = world::load_office(officebot::test::asset("office/office.yaml"));
+  return o;
+}
+
+// tests/data/lab/delivery.yaml, run once with one job and once with two, once per process (ctest
+// runs each test in its own process, maybe two at a time: hence a folder per process).
+class DeliveryKind : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(officebot::test::scratch("lab_kinds_delivery_" + std::to_string(getpid())));
+    try {
+      (void)run(data("delivery.yaml"), *dir_ / "one", 1);
+      (void)run(data("delivery.yaml"), *dir_ / "two", 2);
+      results_ = new json(json::parse(read_file(*dir_ / "one/results.json")));
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(*dir_, ec);
+    delete results_;
+    delete dir_;
+  }
+  void SetUp() override { ASSERT_TRUE(error_.empty() && results_ != nullptr) << error_; }
+  static const json& results() { return *results_; }
+  static const fs::path& dir() { return *dir_; }
+
+ private:
+  static inline fs::path* dir_ = nullptr;
+  static inline json* results_ = nullptr;
+  static inline std::string error_;
+};
+
+TEST_F(DeliveryKind, ACappedDeliveryReportsTheCapTheModulesAndThePath) {
+  for (int i = 0; i < 2; ++i) {
+    const json& t = trial(results(), "corridor", i);
+    const json& m = t.at("metrics");
+    // 600 steps are not enough to find room 2's door: the cap ends the episode.
+    EXPECT_EQ(m.at("steps"), 600);
+    EXPECT_FALSE(m.at("success").get<bool>());
+    EXPECT_FALSE(m.at("finished").get<bool>());
+    EXPECT_EQ(m.at("outcome"), "step cap 600 reached during go-to-room 2");
+    EXPECT_EQ(m.at("from"), 2);
+    EXPECT_EQ(m.at("to"), 1);
+    // The office's corridor start (0.10, 0.60), heading east, unjittered.
+    EXPECT_DOUBLE_EQ(m.at("start")[0].get<double>(), 0.10);
+    EXPECT_DOUBLE_EQ(m.at("start")[1].get<double>(), 0.60);
+    EXPECT_DOUBLE_EQ(m.at("start")[2].get<double>(), 0.0);
+    EXPECT_EQ(m.at("start_room"), 0);
+    EXPECT_EQ(m.at("module_sequence"), json::parse(R"([[1, "go-to-room 2"]])"));
+    EXPECT_EQ(m.at("timeline").at("segments"), json::parse(R"([[1, 600, "go-to-room", "2"]])"));
+    // The object was never touched: parcel2 still stands at place2, 1.26 m from place1 (0.18, 1.06).
+    const Eigen::Vector2d parcel2 = office().objects[1].position.head<2>();
+    EXPECT_NEAR(m.at("object_distance").get<double>(), (parcel2 - Eigen::Vector2d(0.18, 1.06)).norm(), 0.002);
+    EXPECT_EQ(t.at("artefacts"), json::parse(R"(["path.json"])"));
+
+    // path.json: the start and one point per step, every step under sub-goal 0.
+    const RunPath path = RunPath::from_json(json::parse(read_file(dir() / "one/runs" / t.at("run").get<std::string>() / "path.json")));
+    ASSERT_EQ(path.points.size(), 601u);
+    ASSERT_EQ(path.module.size(), 600u);
+    EXPECT_EQ(std::count(path.module.begin(), path.module.end(), 0), 600);
+    EXPECT_EQ(path.labels, std::vector<std::string>{"go-to-room 2"});
+    EXPECT_EQ(path.starts, std::vector<long>{1});
+    EXPECT_EQ(path.office, office().name);
+    EXPECT_NEAR(path.points[0].x(), 0.10, 1e-6);
+    // The metric's path length is the polyline's (points are rounded to micrometres).
+    double length = 0;
+    for (std::size_t k = 1; k < path.points.size(); ++k) length += (path.points[k] - path.points[k - 1]).norm();
+    EXPECT_NEAR(m.at("path_length").get<double>(), length, 1e-3);
+    // At most the wheels' top speed: 20 rad/s x 7.5 mm = 0.15 m/s for 600 x 32 ms = 2.88 m.
+    EXPECT_GT(length, 0.2);
+    EXPECT_LT(length, 2.88);
+  }
+  // Trial 1 has its own seed (its sensor noise), yet in 600 steps of corridor travel the noise
+  // changes no decision: both paths are the same.
+  EXPECT_NE(trial(results(), "corridor", 0).at("seed"), trial(results(), "corridor", 1).at("seed"));
+}
+
+TEST_F(DeliveryKind, OneAndTwoJobsGiveIdenticalTrialsAndArtefacts) {
+  const json two = json::parse(read_file(dir() / "two/results.json"));
+  ASSERT_EQ(results().at("trials").size(), 4u);
+  EXPECT_EQ(results().at("trials"), two.at("trials"));
+  EXPECT_EQ(read_file(dir() / "one/results.json"), read_file(dir() / "two/results.json"));
+  for (const char* run_dir : {"corridor/0001", "random/0000"}) {
+    const fs::path rel = fs::path("runs/delivery-test") / run_dir / "path.json";
+    EXPECT_EQ(read_file(dir() / "one" / rel), read_file(dir() / "two" / rel)) << rel;
+  }
+  EXPECT_EQ(read_file(dir() / "one/runs/delivery-test/random/0001/trace.csv"),
+            read_file(dir() / "two/runs/delivery-test/random/0001/trace.csv"));
+}
+
+TEST_F(DeliveryKind, RandomRoomsAndStartsAreDrawnFromTheTrialSeed) {
+  std::vector<json> starts;
+  for (int i = 0; i < 2; ++i) {
+    const json& t = trial(results(), "random", i);
+    const json& m = t.at("metrics");
+    EXPECT_EQ(t.at("seed"), trial(results(), "corridor", i).at("seed"));  // paired with the corridor variant
+    const int from = m.at("from").get<int>(), to = m.at("to").get<int>();
+    EXPECT_GE(from, 1);
+    EXPECT_LE(from, 4);
+    EXPECT_GE(to, 1);
+    EXPECT_LE(to, 4);
+    EXPECT_NE(from, to);
+    const Eigen::Vector2d at(m.at("start")[0].get<double>(), m.at("start")[1].get<double>());
+    EXPECT_EQ(m.at("start_room"), office().room_at(at));
+    // Free by the kind's margin: nothing within the robot's 35 mm + 10 mm at the start.
+    const world::World w(office());
+    EXPECT_TRUE(sim::pose_is_free(w, at, {}));
+    EXPECT_LE(std::abs(m.at("start")[2].get<double>()), std::numbers::pi);
+    EXPECT_EQ(m.at("steps"), 600);
+    EXPECT_EQ(m.at("module_sequence")[0], json::array({1, "go-to-room " + std::to_string(from)}));
+    starts.push_back(m.at("start"));
+    // trace: true here: a header and one row per step.
+    const std::string csv = read_file(dir() / "one/runs" / t.at("run").get<std::string>() / "trace.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 601);
+    EXPECT_EQ(t.at("artefacts"), json::parse(R"(["path.json", "trace.csv"])"));  // the runner sorts them
+  }
+  EXPECT_NE(starts[0], starts[1]);
+}
+
+TEST_F(DeliveryKind, TheTrajectoryFigureHasTheTopDownSizeAndThePathsColours) {
+  const Image img = render::read_png(dir() / "one/figures/delivery-test-path.png");
+  const render::TopDownOptions options = trajectory_figure_options();
+  render::TopDownFigure reference(office(), options);
+  const render::TopDownView& view = reference.view();
+  EXPECT_EQ(img.width, view.width());
+  EXPECT_EQ(img.height, view.height());
+  EXPECT_EQ(img.width, 2 * options.margin + 810 + options.legend_width);  // the office is 1.62 m wide at 500 px/m
+  // Halfway along the path the line is go-to-room's colour (0.12, 0.47, 0.71) of the palette.
+  const json& t = trial(results(), "corridor", 0);
+  const RunPath path = RunPath::from_json(json::parse(read_file(dir() / "one/runs" / t.at("run").get<std::string>() / "path.json")));
+  const Eigen::Vector2d px = view.to_pixel(path.points[300]);
+  const std::uint8_t* c = img.at(static_cast<int>(px.x()), static_cast<int>(px.y()));
+  EXPECT_NEAR(c[0], 31, 40);
+  EXPECT_NEAR(c[1], 120, 40);
+  EXPECT_NEAR(c[2], 181, 40);
+  // The start marker is the path's dark colour (0.1, 0.1, 0.1).
+  const Eigen::Vector2d s = view.to_pixel(path.points[0]);
+  const std::uint8_t* d = img.at(static_cast<int>(s.x()), static_cast<int>(s.y()));
+  EXPECT_LT(d[0] + d[1] + d[2], 3 * 80);
+  const Image both = render::read_png(dir() / "one/figures/delivery-test-runs.png");
+  EXPECT_EQ(both.width, view.width());
+  EXPECT_EQ(both.height, view.height());
+  // The report inlines both figures (none failed to draw).
+  const std::string md = read_file(dir() / "one/report.md");
+  EXPECT_EQ(md.find("could not be drawn"), std::string::npos) << md;
+  EXPECT_NE(md.find("figures/delivery-test-runs.png"), std::string::npos);
+}
+
+// --- bad parameters ----------------------------------------------------------------------------
+
+// A delivery experiment with the shipped assets (absolute paths) and `params` as given.
+fs::path bad_file(const fs::path& dir, const std::string& params, const std::string& extra = "") {
+  const auto a = [](const char* rel) { return officebot::test::asset(rel).string(); };
+  const std::string text = std::string("format: officebot-experiment/1\nname: bad\n") + "office: " + a("office/office.yaml") +
+                           "\nrobot: " + a("robots/khepera2.yaml") + "\nmodules: " + a("networks/paper.yaml") +
+                           "\nkind: delivery\nparams:\n" + params + extra;
+  return officebot::test::write_file(dir / "bad.yaml", text);
+}
+
+void expect_refused(const std::string& params, int line, const std::string& what, const std::string& extra = "") {
+  const auto dir = officebot::test::scratch("lab_kinds_bad");
+  const fs::path file = bad_file(dir, params, extra);
+  lab::Registry registry;
+  register_lab(registry);
+  try {
+    (void)lab::load_plan(file, registry);
+    ADD_FAILURE() << "accepted: " << params;
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.mark().file, file.string()) << e.what();
+    EXPECT_EQ(e.mark().line, line) << e.what();
+    EXPECT_NE(e.message().find(what), std::string::npos) << e.what();
+  }
+}
+
+// Line 7 is "params:", so the first parameter is on line 8.
+TEST(DeliveryKindParams, BadParametersAreRefusedAtTheirLine) {
+  expect_refused("  from: 9\n  to: 1\n", 8, "from: no room 9 in built-in office (rooms: 1, 2, 3, 4, or random)");
+  expect_refused("  from: 2\n  to: 2\n", 9, "the destination must differ from the departure room");
+  expect_refused("  from: 2\n  to: 1\n  start: balcony\n", 10, "unknown start 'balcony'");
+  expect_refused("  from: 2\n  to: 1\n  start: [0.20, 0.75, 0]\n", 10, "would overlap a wall");
+  expect_refused("  from: 2\n  to: 1\n  start: [3.0, 0.6, 0]\n", 10, "lies outside the office");
+  expect_refused("  from: 2\n  to: 1\n  start: corridor\n  start_area: corridor\n", 11, "start_area is for start: random");
+  expect_refused("  from: 2\n  to: 1\n  start: random\n  start_area: room-7\n", 11, "the office has no room 7");
+  expect_refused("  from: 2\n  to: 1\n  start_jitter: {xy: 0.5}\n", 10, "expected a number in [0, 0.1]");
+  expect_refused("  from: 2\n  to: 1\n  max_steps: 0\n", 10, "max_steps: expected an integer in 1..100000000");
+  expect_refused("  from: 2\n  to: 1\n  wheels: 3\n", 10, "unknown key 'wheels'");
+  // A missing key: the params block (its first line) is named.
+  expect_refused("  to: 1\n", 8, "delivery needs 'from'");
+  // A variant's override is checked where it is written.
+  expect_refused("  from: 2\n  to: 1\n", 13, "to: no room 5",
+                 "variants:\n  - name: ok\n  - name: wrong\n    params: {to: 5}\n");
+}
+
+TEST(DeliveryKindParams, ValidateExitsWithTwoAndFileLineColumn) {
+  const auto dir = officebot::test::scratch("lab_kinds_cli");
+  const fs::path file = bad_file(dir, "  from: 3\n  to: 3\n");
+  const std::string cmd = std::string(OFFICEBOT_BIN) + " validate " + file.string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string output;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) output += buf;
+  const int status = pclose(p);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2) << output;
+  EXPECT_NE(output.find(file.string() + ":9:7: to: the destination must differ from the departure room"), std::string::npos)
+      << output;
+}
+
+// --- tasks -------------------------------------------------------------------------------------
+
+TEST(TasksKind, APlannerEpisodeReportsEachTaskAndItsPath) {
+  const auto dir = officebot::test::scratch("lab_kinds_tasks");
+  (void)run(data("tasks.yaml"), dir / "out", 1);
+  const json results = json::parse(read_file(dir / "out/results.json"));
+  const json& t = trial(results, "default", 0);
+  const json& m = t.at("metrics");
+  EXPECT_EQ(m.at("steps"), 1500);
+  EXPECT_EQ(m.at("outcome"), "timed out");
+  EXPECT_FALSE(m.at("finished").get<bool>());
+  EXPECT_TRUE(m.at("adjustment").get<bool>());
+  EXPECT_NE(m.at("summary").get<std::string>().find("(step cap reached)"), std::string::npos) << m.at("summary");
+  EXPECT_EQ(m.at("done").get<int>() + m.at("failed").get<int>() + m.at("refused").get<int>() + m.at("pending").get<int>(), 2);
+  EXPECT_EQ(m.at("done"), 0);  // a delivery takes longer than 1,500 steps
+  ASSERT_EQ(m.at("tasks").size(), 2u);
+  // Task 1 (deadline 1) goes first: go-to-room 2 from step 1; task 2 has not started.
+  EXPECT_EQ(m.at("tasks")[0].at("task"), 1);
+  EXPECT_EQ(m.at("tasks")[0].at("from"), 2);
+  EXPECT_EQ(m.at("tasks")[0].at("to"), 1);
+  EXPECT_EQ(m.at("tasks")[0].at("started"), 1);
+  EXPECT_EQ(m.at("tasks")[1].at("task"), 2);
+  EXPECT_EQ(m.at("tasks")[1].at("state"), "pending");
+  EXPECT_EQ(m.at("tasks")[1].at("started"), 0);
+  EXPECT_EQ(m.at("module_sequence")[0], json::parse(R"([1, "go-to-room 2"])"));
+  const json& segments = m.at("timeline").at("segments");
+  ASSERT_FALSE(segments.empty());
+  EXPECT_EQ(segments.back().at(1), 1500);
+  // The corridor start, jittered by at most 10 mm and 5 degrees (stream "jitter").
+  EXPECT_NEAR(m.at("start")[0].get<double>(), 0.10, 0.01 + 1e-12);
+  EXPECT_NEAR(m.at("start")[1].get<double>(), 0.60, 0.01 + 1e-12);
+  EXPECT_NEAR(m.at("start")[2].get<double>(), 0.0, 5 * std::numbers::pi / 180 + 1e-12);
+  EXPECT_NE(m.at("start")[0].get<double>(), 0.10);
+  EXPECT_EQ(t.at("artefacts"), json::parse(R"(["path.json", "planner.log", "trace.csv"])"));
+  const fs::path run_dir = dir / "out/runs" / t.at("run").get<std::string>();
+  const std::string csv = read_file(run_dir / "trace.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1501);
+  EXPECT_NE(read_file(run_dir / "planner.log").find("activate"), std::string::npos);
+  const RunPath path = RunPath::from_json(json::parse(read_file(run_dir / "path.json")));
+  EXPECT_EQ(path.points.size(), 1501u);
+  for (const char* f : {"tasks-test-timeline", "tasks-test-path"}) {
+    EXPECT_GT(render::read_png(dir / "out/figures" / (std::string(f) + ".png")).width, 800) << f;
+  }
+}
+
+TEST(TasksKindParams, ATaskFileNamingAMissingRoomIsRefused) {
+  const auto dir = officebot::test::scratch("lab_kinds_tasks_bad");
+  (void)officebot::test::write_file(dir / "tasks.yaml",
+                                    "format: officebot-tasks/1\nname: far\ntasks:\n"
+                                    "  - {id: 1, user: user, type: deliver, deadline: 1, departure: 2, destination: 8}\n");
+  const auto a = [](const char* rel) { return officebot::test::asset(rel).string(); };
+  const std::string head = std::string("format: officebot-experiment/1\nname: bad\n") + "office: " + a("office/office.yaml") +
+                           "\nrobot: " + a("robots/khepera2.yaml") + "\nmodules: " + a("networks/paper.yaml") + "\n";
+  lab::Registry registry;
+  register_lab(registry);
+  const std::string planner = "planner: " + a("library/planner.yaml") + "\nlibrary: " + a("library/library.yaml") + "\n";
+  const auto file = officebot::test::write_file(dir / "bad.yaml", head + planner + "kind: tasks\nparams:\n  tasks: tasks.yaml\n");
+  try {
+    (void)lab::load_plan(file, registry);
+    ADD_FAILURE() << "accepted a task to room 8";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.mark().line, 10) << e.what();
+    EXPECT_NE(e.message().find("task 1 of tasks.yaml names room 8, which built-in office lacks"), std::string::npos) << e.what();
+  }
+  const auto no_planner = officebot::test::write_file(dir / "bad2.yaml", head + "kind: tasks\nparams:\n  tasks: tasks.yaml\n");
+  try {
+    (void)lab::load_plan(no_planner, registry);
+    ADD_FAILURE() << "accepted an experiment without a planner file";
+  } catch (const LoadError& e) {
+    EXPECT_NE(e.message().find("tasks needs 'planner'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace officebot::app
