@@ -12,8 +12,8 @@ modules:
     module:
       name: monolithic
       doc: One network; the planner binds the room and the mode of the current sub-task.
-      merge: [go_to_room.yaml, find_objects.yaml, navigate.yaml, avoid_obstacles.yaml]
-      goal: [at-goal-room, object-handled, path-clear]
+      merge: [go_to_room.yaml, find_objects.yaml, navigate.yaml, avoid_obstacles.yaml, escape.yaml]
+      goal: [at-goal-room, object-handled, path-clear, moving]
       variant: paper
       paper: {environment: 1.0, goal: 1.5, predecessor: 0.5, successor: 0.5, conflictor: 0.5, rounds: 2, carry_over: 0.0}
       maes: {pi: 20, phi: 20, gamma: 70, delta: 50}

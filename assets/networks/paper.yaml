@@ -11,7 +11,9 @@ modules:
   - {module: find_objects.yaml, role: task}
   - {module: navigate.yaml, role: common}
   - {module: avoid_obstacles.yaml, role: common}
+  - {module: escape.yaml, role: common}
 arbitration:
+  - {module: escape, when: above-threshold, why: "stuck: escape preempts"}
   - {module: avoid-obstacles, when: above-threshold, why: "an obstacle is near: avoid-obstacles preempts"}
   - {module: task, when: selects, why: "the active task module acts"}
   - {module: navigate, when: delegated, why: "the task module delegates to navigate"}

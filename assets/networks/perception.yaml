@@ -55,3 +55,8 @@ propositions:
   wall: 85                  # about 95 mm from a side sensor: wall-left/right
   object_near: 400          # front sensors 2, 3: the object is within grip reach
   object_seen: 100          # front arc 1-4: steer to the object by IR
+  # Progress: stuck while going to a room.
+  stuck_steps: 250          # updates (32 ms each) over which ...
+  stuck_distance: 0.02      # ... the odometry moved less than this (m) ...
+  stuck_turn: 1.5           # ... and turned less than this (rad; scanning on the spot turns on and on): stuck
+  escape_distance: 0.06     # m of odometry the escape lasts

@@ -33,7 +33,10 @@ propositions:
   # Walls in following range (farther than the danger distance, within about 6 cm).
   - {name: wall-left, source: ir, doc: "a wall is in following range on the left (sensor 0), not dangerously close"}
   - {name: wall-right, source: ir, doc: "a wall is in following range on the right (sensor 5), not dangerously close"}
+  # Progress.
+  - {name: stuck, source: odometry, doc: "going to a room, the odometry has hardly moved for a while (pinned, rocking between behaviours): escape towards the most open side"}
   # Derived.
   - {name: path-clear, derived: {none_of: [obstacle-front, obstacle-left, obstacle-right]}, doc: "no obstacle near"}
   - {name: hand-empty, derived: {not: object-held}, doc: "the gripper holds nothing"}
   - {name: in-other-room, derived: {none_of: [in-corridor, in-room]}, doc: "in a room that is not the wanted one"}
+  - {name: moving, derived: {not: stuck}, doc: "not stuck"}

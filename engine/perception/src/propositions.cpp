@@ -33,6 +33,7 @@ constexpr std::string_view kNames[] = {
     "door-seen",  "door-centred", "door-near",      "door-closed",    "door-passed",   "in-corridor",   "in-room",
     "at-goal-room", "light-seen", "light-ahead",    "under-light",    "object-near",   "object-held",   "arm-down",
     "object-handled", "obstacle-front", "obstacle-left", "obstacle-right", "wall-left", "wall-right",
+    "stuck",
 };
 
 PerceptionConfig read_config(const YamlDoc& doc) {
@@ -66,7 +67,8 @@ PerceptionConfig read_config(const YamlDoc& doc) {
                        "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing", "door_closed_search",
                        "door_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
-                       "obstacle", "obstacle_release", "wall", "object_near", "object_seen"});
+                       "obstacle", "obstacle_release", "wall", "object_near", "object_seen", "stuck_steps",
+                       "stuck_distance", "stuck_turn", "escape_distance"});
     PropositionThresholds& t = c.thresholds;
     t.door_reach = doc.number_in_or(p, "door_reach", 0.01, 10, t.door_reach);
     t.door_facing_width = doc.number_in_or(p, "door_facing_width", 0, 1, t.door_facing_width);
@@ -100,6 +102,10 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.wall = doc.number_in_or(p, "wall", 0, 1023, t.wall);
     t.object_near = doc.number_in_or(p, "object_near", 0, 1023, t.object_near);
     t.object_seen = doc.number_in_or(p, "object_seen", 0, 1023, t.object_seen);
+    t.stuck_steps = static_cast<int>(doc.number_in_or(p, "stuck_steps", 10, 100000, t.stuck_steps));
+    t.stuck_distance = doc.number_in_or(p, "stuck_distance", 0, 1, t.stuck_distance);
+    t.stuck_turn = doc.number_in_or(p, "stuck_turn", 0, 100, t.stuck_turn);
+    t.escape_distance = doc.number_in_or(p, "escape_distance", 0.001, 1, t.escape_distance);
     if (t.obstacle_release > t.obstacle) doc.fail(p, "obstacle_release must not exceed obstacle");
     if (t.wall >= t.obstacle) doc.fail(p, "wall must be below obstacle (a wall in following range is farther than an obstacle)");
   }
@@ -144,6 +150,9 @@ void Perceiver::set_target(const Target& target) {
   door_ = {};
   exit_ = {};
   search_start_ = travelled_;
+  recent_.clear();
+  recent_next_ = 0;
+  escape_.reset();
   exit_room_ = -1;
   entered_at_.reset();
   in_room_at_start_ = false;
@@ -208,18 +217,17 @@ void Perceiver::update_place(const SensorInput& in) {
       if (place_ == 0 && s.room > 0) {
         if (entered_by_.size() <= static_cast<std::size_t>(s.room)) entered_by_.resize(s.room + 1);
         const Eigen::Vector2d heading(std::cos(odo_.theta), std::sin(odo_.theta));
-        Entry e{here, heading};
-        // By the door it was tracking: the door's own estimate (centre, wall normal) is better
-        // than the pose of the moment the floor changed, which an oblique passage skews.
+        // Only a passage through the door it was tracking is remembered, as that door's estimate
+        // (centre, and the wall normal of the moment the passage latched, the frame whole in view
+        // from the stand-off point). A change of floor elsewhere (a belief corrected, a doorway
+        // crossed by chance) says nothing about where the door is: the way out is then found by
+        // its colour.
+        entered_by_[s.room].reset();
         if (s.room == target_.room && door_.at && (*door_.at - here).norm() <= 2 * t.door_near_range + 0.1) {
-          // The normal of the moment the passage latched (the frame whole in view, from the
-          // stand-off point), not of now: in the doorway the frame is half out of view.
           if (const auto normal = door_.passing_normal ? door_.passing_normal : door_normal(door_)) {
-            e.at = *door_.at;
-            e.into = normal->dot(heading) >= 0 ? *normal : Eigen::Vector2d(-*normal);
+            entered_by_[s.room] = Entry{*door_.at, normal->dot(heading) >= 0 ? *normal : Eigen::Vector2d(-*normal)};
           }
         }
-        entered_by_[s.room] = e;
       }
       if (s.room != place_) place_since_ = travelled_;
       place_ = s.room;
@@ -457,6 +465,58 @@ void Perceiver::update_doors(const SensorInput& in) {
   set(Id::DoorClosed, closed);
 }
 
+// Stuck: while going to a room, the odometry has stayed within stuck_distance over stuck_steps
+// updates (pinned against a wall while two behaviours undo each other's turns). Then, for
+// escape_distance of odometry, `stuck` holds and `open` points away from what the IR sees.
+void Perceiver::update_stuck(const SensorInput& in) {
+  const PropositionThresholds& t = config_.thresholds;
+  const Eigen::Vector2d here(odo_.x, odo_.y);
+  const auto n = static_cast<std::size_t>(t.stuck_steps);
+  if (last_heading_) turned_ += wrap(odo_.theta - *last_heading_);
+  last_heading_ = odo_.theta;
+  // An escape ends after escape_distance of odometry, or after stuck_steps updates whatever happened.
+  if (escape_ && (travelled_ >= escape_->until || --escape_->updates_left <= 0)) escape_.reset();
+  if (!escape_ && target_.kind == Target::Kind::GoToRoom && !door_.passing && !exit_.passing) {
+    // Heading unwrapped, so that a robot scanning on the spot (turning on and on) is not stuck.
+    const Eigen::Vector3d now(here.x(), here.y(), turned_);
+    if (recent_.size() < n) {
+      recent_.push_back(now);
+    } else {
+      recent_[recent_next_] = now;
+    }
+    recent_next_ = (recent_next_ + 1) % n;
+    if (recent_.size() == n) {
+      double spread = 0, turn = 0;
+      for (const auto& q : recent_) {
+        spread = std::max(spread, (q.head<2>() - here).norm());
+        turn = std::max(turn, std::abs(q.z() - turned_));
+      }
+      if (spread < t.stuck_distance && turn < t.stuck_turn) {
+        // Away from what the IR sees (the readings' vector sum, reversed), fixed in the odometry
+        // frame for the whole escape; nothing in range: back the way it came.
+        Eigen::Vector2d push(0, 0);
+        for (std::size_t i = 0; i < robot_.sensors.size(); ++i) {
+          const double h = robot_.sensors[i].heading;
+          push -= in.ir[i] * Eigen::Vector2d(std::cos(h), std::sin(h));
+        }
+        const double away = push.norm() > 1e-9 ? std::atan2(push.y(), push.x()) : kPi;
+        escape_ = Escape{wrap(odo_.theta + away), travelled_ + t.escape_distance, t.stuck_steps};
+        recent_.clear();
+        recent_next_ = 0;
+        // The approach starts afresh from wherever the escape ends.
+        door_.waypoint_done = false;
+        exit_.waypoint_done = false;
+      }
+    }
+  } else if (!escape_) {
+    recent_.clear();
+    recent_next_ = 0;
+  }
+  percept_.open.reset();
+  if (escape_) percept_.open = wrap(escape_->heading - odo_.theta);
+  set(Id::Stuck, escape_.has_value());
+}
+
 const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   const PropositionThresholds& t = config_.thresholds;
   odo_ = in.odometry;
@@ -483,6 +543,7 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
 
   update_doors(in);
   set(Id::DoorPassed, door_passed_);
+  update_stuck(in);
 
   // Light: strongest reading, which sensor, the vector sum's bearing.
   const auto& light = in.light;

@@ -138,7 +138,8 @@ MotorCommand MotorPrimitives::approach(const behaviour::Action& a, const Primiti
     case 0: bearing = pc.door; side = pc.door_side; break;
     case 1: bearing = pc.object; side = pc.object_side; break;
     case 2: bearing = pc.light; side = pc.light_side; break;
-    default: bearing = pc.exit; side = pc.exit_side; break;
+    case 3: bearing = pc.exit; side = pc.exit_side; break;
+    default: bearing = pc.open; break;
   }
   if (!bearing) {
     const double v = speed > 0 ? speed : 2.0;

@@ -66,6 +66,10 @@ struct PropositionThresholds {
   double wall = 85;                  ///< reading for wall-left/right (≈ 95 mm from the side sensor)
   double object_near = 400;          ///< front reading (sensors 2, 3) for object-near (object within grip reach)
   double object_seen = 100;          ///< front-arc reading (sensors 1-4) to steer to the object by IR
+  int stuck_steps = 250;             ///< while going to a room: odometry moved less than stuck_distance over this many steps ...
+  double stuck_distance = 0.02;      ///< ... (m) and turned less than stuck_turn from any of them:
+  double stuck_turn = 1.5;           ///< ... (rad) stuck (pinned against a wall, rocking between two behaviours)
+  double escape_distance = 0.06;     ///< m of odometry the escape (stuck) lasts, towards the most open side
 };
 
 struct PerceptionConfig {
@@ -105,6 +109,7 @@ struct Percept {
   std::optional<double> exit;          ///< the bearing of the door of the room the robot is in (to leave it)
   std::optional<double> object;        ///< the object ahead (front IR, else the light's bearing)
   std::optional<double> light;         ///< the light: bearing of the readings' vector sum
+  std::optional<double> open;          ///< the most open side: opposite the IR readings' vector sum (stuck only)
   int door_side = 1, exit_side = 1, object_side = 1, light_side = 1;  ///< where each was last seen: +1 left, -1 right
   int room = -1;                       ///< where the robot believes it is: room id, 0 corridor, -1 unknown
   double light_max = 0;                ///< the largest light reading
@@ -141,7 +146,7 @@ class Perceiver {
   enum class Id : std::uint8_t {
     DoorSeen, DoorCentred, DoorNear, DoorClosed, DoorPassed, InCorridor, InRoom, AtGoalRoom, LightSeen,
     LightAhead, UnderLight, ObjectNear, ObjectHeld, ArmDown, ObjectHandled, ObstacleFront, ObstacleLeft,
-    ObstacleRight, WallLeft, WallRight, Count
+    ObstacleRight, WallLeft, WallRight, Stuck, Count
   };
   void set(Id id, bool value);
   void update_place(const SensorInput& in);
@@ -215,8 +220,8 @@ class Perceiver {
   std::optional<Eigen::Vector2d> last_odo_;
 
   /// The doorway a room was entered by (odometry frame): the door's estimated centre and the unit
-  /// normal of its wall into the room, when the robot came in by the door it was tracking; else
-  /// the pose where the belief turned from corridor to room, heading into it.
+  /// normal of its wall into the room, when the robot came in by the door it was tracking (none
+  /// otherwise: the way out is then found by its colour).
   struct Entry {
     Eigen::Vector2d at{0, 0};
     Eigen::Vector2d into{1, 0};
@@ -228,6 +233,18 @@ class Perceiver {
   DoorMemory door_, exit_;
   int exit_room_ = -1;
   double search_start_ = 0;            ///< travelled when the target was set
+  /// Odometry positions of the last stuck_steps updates (a ring), and the escape in progress.
+  std::vector<Eigen::Vector3d> recent_;  ///< x, y, unwrapped heading
+  double turned_ = 0;                  ///< odometry heading, unwrapped
+  std::optional<double> last_heading_;
+  std::size_t recent_next_ = 0;
+  struct Escape {
+    double heading = 0;                ///< odometry heading to escape along
+    double until = 0;                  ///< travelled at which it ends
+    int updates_left = 0;              ///< or after this many more updates
+  };
+  std::optional<Escape> escape_;
+  void update_stuck(const SensorInput& in);
   std::optional<double> entered_at_;   ///< travelled when the belief became the target room
   bool in_room_at_start_ = false;
   bool first_update_ = true;
