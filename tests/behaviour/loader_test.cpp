@@ -19,25 +19,27 @@ std::set<std::string> names(const Network& net) {
   return out;
 }
 
-TEST(ShippedFiles, PaperSetLoadsWithItsFourModules) {
+TEST(ShippedFiles, PaperSetLoadsWithItsFourModulesAndEscape) {
   const ModuleSet set = load_module_set(test::networks_dir() / "paper.yaml");
   EXPECT_EQ(set.name(), "paper");
-  ASSERT_EQ(set.modules().size(), 4u);
+  ASSERT_EQ(set.modules().size(), 5u);
   const struct { const char* name; ModuleRole role; std::size_t behaviours; } expected[] = {
       {"go-to-room", ModuleRole::Task, 5},
       {"find-objects", ModuleRole::Task, 7},
       {"navigate", ModuleRole::Common, 5},
       {"avoid-obstacles", ModuleRole::Common, 3},
+      {"escape", ModuleRole::Common, 1},
   };
-  for (std::size_t i = 0; i < 4; ++i) {
+  for (std::size_t i = 0; i < 5; ++i) {
     EXPECT_EQ(set.module(i).name(), expected[i].name);
     EXPECT_EQ(set.module(i).role, expected[i].role);
     EXPECT_EQ(set.module(i).network.size(), expected[i].behaviours);
     EXPECT_EQ(set.module(i).network.params().variant, Variant::Paper);
   }
-  EXPECT_EQ(set.rules().size(), 5u);
+  EXPECT_EQ(set.rules().size(), 6u);
   EXPECT_EQ(set.rules()[0].when, RuleCondition::AboveThreshold);
-  EXPECT_EQ(set.rules()[1].module, ArbitrationRule::kActiveTask);
+  EXPECT_EQ(set.rules()[1].when, RuleCondition::AboveThreshold);
+  EXPECT_EQ(set.rules()[2].module, ArbitrationRule::kActiveTask);
   const Module& go = set.module(0);
   ASSERT_EQ(go.parameters.size(), 1u);
   EXPECT_EQ(go.parameters[0].name, "room");
@@ -73,11 +75,11 @@ TEST(ShippedFiles, MonolithicHasTheUnionOfTheModulesBehaviours) {
       if (!b.action.delegates()) expected.insert(b.name);  // find-door hands over to navigate
     }
   }
-  EXPECT_EQ(expected.size(), 19u);
+  EXPECT_EQ(expected.size(), 20u);
   EXPECT_EQ(names(net), expected);
-  EXPECT_EQ(net.size(), 19u);
+  EXPECT_EQ(net.size(), 20u);
   const auto& v = mono.vocabulary().propositions;
-  EXPECT_EQ(net.goal(), (Goal{v.id("at-goal-room"), v.id("object-handled"), v.id("path-clear")}));
+  EXPECT_EQ(net.goal(), (Goal{v.id("at-goal-room"), v.id("object-handled"), v.id("path-clear"), v.id("moving")}));
   // The merged parameters of go-to-room and find-objects.
   ASSERT_EQ(mono.module(0).parameters.size(), 2u);
   EXPECT_EQ(mono.module(0).parameters[0].name, "room");
@@ -88,9 +90,9 @@ TEST(ShippedFiles, MonolithicHasTheUnionOfTheModulesBehaviours) {
 
 TEST(ShippedFiles, EveryModuleFileLoadsAlone) {
   const auto vocab = test::shipped_vocabulary();
-  EXPECT_EQ(vocab->propositions.size(), 23u);
+  EXPECT_EQ(vocab->propositions.size(), 25u);
   EXPECT_EQ(vocab->primitives.size(), 10u);
-  for (const char* file : {"go_to_room.yaml", "find_objects.yaml", "navigate.yaml", "avoid_obstacles.yaml"}) {
+  for (const char* file : {"go_to_room.yaml", "find_objects.yaml", "navigate.yaml", "avoid_obstacles.yaml", "escape.yaml"}) {
     const Module m = load_module(test::networks_dir() / file, vocab);
     EXPECT_FALSE(m.network.goal().empty()) << file;
     EXPECT_EQ(m.behaviour_marks.size(), m.network.size()) << file;

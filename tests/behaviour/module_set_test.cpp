@@ -19,13 +19,28 @@ std::pair<std::string, std::string> winner(const ModuleSet& set, const Decision&
   return {set.module(*d.module).name(), set.module(*d.module).network.behaviour(*d.behaviour).name};
 }
 
+// Stuck (perception's `stuck`), even with an obstacle in front: the escape module's rule comes
+// first and its one behaviour drives towards the open side.
+TEST(Arbitration, EscapePreemptsWhenStuck) {
+  ModuleSet set = paper_set();
+  set.activate("go-to-room", {{"room", "2"}});
+  const Decision& d = set.step(set.vocabulary().propositions.table({"in-corridor", "obstacle-front", "stuck"}));
+  EXPECT_EQ(winner(set, d), std::make_pair(std::string("escape"), std::string("escape")));
+  ASSERT_TRUE(d.rule);
+  EXPECT_EQ(*d.rule, 0u);
+  EXPECT_EQ(d.why, "stuck: escape preempts");
+  // Not stuck: escape has nothing executable and avoid-obstacles wins as before.
+  const Decision& e = set.step(set.vocabulary().propositions.table({"in-corridor", "obstacle-front"}));
+  EXPECT_EQ(winner(set, e), std::make_pair(std::string("avoid-obstacles"), std::string("turn-from-front")));
+}
+
 TEST(Arbitration, AvoidObstaclesPreemptsWhenAnObstacleIsInFront) {
   ModuleSet set = paper_set();
   set.activate("go-to-room", {{"room", "2"}});
   const Decision& d = set.step(set.vocabulary().propositions.table({"in-corridor", "door-seen", "obstacle-front"}));
   EXPECT_EQ(winner(set, d), std::make_pair(std::string("avoid-obstacles"), std::string("turn-from-front")));
   ASSERT_TRUE(d.rule);
-  EXPECT_EQ(*d.rule, 0u);
+  EXPECT_EQ(*d.rule, 1u);
   EXPECT_EQ(d.why, "an obstacle is near: avoid-obstacles preempts");
   EXPECT_EQ(d.task, set.find("go-to-room"));
   // The task module still chose (and lost): centre-door.
@@ -42,7 +57,7 @@ TEST(Arbitration, TheActiveTaskModuleActsWhenThePathIsClear) {
   set.activate("go-to-room", {{"room", "2"}});
   const Decision& d = set.step(set.vocabulary().propositions.table({"in-corridor", "door-seen"}));
   EXPECT_EQ(winner(set, d), std::make_pair(std::string("go-to-room"), std::string("centre-door")));
-  EXPECT_EQ(*d.rule, 1u);
+  EXPECT_EQ(*d.rule, 2u);
   EXPECT_EQ(d.why, "the active task module acts");
   EXPECT_EQ(set.vocabulary().primitives[d.action->primitive].name, "approach_bearing");
   EXPECT_EQ(d.action->parameters, (std::vector<double>{0.0, 0.0, 6.0}));  // target door, speed 0, gain 6
@@ -54,7 +69,7 @@ TEST(Arbitration, NavigateServesWhenTheTaskDelegates) {
   set.activate("go-to-room", {{"room", "3"}});
   const Decision& d = set.step(set.vocabulary().propositions.table({"in-corridor", "wall-right"}));
   EXPECT_EQ(winner(set, d), std::make_pair(std::string("navigate"), std::string("follow-right-wall")));
-  EXPECT_EQ(*d.rule, 2u);
+  EXPECT_EQ(*d.rule, 3u);
   EXPECT_EQ(d.why, "the task module delegates to navigate");
   EXPECT_EQ(set.module(*d.task).network.behaviour(*d.task_behaviour).name, "find-door");
 }
@@ -66,12 +81,12 @@ TEST(Arbitration, NavigateServesWhenTheTaskSelectsNothing) {
   const Decision& d = set.step(set.vocabulary().propositions.table({}));
   EXPECT_FALSE(d.task_behaviour);
   EXPECT_EQ(winner(set, d), std::make_pair(std::string("navigate"), std::string("leave-room")));
-  EXPECT_EQ(*d.rule, 3u);
+  EXPECT_EQ(*d.rule, 4u);
   set.deactivate();
   const Decision& e = set.step(set.vocabulary().propositions.table({"in-corridor"}));
   EXPECT_FALSE(e.task);
   EXPECT_EQ(winner(set, e), std::make_pair(std::string("navigate"), std::string("travel-corridor")));
-  EXPECT_EQ(*e.rule, 3u);
+  EXPECT_EQ(*e.rule, 4u);
 }
 
 TEST(Arbitration, NoRuleFiringMeansStop) {
