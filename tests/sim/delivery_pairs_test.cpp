@@ -31,11 +31,11 @@ TEST_P(AllPairs, DeliversFromTheCorridor) {
   EXPECT_LE(r.object_distance, r.place_radius);
 }
 
-// From inside a room that is neither the departure nor the destination (start poses room-1 and
-// room-4, facing the room's door wall): the robot first finds its own room's door by colour and
-// leaves by it.
+// From inside a room that is neither the departure nor the destination (start poses room-k,
+// facing the room's door wall): the robot first finds its own room's door by colour and leaves by
+// it. (Not every such start succeeds: experiments/paper/table2.yaml measures the rate.)
 TEST(RoomStarts, DeliversFromInsideAnotherRoom) {
-  for (const auto& [from, to, start] : {std::tuple<int, int, const char*>{2, 3, "room-1"}, {3, 1, "room-4"}}) {
+  for (const auto& [from, to, start] : {std::tuple<int, int, const char*>{1, 2, "room-3"}, {3, 1, "room-4"}, {4, 1, "room-2"}}) {
     const test::Run run = test::deliver(from, to, 1, kCap, start);
     std::printf("pair %d->%d from %s: %s, %ld steps\n", from, to, start, run.result.success ? "success" : "FAILURE",
                 run.result.steps);

@@ -15,8 +15,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 // m: closer than this to a door's wall line, which side the robot is on is not trusted.
 constexpr double kWallSideBand = 0.03;
-// Failed passages through a door estimate after which it is dropped.
-constexpr int kFailedPassages = 2;
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
 
@@ -398,14 +396,8 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   // the robot off its line: then the approach starts again from the stand-off point.
   if (m.passing && (travelled_ - m.passing_since > t.door_pass_distance ||
                     std::abs(wrap(odo_.theta - m.passing_heading)) > t.door_align)) {
-    const bool knocked_off = travelled_ - m.passing_since <= t.door_pass_distance;
+    if (travelled_ - m.passing_since <= t.door_pass_distance) m.waypoint_done = false;
     m.passing = false;
-    if (knocked_off) {
-      m.waypoint_done = false;
-      // Twice knocked off the line through it: the estimate is wrong (near the door only part of
-      // the frame is in view, so it would never be corrected). Forget it and find the door afresh.
-      if (++m.failed_passages >= kFailedPassages) m = DoorMemory{};
-    }
   }
   if (m.passing) out.steer = whole ? *whole : 0.0;
   // Not while still in a doorway: only once the robot is clear_distance into the corridor (or room).

@@ -186,7 +186,6 @@ class Perceiver {
     double passing_heading = 0;        ///< odometry heading when the passage latched
     std::optional<Eigen::Vector2d> passing_normal;  ///< the door's normal when the passage latched
     bool waypoint_done = false;        ///< the stand-off point in front of it was reached
-    int failed_passages = 0;           ///< passages knocked off their line (the estimate is dropped at 2)
     std::optional<Eigen::Vector2d> waypoint;  ///< the stand-off point (odometry frame)
   };
 
