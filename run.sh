@@ -2,7 +2,7 @@
 # officebot's one entry point for a fresh Debian 12 machine: installs what is missing
 # (the packages listed in debian-packages.txt), configures, builds, then runs a job.
 #
-#   ./run.sh main [ARGS...]   the main job (writes its outputs under out/)
+#   ./run.sh main [ARGS...]   the main job: the paper's experiments (report in out/paper/)
 #   ./run.sh test             builds the whole test suite and runs it with ctest
 #   ./run.sh build PRESET     only configure and build (dev, release, asan, ci)
 set -euo pipefail
@@ -42,7 +42,18 @@ case "$job" in
   main)
     install_packages
     build release --target officebot
-    exec build/release/app/officebot drive --out out/drive "$@"
+    # A fresh run goes to out/paper.next and replaces out/paper only once it is complete, so an
+    # interrupted run never damages the last report (--resume continues out/paper itself).
+    case " $* " in
+      *" --resume "*) exec build/release/app/officebot run experiments/paper.yaml --out out/paper "$@" ;;
+    esac
+    rm -rf out/paper.next
+    build/release/app/officebot run experiments/paper.yaml --out out/paper.next "$@"
+    rm -rf out/paper.prev
+    [ ! -e out/paper ] || mv out/paper out/paper.prev
+    mv out/paper.next out/paper
+    rm -rf out/paper.prev
+    echo "run.sh: report in out/paper/report.html" >&2
     ;;
   test)
     install_packages
