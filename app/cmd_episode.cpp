@@ -43,7 +43,7 @@ const world::Rgb kModuleColours[] = {
 // What both forms of the command load and check before the output folder is touched
 // (episode_setup.hpp); a module set that does not fit is the --modules option's fault.
 Loaded load_checked(const EpisodeArgs& a) try {
-  return Loaded(EpisodeFiles{a.office, a.robot, a.modules, a.perception});
+  return Loaded(EpisodeFiles{a.office, a.robot, a.modules, a.perception, std::nullopt});
 } catch (const SetupError& e) {
   throw CLI::ValidationError("--modules", e.what());
 }

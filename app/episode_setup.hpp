@@ -20,6 +20,8 @@ namespace officebot::app {
 /// The files an episode is assembled from.
 struct EpisodeFiles {
   std::filesystem::path office, robot, modules, perception;
+  /// The activation form of every module (nullopt: as each module file says).
+  std::optional<behaviour::Variant> variant;
 };
 
 /// The module set does not fit an episode: the task modules go-to-room and find-objects are

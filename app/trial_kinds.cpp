@@ -52,12 +52,18 @@ EpisodeFiles files_of(const lab::Experiment& e, const std::string& modules, cons
 }
 
 EpisodeFiles files_of(const lab::Experiment& e, const json& p) {
-  return files_of(e, p.value("modules", std::string()), p.value("perception", std::string()));
+  EpisodeFiles f = files_of(e, p.value("modules", std::string()), p.value("perception", std::string()));
+  // `activation: paper | maes` switches every module's activation form (the ablation of Eq. (1)-(2)).
+  if (p.contains("activation")) {
+    f.variant = p.at("activation").get<std::string>() == "maes" ? behaviour::Variant::Maes : behaviour::Variant::Paper;
+  }
+  return f;
 }
 
-using FilesKey = std::array<std::string, 4>;
+using FilesKey = std::array<std::string, 5>;
 FilesKey key_of(const EpisodeFiles& f) {
-  return {f.office.string(), f.robot.string(), f.modules.string(), f.perception.string()};
+  const std::string v = !f.variant ? "" : *f.variant == behaviour::Variant::Maes ? "maes" : "paper";
+  return {f.office.string(), f.robot.string(), f.modules.string(), f.perception.string(), v};
 }
 
 std::string rooms_text(const world::OfficeModel& office) {
@@ -179,6 +185,10 @@ struct ParamCheck {
     const std::string modules = file_param("modules", "module-set file");
     const std::string perception = file_param("perception", "perception file");
     const EpisodeFiles files = files_of(e, modules, perception);
+    if (p["activation"]) {
+      const std::string a = doc.string(p, "activation");
+      if (a != "paper" && a != "maes") doc.fail(p["activation"], "activation: expected paper or maes, not '" + a + "'");
+    }
     std::error_code ec;
     if (!fs::is_regular_file(files.modules, ec)) {
       const YAML::Node at = p["modules"] ? p["modules"] : doc.root()["modules"];
@@ -364,7 +374,8 @@ class DeliveryKind final : public lab::TrialKind {
   }
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
-    doc.expect_map(p, {"from", "to", "start", "start_area", "start_jitter", "max_steps", "trace", "modules", "perception"});
+    doc.expect_map(p, {"from", "to", "start", "start_area", "start_jitter", "max_steps", "trace", "modules", "perception",
+                       "activation"});
     const ParamCheck c{doc, p, e, "delivery"};
     const auto& entry = c.episode(cache_, *offices_);
     const world::OfficeModel& office = entry.loaded->office;
@@ -495,7 +506,7 @@ class TasksKind final : public lab::TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"tasks", "adjustment", "switch_slack_steps", "deadline_unit_steps", "start", "start_area",
-                       "start_jitter", "max_steps", "trace", "modules", "perception"});
+                       "start_jitter", "max_steps", "trace", "modules", "perception", "activation"});
     const ParamCheck c{doc, p, e, "tasks"};
     c.need_asset("planner", "a planner settings file");
     c.need_asset("library", "a behaviour library file");

@@ -241,6 +241,7 @@ TEST(DeliveryKindParams, BadParametersAreRefusedAtTheirLine) {
   expect_refused("  from: 2\n  to: 1\n  start_jitter: {xy: 0.5}\n", 10, "expected a number in [0, 0.1]");
   expect_refused("  from: 2\n  to: 1\n  max_steps: 0\n", 10, "max_steps: expected an integer in 1..100000000");
   expect_refused("  from: 2\n  to: 1\n  wheels: 3\n", 10, "unknown key 'wheels'");
+  expect_refused("  from: 2\n  to: 1\n  activation: hebbian\n", 10, "activation: expected paper or maes, not 'hebbian'");
   // A missing key: the params block (its first line) is named.
   expect_refused("  to: 1\n", 8, "delivery needs 'from'");
   // A variant's override is checked where it is written.
