@@ -83,7 +83,9 @@ TEST(Spec, EveryErrorNamesItsPlace) {
             "modules, planner, library, kind, params, variants, sweep, seed, repetitions, paper, tables, figures)");
   EXPECT_EQ(error_of("param", good_head() + "  jiter: 0.1\n"),
             "x.yaml:16:3: unknown key 'jiter' (expected one of: tasks, rooms, travel, fetch_steps, deliver_steps, "
-            "start_room, jitter, max_steps, adjustment, switch_slack_steps, deadline_unit_steps, trace)");
+            "start_room, jitter, max_steps, adjustment, switch_slack_steps, deadline_unit_steps, trace, order)");
+  EXPECT_EQ(error_of("order", good_head() + "variants:\n  - {name: a, params: {order: greedy}}\n"),
+            "x.yaml:17:31: order: expected planner or optimal, not 'greedy'");
   EXPECT_EQ(error_of("variant", good_head() + "variants:\n  - {name: a, params: {jitter: 2}}\n"),
             "x.yaml:17:32: 'jitter' = 2 is out of range: expected a number in [0, 0.95]");
   EXPECT_EQ(error_of("baseline", good_head() + "tables:\n  - {id: t, type: compare, metric: steps, baseline: off, treatment: default}\n"),

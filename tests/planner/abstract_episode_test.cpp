@@ -108,3 +108,50 @@ TEST(AbstractEpisode, IsDeterministic) {
 
 }  // namespace
 }  // namespace officebot::planner::test
+
+namespace officebot::planner::test {
+namespace {
+
+TaskFile two_tasks(int from1, int to1, int from2, int to2) {
+  TaskFile f;
+  f.tasks = {Command{1, "u", "deliver", 1, from1, to1}, Command{2, "u", "deliver", 1, from2, to2}};
+  return f;
+}
+
+// By hand: corridor -> 1 costs 100, corridor -> 2 costs 300, 1 <-> 2 costs 50; fetch and deliver
+// 10 each. T1 (1 -> 2) then T2 (2 -> 1): 100 + 10 + 50 + 10, then 0 + 10 + 50 + 10 = 240.
+// T2 first: 300 + 10 + 50 + 10, then 70 = 440. So 240 with T1 first; swapping the tasks' rooms
+// makes T2 first the best.
+TEST(OptimalOrder, TwoTasksWorkedByHand) {
+  AbstractWorld w;
+  w.travel = {{0, 100, 300}, {100, 0, 50}, {300, 50, 0}};
+  w.fetch_steps = 10;
+  w.deliver_steps = 10;
+  const OptimalOrder a = optimal_order(two_tasks(1, 2, 2, 1), w);
+  EXPECT_EQ(a.steps, 240);
+  EXPECT_EQ(a.order, (std::vector<TaskId>{1, 2}));
+  EXPECT_EQ(a.orders_tried, 2);
+  const OptimalOrder b = optimal_order(two_tasks(2, 1, 1, 2), w);
+  EXPECT_EQ(b.steps, 240);
+  EXPECT_EQ(b.order, (std::vector<TaskId>{2, 1}));
+  // A room outside the table is refused.
+  EXPECT_THROW((void)optimal_order(two_tasks(1, 3, 2, 1), w), std::invalid_argument);
+}
+
+// Table 1 in the abstract office: 7! orders; the best is no longer than either planner variant's
+// episode (3,000 steps without adjustment, worked out above), and every task is in it once.
+TEST(OptimalOrder, Table1IsNoLongerThanEitherPlannerOrder) {
+  const OptimalOrder best = optimal_order(table1(), office());
+  EXPECT_EQ(best.orders_tried, 5040);
+  ASSERT_EQ(best.order.size(), 7u);
+  std::vector<TaskId> sorted = best.order;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, (std::vector<TaskId>{1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_LE(best.steps, run_table1(false).steps);
+  EXPECT_LE(best.steps, run_table1(true).steps);
+  // Seven deliveries cost at least 7 x (fetch 50 + deliver 50) plus one cross-room trip each.
+  EXPECT_GE(best.steps, 7 * (50 + 50 + 150));
+}
+
+}  // namespace
+}  // namespace officebot::planner::test

@@ -64,7 +64,7 @@ class AbstractTasks : public TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const Experiment& e) const override {
     doc.expect_map(p, {"tasks", "rooms", "travel", "fetch_steps", "deliver_steps", "start_room", "jitter", "max_steps",
-                       "adjustment", "switch_slack_steps", "deadline_unit_steps", "trace"});
+                       "adjustment", "switch_slack_steps", "deadline_unit_steps", "trace", "order"});
     if (asset(e, "planner").empty()) doc.fail(doc.root(), "abstract-tasks needs 'planner' (a planner settings file)");
     if (asset(e, "library").empty()) doc.fail(doc.root(), "abstract-tasks needs 'library' (a behaviour library file)");
     (void)PlannerSettings::load(asset(e, "planner"));
@@ -114,6 +114,11 @@ class AbstractTasks : public TrialKind {
     (void)doc.number_in_or(p, "switch_slack_steps", 0, 1e9, 0);
     (void)doc.number_in_or(p, "deadline_unit_steps", 1, 1e9, 1);
     (void)doc.boolean_or(p, "trace", true);
+    if (p["order"]) {
+      const std::string o = doc.string(p, "order");
+      if (o != "planner" && o != "optimal") doc.fail(p["order"], "order: expected planner or optimal, not '" + o + "'");
+      if (o == "optimal" && p["tasks"].IsMap()) doc.fail(p["order"], "order: optimal needs a task file (at most 10 tasks)");
+    }
   }
 
   std::unique_ptr<WorkerContext> make_worker_context(const Experiment&) const override {
@@ -175,6 +180,25 @@ class AbstractTasks : public TrialKind {
       world.start_room = k == 0 ? kCorridor : rooms[std::min(k, rooms.size()) - 1];
     } else {
       world.start_room = p.value("start_room", 0);
+    }
+
+    // The optimal baseline: the best order by exhaustive search on the same (jittered) costs.
+    if (p.value("order", std::string("planner")) == "optimal") {
+      const OptimalOrder best = optimal_order(tasks, world);
+      TrialResult out;
+      json& m = out.metrics;
+      m["steps"] = best.steps;
+      m["finished"] = true;
+      m["success"] = true;
+      m["outcome"] = "done";
+      m["tasks"] = tasks.tasks.size();
+      m["tasks_done"] = tasks.tasks.size();
+      std::string order;
+      for (TaskId id : best.order) order += (order.empty() ? "" : " ") + std::to_string(id);
+      m["order"] = order;
+      m["orders_tried"] = best.orders_tried;
+      m["start_room"] = world.start_room;
+      return out;
     }
 
     Planner planner(settings, ctx.library(asset(t.experiment, "library")), rooms);

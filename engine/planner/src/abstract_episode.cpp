@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 namespace officebot::planner {
 
@@ -89,6 +91,39 @@ AbstractLog run_abstract_episode(Planner& planner, const TaskFile& tasks, const 
   }
   log.steps = world.max_steps;
   return log;
+}
+
+
+OptimalOrder optimal_order(const TaskFile& tasks, const AbstractWorld& world) {
+  const std::vector<Command>& t = tasks.tasks;
+  if (t.size() > 10) throw std::invalid_argument("optimal_order: " + std::to_string(t.size()) + " tasks (at most 10)");
+  const auto rooms = static_cast<int>(world.travel.size());
+  const auto cost = [&](int a, int b) -> long {
+    if (a < 0 || b < 0 || a >= rooms || b >= rooms) {
+      throw std::invalid_argument("optimal_order: room " + std::to_string(std::max(a, b)) + " is outside the travel table");
+    }
+    return a == b ? 0 : world.travel[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
+  };
+  std::vector<std::size_t> perm(t.size());
+  for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = i;
+  OptimalOrder best;
+  best.steps = -1;
+  do {
+    long steps = 0;
+    int at = world.start_room;
+    for (std::size_t i : perm) {
+      steps += cost(at, t[i].departure) + world.fetch_steps + cost(t[i].departure, t[i].destination) + world.deliver_steps;
+      at = t[i].destination;
+    }
+    ++best.orders_tried;
+    if (best.steps < 0 || steps < best.steps) {
+      best.steps = steps;
+      best.order.clear();
+      for (std::size_t i : perm) best.order.push_back(t[i].id);
+    }
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  if (best.steps < 0) best.steps = 0;
+  return best;
 }
 
 }  // namespace officebot::planner

@@ -45,4 +45,16 @@ struct AbstractLog {
 /// never succeeds otherwise (the planner's step budget ends it); deliver takes deliver_steps.
 AbstractLog run_abstract_episode(Planner& planner, const TaskFile& tasks, const AbstractWorld& world);
 
+/// The best order of a task file's deliveries by exhaustive search (the optimal baseline): each
+/// task in turn goes to its departure, fetches, goes to its destination and delivers, with the
+/// abstract world's costs (travel, fetch_steps, deliver_steps; going to the room the robot is in
+/// costs nothing). Deadlines do not count: the total of steps is minimised.
+struct OptimalOrder {
+  long steps = 0;
+  std::vector<TaskId> order;   ///< the tasks' ids; ties go to the lexicographically first order
+  long orders_tried = 0;       ///< n! for n tasks
+};
+/// Throws std::invalid_argument for more than 10 tasks (10! orders) or a room outside `travel`.
+OptimalOrder optimal_order(const TaskFile& tasks, const AbstractWorld& world);
+
 }  // namespace officebot::planner
