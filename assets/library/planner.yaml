@@ -28,5 +28,5 @@ exceptions:
   retry_delay_steps: 300   # a task that met an exception (and a closed door's room) waits this long
   max_attempts: 3          # ... and is reported failed at its third exception
 budgets:                   # steps a module may run before the planner gives up on its sub-goal
-  go-to-room: 3000
+  go-to-room: 6000
   find-objects: 1500

@@ -22,7 +22,7 @@ params:
   perception: ../../assets/networks/perception.yaml
   start: corridor
   start_jitter: {xy: 0.02, heading: 10}
-  max_steps: 40000
+  max_steps: 60000
   trace: false
 variants:
   - name: no-adjustment

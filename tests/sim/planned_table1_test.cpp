@@ -15,7 +15,7 @@
 namespace officebot::sim {
 namespace {
 
-constexpr long kCap = 40000;
+constexpr long kCap = 60000;
 
 std::string table1_text() {
   std::ifstream in(officebot::test::source_dir() / "experiments/paper/tasks/table1.yaml");

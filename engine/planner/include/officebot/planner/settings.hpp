@@ -49,7 +49,7 @@ struct PlannerSettings {
   int max_attempts = 3;
   /// Steps a module may run without reaching its sub-goal: go-to-room -> sub-goal timeout,
   /// find-objects -> object not found.
-  long go_to_room_budget_steps = 3000;
+  long go_to_room_budget_steps = 6000;
   long find_objects_budget_steps = 1500;
 
   /// Reads `format: officebot-planner/1`; absent keys keep the defaults above; throws LoadError.
