@@ -295,3 +295,38 @@ TEST(Perceiver, AClosedDoorCountsAsTheWantedOneOnlyAfterASearch) {
 
 }  // namespace
 }  // namespace officebot::perception
+
+namespace officebot::perception {
+namespace {
+
+// Going to room 2 with the odometry frozen (pinned) and the left IR sensors 0 (90°) and 1 (45°)
+// reading 500: stuck holds from the 250th update (stuck_steps), and `open` points away from the
+// readings' vector sum: -(cos 90° + cos 45°, sin 90° + sin 45°) -> -112.5° = -1.9635 rad.
+// Turning on the spot instead (scanning: 0.02 rad per update) is never stuck.
+TEST(Perceiver, StuckWhenNeitherMovingNorTurningAndEscapesAwayFromTheIr) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  ASSERT_EQ(r.config.thresholds.stuck_steps, 250);
+  for (int i = 1; i <= 250; ++i) {
+    SensorInput in = quiet();
+    in.ir[0] = in.ir[1] = 500;
+    in.odometry = {0.60, 0.60, 0.0};
+    p.update(in);
+    ASSERT_EQ(r.is(p, "stuck"), i == 250) << i;
+  }
+  ASSERT_TRUE(p.percept().open);
+  EXPECT_NEAR(*p.percept().open, -0.625 * kPi, 1e-9);
+
+  Perceiver q(*r.vocab, r.khepera, r.config);
+  q.set_target({Target::Kind::GoToRoom, 2, false});
+  for (int i = 1; i <= 400; ++i) {
+    SensorInput in = quiet();
+    in.odometry = {0.60, 0.60, std::remainder(0.02 * i, 2 * kPi)};
+    q.update(in);
+    ASSERT_FALSE(r.is(q, "stuck")) << i;
+  }
+}
+
+}  // namespace
+}  // namespace officebot::perception

@@ -6,7 +6,10 @@
 
 #include "officebot/behaviour/loader.hpp"
 #include "officebot/render/camera.hpp"
+#include "officebot/planner/library.hpp"
+#include "officebot/planner/settings.hpp"
 #include "officebot/sim/delivery.hpp"
+#include "officebot/sim/planned.hpp"
 #include "support/paths.hpp"
 
 namespace officebot::sim::test {
@@ -51,6 +54,38 @@ inline Run deliver(int from, int to, std::uint64_t seed, long max_steps, const s
   run.result = run_delivery({world, robot, camera, detector, perceiver, modules, primitives, goals}, {from, to}, config,
                             {&trace});
   run.trace = text.str();
+  return run;
+}
+
+struct PlannedRun {
+  TasksResult result;
+  std::vector<std::string> log;
+};
+
+/// A task file's text through the shipped planner in one episode from the corridor start
+/// (`adjustment` overrides the planner file's switch).
+inline PlannedRun run_tasks_text(const std::string& text, std::uint64_t seed, long max_steps, bool adjustment = true) {
+  const Assets& a = assets();
+  const auto* s = a.office.start("corridor");
+  world::World world(a.office);
+  robot::Robot robot(a.khepera, world, {s->pose.x(), s->pose.y(), s->pose.z()});
+  render::OsmesaCamera camera(a.office);
+  const perception::DoorDetector detector(a.office, a.khepera.camera, a.perception.detector);
+  perception::Perceiver perceiver(a.modules.vocabulary(), a.khepera, a.perception);
+  behaviour::ModuleSet modules = a.modules;
+  const MotorPrimitives primitives(modules.vocabulary().primitives, a.khepera);
+  planner::PlannerSettings settings = planner::PlannerSettings::load(officebot::test::asset("library/planner.yaml"));
+  settings.adjustment = adjustment;
+  planner::Planner plan(settings, planner::BehaviourLibrary::load(officebot::test::asset("library/library.yaml")),
+                        {1, 2, 3, 4});
+  const planner::TaskFile tasks = planner::TaskFile::parse(text, "inline.yaml");
+  PlannerSubGoals goals(plan, tasks, world, robot);
+  DeliveryConfig config;
+  config.seed = seed;
+  config.max_steps = max_steps;
+  PlannedRun run;
+  run.result = run_tasks({world, robot, camera, detector, perceiver, modules, primitives, goals}, goals, config);
+  run.log = goals.log();
   return run;
 }
 

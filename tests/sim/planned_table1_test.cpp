@@ -8,9 +8,6 @@
 #include <sstream>
 
 #include "delivery_support.hpp"
-#include "officebot/planner/library.hpp"
-#include "officebot/planner/settings.hpp"
-#include "officebot/sim/planned.hpp"
 
 namespace officebot::sim {
 namespace {
@@ -24,40 +21,10 @@ std::string table1_text() {
   return s.str();
 }
 
-struct Table1Run {
-  TasksResult result;
-  std::vector<std::string> log;
-};
-
-Table1Run run(const std::string& text, bool adjustment, std::uint64_t seed) {
-  const test::Assets& a = test::assets();
-  const auto* s = a.office.start("corridor");
-  world::World world(a.office);
-  robot::Robot robot(a.khepera, world, {s->pose.x(), s->pose.y(), s->pose.z()});
-  render::OsmesaCamera camera(a.office);
-  const perception::DoorDetector detector(a.office, a.khepera.camera, a.perception.detector);
-  perception::Perceiver perceiver(a.modules.vocabulary(), a.khepera, a.perception);
-  behaviour::ModuleSet modules = a.modules;
-  const MotorPrimitives primitives(modules.vocabulary().primitives, a.khepera);
-  planner::PlannerSettings settings = planner::PlannerSettings::load(officebot::test::asset("library/planner.yaml"));
-  settings.adjustment = adjustment;
-  planner::Planner plan(settings, planner::BehaviourLibrary::load(officebot::test::asset("library/library.yaml")),
-                        {1, 2, 3, 4});
-  const planner::TaskFile tasks = planner::TaskFile::parse(text, "table1.yaml");
-  PlannerSubGoals goals(plan, tasks, world, robot);
-  DeliveryConfig config;
-  config.seed = seed;
-  config.max_steps = kCap;
-  Table1Run out;
-  out.result = run_tasks({world, robot, camera, detector, perceiver, modules, primitives, goals}, goals, config);
-  out.log = goals.log();
-  return out;
-}
-
 // With sequence adjustment (the paper's planner), seed 1: all seven deliveries are done in one
 // episode, each parcel within its destination's place radius (0.05 m).
 TEST(Table1Episode, WithAdjustmentAllSevenAreDelivered) {
-  const Table1Run r = run(table1_text(), true, 1);
+  const test::PlannedRun r = test::run_tasks_text(table1_text(), 1, kCap, true);
   std::printf("table 1 with adjustment: %ld steps, %s\n", r.result.episode.steps, r.result.episode.outcome.c_str());
   EXPECT_EQ(r.result.done, 7) << r.result.episode.outcome;
   EXPECT_TRUE(r.result.episode.finished);
@@ -76,7 +43,7 @@ TEST(Table1Episode, WithAdjustmentAllSevenAreDelivered) {
 TEST(Table1Episode, ADoorClosedMidEpisodeFailsOnlyTheTasksThroughIt) {
   std::string text = table1_text();
   text += "events:\n  - {step: 2000, door: {room: 4, state: closed}}\n";
-  const Table1Run r = run(text, true, 1);
+  const test::PlannedRun r = test::run_tasks_text(text, 1, kCap, true);
   std::printf("table 1, door 4 closed at step 2000: %ld steps, %s\n", r.result.episode.steps,
               r.result.episode.outcome.c_str());
   ASSERT_EQ(r.result.tasks.size(), 7u);

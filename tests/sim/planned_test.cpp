@@ -3,43 +3,16 @@
 #include <gtest/gtest.h>
 
 #include "delivery_support.hpp"
-#include "officebot/sim/planned.hpp"
 
 namespace officebot::sim {
 namespace {
 
-struct PlannedRun {
-  TasksResult result;
-  std::vector<std::string> log;
-};
-
-PlannedRun run_file(const std::string& text, std::uint64_t seed, long max_steps) {
-  const test::Assets& a = test::assets();
-  const auto* s = a.office.start("corridor");
-  world::World world(a.office);
-  robot::Robot robot(a.khepera, world, {s->pose.x(), s->pose.y(), s->pose.z()});
-  render::OsmesaCamera camera(a.office);
-  const perception::DoorDetector detector(a.office, a.khepera.camera, a.perception.detector);
-  perception::Perceiver perceiver(a.modules.vocabulary(), a.khepera, a.perception);
-  behaviour::ModuleSet modules = a.modules;
-  const MotorPrimitives primitives(modules.vocabulary().primitives, a.khepera);
-  planner::Planner plan(planner::PlannerSettings::load(officebot::test::asset("library/planner.yaml")),
-                        planner::BehaviourLibrary::load(officebot::test::asset("library/library.yaml")), {1, 2, 3, 4});
-  const planner::TaskFile tasks = planner::TaskFile::parse(text, "inline.yaml");
-  PlannerSubGoals goals(plan, tasks, world, robot);
-  DeliveryConfig config;
-  config.seed = seed;
-  config.max_steps = max_steps;
-  PlannedRun run;
-  run.result = run_tasks({world, robot, camera, detector, perceiver, modules, primitives, goals}, goals, config);
-  run.log = goals.log();
-  return run;
-}
+using test::PlannedRun;
 
 // One command through the planner: the library's deliver = fetch + bring gives the same module
 // sequence as the fixed list, and the planner reports it done with the parcel at room 1's place.
 TEST(PlannedEpisode, OneDeliveryThroughThePlanner) {
-  const PlannedRun run = run_file(R"(format: officebot-tasks/1
+  const PlannedRun run = test::run_tasks_text(R"(format: officebot-tasks/1
 name: one
 tasks:
   - {id: 1, user: ann, type: deliver, deadline: 5, departure: 2, destination: 1}
@@ -64,7 +37,7 @@ tasks:
 
 // A command the planner refuses (departure = destination) ends the episode at once, refused.
 TEST(PlannedEpisode, ARefusedCommandEndsTheEpisodeWithItsReason) {
-  const PlannedRun run = run_file(R"(format: officebot-tasks/1
+  const PlannedRun run = test::run_tasks_text(R"(format: officebot-tasks/1
 name: refused
 tasks:
   - {id: 1, user: ann, type: deliver, deadline: 1, departure: 3, destination: 3}

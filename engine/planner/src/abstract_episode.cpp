@@ -122,7 +122,6 @@ OptimalOrder optimal_order(const TaskFile& tasks, const AbstractWorld& world) {
       for (std::size_t i : perm) best.order.push_back(t[i].id);
     }
   } while (std::next_permutation(perm.begin(), perm.end()));
-  if (best.steps < 0) best.steps = 0;
   return best;
 }
 
