@@ -7,7 +7,7 @@ namespace officebot::app {
 Loaded::Loaded(const EpisodeFiles& files)
     : office(world::load_office(files.office)),
       model(robot::load_robot(files.robot)),
-      modules(behaviour::load_module_set(files.modules, files.variant)),
+      modules(behaviour::load_module_set(files.modules, files.network)),
       perception_config(perception::load_perception_config(files.perception)) {
   if (!modules.find("go-to-room") || !modules.find("find-objects")) {
     throw SetupError(files.modules.string() + " lacks the task modules go-to-room and find-objects");

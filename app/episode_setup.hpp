@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "officebot/behaviour/loader.hpp"
 #include "officebot/behaviour/module_set.hpp"
 #include "officebot/perception/propositions.hpp"
 #include "officebot/robot/robot.hpp"
@@ -20,8 +21,8 @@ namespace officebot::app {
 /// The files an episode is assembled from.
 struct EpisodeFiles {
   std::filesystem::path office, robot, modules, perception;
-  /// The activation form of every module (nullopt: as each module file says).
-  std::optional<behaviour::Variant> variant;
+  /// Changes to every module's activation form, weights and threshold (none: as the files say).
+  behaviour::NetworkOverrides network;
 };
 
 /// The module set does not fit an episode: the task modules go-to-room and find-objects are

@@ -51,18 +51,44 @@ EpisodeFiles files_of(const lab::Experiment& e, const std::string& modules, cons
   return f;
 }
 
+// The keys of the `network` param, each a NetworkOverrides field, with its range (the module
+// files' ranges, docs/networks.md).
+struct NetworkKey {
+  const char* key;
+  std::optional<double> behaviour::NetworkOverrides::*field;
+  double lo, hi;
+};
+constexpr std::array<NetworkKey, 6> kNetworkKeys{{
+    {"environment", &behaviour::NetworkOverrides::environment, 0, 100},
+    {"goal", &behaviour::NetworkOverrides::goal, 0, 100},
+    {"predecessor", &behaviour::NetworkOverrides::predecessor, 0, 1},
+    {"successor", &behaviour::NetworkOverrides::successor, 0, 1},
+    {"conflictor", &behaviour::NetworkOverrides::conflictor, 0, 1},
+    {"threshold", &behaviour::NetworkOverrides::threshold, 1e-9, 1e6},
+}};
+
 EpisodeFiles files_of(const lab::Experiment& e, const json& p) {
   EpisodeFiles f = files_of(e, p.value("modules", std::string()), p.value("perception", std::string()));
-  // `activation: paper | maes` switches every module's activation form (the ablation of Eq. (1)-(2)).
+  // `activation: paper | maes` switches every module's activation form (the ablation of Eq. (1)-(2));
+  // `network: {goal: 1.5, threshold: 0.5, ...}` sets every module's weights (the sensitivity study).
   if (p.contains("activation")) {
-    f.variant = p.at("activation").get<std::string>() == "maes" ? behaviour::Variant::Maes : behaviour::Variant::Paper;
+    f.network.variant = p.at("activation").get<std::string>() == "maes" ? behaviour::Variant::Maes : behaviour::Variant::Paper;
+  }
+  if (p.contains("network")) {
+    for (const NetworkKey& k : kNetworkKeys) {
+      if (p.at("network").contains(k.key)) f.network.*k.field = p.at("network").at(k.key).get<double>();
+    }
   }
   return f;
 }
 
 using FilesKey = std::array<std::string, 5>;
 FilesKey key_of(const EpisodeFiles& f) {
-  const std::string v = !f.variant ? "" : *f.variant == behaviour::Variant::Maes ? "maes" : "paper";
+  const auto& n = f.network;
+  std::string v = !n.variant ? "" : *n.variant == behaviour::Variant::Maes ? "maes" : "paper";
+  for (const NetworkKey& k : kNetworkKeys) {
+    if (n.*k.field) v += std::string(" ") + k.key + "=" + json(*(n.*k.field)).dump();
+  }
   return {f.office.string(), f.robot.string(), f.modules.string(), f.perception.string(), v};
 }
 
@@ -188,6 +214,13 @@ struct ParamCheck {
     if (p["activation"]) {
       const std::string a = doc.string(p, "activation");
       if (a != "paper" && a != "maes") doc.fail(p["activation"], "activation: expected paper or maes, not '" + a + "'");
+    }
+    if (p["network"]) {
+      const YAML::Node n = p["network"];
+      doc.expect_map(n, {"environment", "goal", "predecessor", "successor", "conflictor", "threshold"});
+      for (const NetworkKey& k : kNetworkKeys) {
+        if (n[k.key]) (void)doc.number_in(n, k.key, k.lo, k.hi);
+      }
     }
     std::error_code ec;
     if (!fs::is_regular_file(files.modules, ec)) {
@@ -327,6 +360,28 @@ class TraceFile {
   std::optional<sim::DeliveryCsvTrace> trace_;
 };
 
+// The timeline's label of a planner or world record, for the events worth marking: user feedback
+// ("feedback: task 2: wait from bob: held until step 900" -> "t2 wait") and doors
+// ("world: door of room 4 closes" -> "door 4 closes"); nullopt for the rest.
+std::optional<std::string> event_label(const std::string& text) {
+  constexpr std::string_view kDoor = "world: door of room ";
+  if (text.rfind(kDoor, 0) == 0) return "door " + text.substr(kDoor.size());
+  constexpr std::string_view kFeedback = "feedback: task ";
+  if (text.rfind(kFeedback, 0) != 0) return std::nullopt;
+  const std::size_t colon = text.find(": ", kFeedback.size());
+  if (colon == std::string::npos) return std::nullopt;  // "feedback: feedback ... ignored"
+  const std::string task = text.substr(kFeedback.size(), colon - kFeedback.size());
+  const std::string rest = text.substr(colon + 2);
+  if (rest.rfind("wait over", 0) == 0) return "t" + task + " wait over";
+  return "t" + task + " " + rest.substr(0, rest.find(' '));
+}
+
+// Behaviours + links the networks stepped, per step, rounded (results.json stays short).
+double work_per_step(const sim::DeliveryResult& r) {
+  if (r.steps <= 0) return 0;
+  return std::round(static_cast<double>(r.selection_work) / static_cast<double>(r.steps) * 100.0) / 100.0;
+}
+
 std::string module_of(const std::string& label) { return label.substr(0, label.find(' ')); }
 
 // module_sequence [[step, label], ...] and the timeline's segments [[start, end, lane, label], ...]:
@@ -375,7 +430,7 @@ class DeliveryKind final : public lab::TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"from", "to", "start", "start_area", "start_jitter", "max_steps", "trace", "modules", "perception",
-                       "activation"});
+                       "activation", "network"});
     const ParamCheck c{doc, p, e, "delivery"};
     const auto& entry = c.episode(cache_, *offices_);
     const world::OfficeModel& office = entry.loaded->office;
@@ -452,6 +507,7 @@ class DeliveryKind final : public lab::TrialKind {
     m["start"] = pose_json(start);
     m["start_room"] = l.office.room_at({start.x, start.y});
     m["path_length"] = r.path_length;
+    m["selection_work"] = work_per_step(r);
     m["object_distance"] = r.object_distance;
     json segments = json::array();
     module_metrics(r, m, segments);
@@ -506,7 +562,7 @@ class TasksKind final : public lab::TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"tasks", "adjustment", "switch_slack_steps", "deadline_unit_steps", "start", "start_area",
-                       "start_jitter", "max_steps", "trace", "modules", "perception", "activation"});
+                       "start_jitter", "max_steps", "trace", "modules", "perception", "activation", "network"});
     const ParamCheck c{doc, p, e, "tasks"};
     c.need_asset("planner", "a planner settings file");
     c.need_asset("library", "a behaviour library file");
@@ -608,19 +664,26 @@ class TasksKind final : public lab::TrialKind {
     m["start"] = pose_json(start);
     m["start_room"] = l.office.room_at({start.x, start.y});
     m["path_length"] = ep.path_length;
+    m["selection_work"] = work_per_step(ep);
     json segments = json::array();
     module_metrics(ep, m, segments);
-    // Events: the planner's switches and exceptions, and each task's end.
-    long switches = 0, exceptions = 0;
+    // Events: the planner's switches and exceptions, user feedback, doors opening and closing,
+    // and each task's end.
+    long switches = 0, exceptions = 0, feedback = 0;
     for (const auto& [step, text] : log.events) {
       if (text.rfind("switch: ", 0) == 0) ++switches, events.push_back({step, "switch"});
       if (text.rfind("exception: ", 0) == 0) ++exceptions, events.push_back({step, "exception"});
+      if (auto label = event_label(text)) {
+        feedback += text.rfind("feedback: ", 0) == 0 ? 1 : 0;
+        events.push_back({step, *label});
+      }
     }
     for (const auto& o : r.tasks) {
       if (o.finished > 0) events.push_back({o.finished, "t" + std::to_string(o.task) + " " + o.state});
     }
     m["switches"] = switches;
     m["exceptions"] = exceptions;
+    m["feedback"] = feedback;
     m["timeline"] = {{"segments", segments}, {"events", events}};
     write_path(t, ep, l.office, *offices_, out);
     return out;

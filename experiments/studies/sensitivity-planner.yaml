@@ -4,8 +4,8 @@
 # the simulator (as experiments/studies/table1-optimal.yaml), 10 seeded +-20 % cost jitters per
 # cell. Heat maps of the mean steps and of the number of Eq. (5) switches. Runs in seconds:
 #   officebot run experiments/studies/sensitivity-planner.yaml --out out/sensitivity-planner
-# (The networks' weights and the perception thresholds live in their YAML files, not in trial
-# params, so sweeping them over simulator episodes is not possible yet.)
+# The behaviour networks' weights are swept over simulator episodes in
+# experiments/studies/sensitivity-network.yaml.
 format: officebot-experiment/1
 name: sensitivity-planner
 description: >-

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lab_setup.hpp"
+#include "officebot/behaviour/loader.hpp"
 #include "officebot/core/error.hpp"
 #include "officebot/lab/cluster.hpp"
 #include "officebot/lab/runner.hpp"
@@ -127,14 +128,35 @@ TEST_F(DeliveryKind, ACappedDeliveryReportsTheCapTheModulesAndThePath) {
     EXPECT_GT(length, 0.2);
     EXPECT_LT(length, 2.88);
   }
+  // Selection cost: go-to-room was active in every step, beside the three common modules.
+  const behaviour::ModuleSet paper = behaviour::load_module_set(officebot::test::asset("networks/paper.yaml"));
+  double work = 0;
+  for (const char* name : {"go-to-room", "navigate", "avoid-obstacles", "escape"}) {
+    const auto& net = paper.module(*paper.find(name)).network;
+    work += static_cast<double>(net.size() + net.links());
+  }
+  EXPECT_DOUBLE_EQ(trial(results(), "corridor", 0).at("metrics").at("selection_work").get<double>(), work);
   // Trial 1 has its own seed (its sensor noise), yet in 600 steps of corridor travel the noise
   // changes no decision: both paths are the same.
   EXPECT_NE(trial(results(), "corridor", 0).at("seed"), trial(results(), "corridor", 1).at("seed"));
 }
 
+TEST_F(DeliveryKind, TheMonolithicNetworkDrivesTheEpisodeWithOneFlatNetwork) {
+  const behaviour::ModuleSet mono = behaviour::load_module_set(officebot::test::asset("networks/monolithic.yaml"));
+  const auto& flat = mono.module(*mono.find("go-to-room")).network;
+  for (int i = 0; i < 2; ++i) {
+    const json& m = trial(results(), "monolithic", i).at("metrics");
+    EXPECT_EQ(m.at("steps"), 600);
+    EXPECT_EQ(m.at("module_sequence"), json::parse(R"([[1, "go-to-room 2"]])"));
+    // Only the flat network steps: its 20 behaviours and its links, every step.
+    EXPECT_DOUBLE_EQ(m.at("selection_work").get<double>(), static_cast<double>(flat.size() + flat.links()));
+    EXPECT_GT(m.at("path_length").get<double>(), 0.2);  // it drives
+  }
+}
+
 TEST_F(DeliveryKind, OneAndTwoJobsGiveIdenticalTrialsAndArtefacts) {
   const json two = json::parse(read_file(dir() / "two/results.json"));
-  ASSERT_EQ(results().at("trials").size(), 4u);
+  ASSERT_EQ(results().at("trials").size(), 6u);
   EXPECT_EQ(results().at("trials"), two.at("trials"));
   EXPECT_EQ(read_file(dir() / "one/results.json"), read_file(dir() / "two/results.json"));
   for (const char* run_dir : {"corridor/0001", "random/0000"}) {
@@ -242,6 +264,9 @@ TEST(DeliveryKindParams, BadParametersAreRefusedAtTheirLine) {
   expect_refused("  from: 2\n  to: 1\n  max_steps: 0\n", 10, "max_steps: expected an integer in 1..100000000");
   expect_refused("  from: 2\n  to: 1\n  wheels: 3\n", 10, "unknown key 'wheels'");
   expect_refused("  from: 2\n  to: 1\n  activation: hebbian\n", 10, "activation: expected paper or maes, not 'hebbian'");
+  expect_refused("  from: 2\n  to: 1\n  network: {goal: 200}\n", 10, "expected a number in [0, 100]");
+  expect_refused("  from: 2\n  to: 1\n  network: {conflictor: -0.5}\n", 10, "expected a number in [0, 1]");
+  expect_refused("  from: 2\n  to: 1\n  network: {gain: 1}\n", 10, "unknown key 'gain'");
   // A missing key: the params block (its first line) is named.
   expect_refused("  to: 1\n", 8, "delivery needs 'from'");
   // A variant's override is checked where it is written.
@@ -307,6 +332,30 @@ TEST(TasksKind, APlannerEpisodeReportsEachTaskAndItsPath) {
   for (const char* f : {"tasks-test-timeline", "tasks-test-path"}) {
     EXPECT_GT(render::read_png(dir / "out/figures" / (std::string(f) + ".png")).width, 800) << f;
   }
+}
+
+TEST(TasksKind, TheTimelineMarksDoorsAndFeedback) {
+  const auto dir = officebot::test::scratch("lab_kinds_events");
+  (void)run(data("events.yaml"), dir / "out", 1);
+  const json results = json::parse(read_file(dir / "out/results.json"));
+  const json& m = trial(results, "default", 0).at("metrics");
+  EXPECT_EQ(m.at("steps"), 150);
+  const json& events = m.at("timeline").at("events");
+  const auto at = [&](const std::string& label) {
+    for (const auto& e : events) {
+      if (e.at(1) == label) return e.at(0).get<long>();
+    }
+    return -1L;
+  };
+  // Scripted events are applied at the first check at or after their step (every step checks).
+  EXPECT_EQ(at("door 3 closes"), 5) << events;
+  EXPECT_EQ(at("t1 wait"), 10) << events;
+  EXPECT_EQ(at("door 3 opens"), 20) << events;
+  EXPECT_EQ(at("t2 critical"), 30) << events;
+  EXPECT_EQ(at("t2 minor"), 40) << events;
+  // The wait of 50 steps from step 10 ends at step 60.
+  EXPECT_EQ(at("t1 wait over"), 60) << events;
+  EXPECT_EQ(m.at("feedback"), 4);
 }
 
 TEST(TasksKindParams, ATaskFileNamingAMissingRoomIsRefused) {

@@ -67,25 +67,87 @@ TEST(ShippedFiles, GoToRoomLinksAreDerivedAsDesigned) {
 TEST(ShippedFiles, MonolithicHasTheUnionOfTheModulesBehaviours) {
   const ModuleSet paper = load_module_set(test::networks_dir() / "paper.yaml");
   const ModuleSet mono = load_module_set(test::networks_dir() / "monolithic.yaml");
-  ASSERT_EQ(mono.modules().size(), 1u);
-  const Network& net = mono.module(0).network;
   std::set<std::string> expected;
+  std::size_t links = 0;
   for (const Module& m : paper.modules()) {
     for (const Behaviour& b : m.network.behaviours()) {
       if (!b.action.delegates()) expected.insert(b.name);  // find-door hands over to navigate
     }
+    links += m.network.links();
   }
   EXPECT_EQ(expected.size(), 20u);
-  EXPECT_EQ(names(net), expected);
-  EXPECT_EQ(net.size(), 20u);
+  // The flat network twice, under the task modules' names; one rule, no common modules.
+  ASSERT_EQ(mono.modules().size(), 2u);
+  EXPECT_EQ(mono.rules().size(), 1u);
   const auto& v = mono.vocabulary().propositions;
-  EXPECT_EQ(net.goal(), (Goal{v.id("at-goal-room"), v.id("object-handled"), v.id("path-clear"), v.id("moving")}));
-  // The merged parameters of go-to-room and find-objects.
-  ASSERT_EQ(mono.module(0).parameters.size(), 2u);
-  EXPECT_EQ(mono.module(0).parameters[0].name, "room");
-  EXPECT_EQ(mono.module(0).parameters[1].name, "mode");
-  // Merged behaviours keep the lines of their own files.
-  EXPECT_NE(mono.module(0).behaviour_marks[0].file.find("go_to_room.yaml"), std::string::npos);
+  const struct {
+    const char* name;
+    Goal goal;
+    PropositionList done;
+    const char* parameter;
+  } want[] = {
+      {"go-to-room", {v.id("at-goal-room"), v.id("path-clear"), v.id("moving")}, {v.id("at-goal-room")}, "room"},
+      {"find-objects", {v.id("object-handled"), v.id("path-clear"), v.id("moving")}, {v.id("object-handled")}, "mode"},
+  };
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Module& m = mono.module(k);
+    SCOPED_TRACE(m.name());
+    EXPECT_EQ(m.name(), want[k].name);
+    EXPECT_EQ(m.role, ModuleRole::Task);
+    EXPECT_EQ(names(m.network), expected);
+    EXPECT_EQ(m.network.size(), 20u);
+    EXPECT_EQ(m.network.goal(), want[k].goal);
+    EXPECT_EQ(m.sub_goal(), want[k].done);
+    // Only the parameter the module declares: the merged one of the other task module is left out.
+    ASSERT_EQ(m.parameters.size(), 1u);
+    EXPECT_EQ(m.parameters[0].name, want[k].parameter);
+    // One network has links across the former modules' borders: more than the modules' together.
+    EXPECT_GT(m.network.links(), links);
+    // Merged behaviours keep the lines of their own files.
+    EXPECT_NE(m.behaviour_marks[0].file.find("go_to_room.yaml"), std::string::npos);
+  }
+  // In the modular set a module is done with its goal.
+  EXPECT_EQ(paper.module(*paper.find("go-to-room")).sub_goal(), Goal{v.id("at-goal-room")});
+}
+
+TEST(ModuleFiles, DoneWhenNeedsPropositionsOfTheVocabulary) {
+  const auto vocab = test::shipped_vocabulary();
+  const std::string head =
+      "format: officebot-network/1\nkind: module\nname: m\ngoal: [path-clear]\nbehaviours:\n"
+      "  - {name: b, add: [path-clear], action: {primitive: stop}}\n";
+  try {
+    (void)parse_module(head + "done_when: [no-such]\n", "m.yaml", vocab);
+    FAIL() << "an unknown proposition in done_when was accepted";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("m.yaml:7"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no-such"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)parse_module(head + "done_when: []\n", "m.yaml", vocab), LoadError);
+  const Module m = parse_module(head + "done_when: [in-room]\n", "m.yaml", vocab);
+  EXPECT_EQ(m.sub_goal(), PropositionList{vocab->propositions.id("in-room")});
+}
+
+TEST(ModuleFiles, OverridesSetEveryModulesWeightsAndRefuseOutOfRange) {
+  NetworkOverrides o;
+  o.goal = 3.0;
+  o.threshold = 0.25;
+  o.successor = 0.2;
+  const ModuleSet set = load_module_set(test::networks_dir() / "paper.yaml", o);
+  for (const Module& m : set.modules()) {
+    SCOPED_TRACE(m.name());
+    EXPECT_DOUBLE_EQ(m.network.params().paper.goal, 3.0);
+    EXPECT_DOUBLE_EQ(m.network.params().paper.successor, 0.2);
+    EXPECT_DOUBLE_EQ(m.network.params().selection.threshold, 0.25);
+    EXPECT_DOUBLE_EQ(m.network.params().paper.environment, 1.0);  // the file's
+  }
+  NetworkOverrides bad;
+  bad.conflictor = 1.5;
+  try {
+    (void)load_module_set(test::networks_dir() / "paper.yaml", bad);
+    FAIL() << "conflictor 1.5 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("paper.conflictor must be in [0, 1], got 1.5"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ShippedFiles, EveryModuleFileLoadsAlone) {

@@ -182,7 +182,7 @@ struct ModuleReader {
   const YamlDoc& doc;
   const std::shared_ptr<const Vocabulary>& vocabulary;
   fs::path folder;
-  std::optional<Variant> variant;
+  NetworkOverrides overrides;
   int depth = 0;
 
   [[nodiscard]] const Propositions& props() const { return vocabulary->propositions; }
@@ -306,7 +306,7 @@ struct ModuleReader {
       if (s != "paper" && s != "maes") doc.fail(v, "unknown variant '" + s + "' (expected paper or maes)");
       np.variant = s == "maes" ? Variant::Maes : Variant::Paper;
     }
-    if (variant) np.variant = *variant;
+    if (overrides.variant) np.variant = *overrides.variant;
     const YAML::Node paper = map["paper"];
     if (paper.IsDefined() && !paper.IsNull()) {
       doc.expect_map(paper,
@@ -344,6 +344,7 @@ struct ModuleReader {
         read_selection(own, np.selection);
       }
     }
+    overrides.apply(np);
     return np;
   }
 
@@ -357,13 +358,16 @@ struct ModuleReader {
     if (is_file) {
       expect_kind(doc, "module");
       doc.expect_map(map, {"format", "kind", "name", "doc", "parameters", "variant", "paper", "maes", "selection", "goal",
-                           "behaviours", "merge"});
+                           "done_when", "behaviours", "merge"});
     } else {
-      doc.expect_map(map, {"name", "doc", "parameters", "variant", "paper", "maes", "selection", "goal", "behaviours",
-                           "merge"});
+      doc.expect_map(map, {"name", "doc", "parameters", "variant", "paper", "maes", "selection", "goal", "done_when",
+                           "behaviours", "merge"});
     }
     const std::string name = read_name(doc, doc.child(map, "name"), "module name");
     std::vector<ModuleParameter> params = parameters(map);
+    // Parameters given here are the module's whole list: merged files' parameters of the same
+    // name must agree, the others are left out (a monolithic go-to-room binds only the room).
+    const bool own_parameters = map["parameters"].IsDefined() && !map["parameters"].IsNull();
     std::vector<Behaviour> behaviours;
     std::vector<SourceMark> marks;
 
@@ -372,7 +376,7 @@ struct ModuleReader {
       if (depth >= 8) doc.fail(item, "'merge' nests too deeply (a cycle?)");
       const fs::path path = folder / doc.as_string(item, "module file");
       const YamlDoc sub = YamlDoc::load(path);
-      ModuleReader reader{sub, vocabulary, sub.folder(), variant, depth + 1};
+      ModuleReader reader{sub, vocabulary, sub.folder(), overrides, depth + 1};
       const Module merged = reader.module(sub.root(), true);
       for (std::size_t b = 0; b < merged.network.size(); ++b) {
         const Behaviour& beh = merged.network.behaviour(static_cast<BehaviourId>(b));
@@ -389,7 +393,7 @@ struct ModuleReader {
       for (const auto& p : merged.parameters) {
         const auto same = std::find_if(params.begin(), params.end(), [&](const ModuleParameter& q) { return q.name == p.name; });
         if (same == params.end()) {
-          params.push_back(p);
+          if (!own_parameters) params.push_back(p);
         } else if (same->min != p.min || same->max != p.max || same->labels != p.labels) {
           doc.fail(item, "merging '" + merged.name() + "' redeclares parameter '" + p.name + "' differently");
         }
@@ -435,10 +439,19 @@ struct ModuleReader {
       }
     }
 
+    // done_when: what ends the module's sub-goal (default: the goal).
+    PropositionList done_when = goal;
+    if (map["done_when"].IsDefined() && !map["done_when"].IsNull()) {
+      doc.expect_sequence(map["done_when"], "propositions");
+      if (map["done_when"].size() == 0) doc.fail(map["done_when"], "'done_when' needs at least one proposition");
+      done_when = proposition_list(map, "done_when", name);
+    }
+
+    NetworkParams params_in_force = network_params(map);  // an override out of range throws here, not as the file's fault
     try {
-      Network net(vocabulary, name, std::move(behaviours), std::move(goal), network_params(map));
+      Network net(vocabulary, name, std::move(behaviours), std::move(goal), std::move(params_in_force));
       return Module{std::move(net), ModuleRole::Task, doc.string_or(map, "doc", ""), is_file ? doc.file() : std::string(),
-                    std::move(params), std::move(marks)};
+                    std::move(params), std::move(marks), std::move(done_when)};
     } catch (const std::invalid_argument& e) {
       doc.fail(map, e.what());
     }
@@ -474,16 +487,16 @@ std::shared_ptr<const Vocabulary> set_vocabulary(const YamlDoc& doc, const fs::p
   return vocab;
 }
 
-ModuleSet module_set_from(const YamlDoc& doc, const fs::path& folder, std::optional<Variant> variant) {
+ModuleSet module_set_from(const YamlDoc& doc, const fs::path& folder, NetworkOverrides overrides) {
   expect_kind(doc, "module-set");
   const YAML::Node& root = doc.root();
   doc.expect_map(root, {"format", "kind", "name", "doc", "variant", "propositions", "primitives", "modules", "arbitration"});
   const std::string name = read_name(doc, doc.child(root, "name"), "module set name");
   const YAML::Node v = root["variant"];
-  if (!variant && v.IsDefined() && !v.IsNull()) {
+  if (!overrides.variant && v.IsDefined() && !v.IsNull()) {
     const std::string s = doc.as_string(v, "variant");
     if (s != "paper" && s != "maes") doc.fail(v, "unknown variant '" + s + "' (expected paper or maes)");
-    variant = s == "maes" ? Variant::Maes : Variant::Paper;
+    overrides.variant = s == "maes" ? Variant::Maes : Variant::Paper;
   }
   const auto vocab = set_vocabulary(doc, folder);
 
@@ -496,9 +509,9 @@ ModuleSet module_set_from(const YamlDoc& doc, const fs::path& folder, std::optio
     doc.expect_map(entry, {"module", "role"});
     const YAML::Node m = doc.child(entry, "module");
     Module mod = [&] {
-      if (m.IsMap()) return ModuleReader{doc, vocab, folder, variant}.module(m, false);
+      if (m.IsMap()) return ModuleReader{doc, vocab, folder, overrides}.module(m, false);
       const YamlDoc sub = YamlDoc::load(folder / doc.as_string(m, "module file"));
-      return ModuleReader{sub, vocab, sub.folder(), variant}.module(sub.root(), true);
+      return ModuleReader{sub, vocab, sub.folder(), overrides}.module(sub.root(), true);
     }();
     const YAML::Node role = doc.child(entry, "role");
     const std::string r = doc.as_string(role, "role");
@@ -582,25 +595,47 @@ std::shared_ptr<const Vocabulary> parse_vocabulary(const std::string& propositio
                          YamlDoc::parse(primitives_text, primitives_name));
 }
 
-Module load_module(const fs::path& file, std::shared_ptr<const Vocabulary> vocabulary, std::optional<Variant> variant) {
+void NetworkOverrides::apply(NetworkParams& params) const {
+  const auto text = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  const auto set = [&](std::optional<double> v, double lo, double hi, const char* what, double& out) {
+    if (!v) return;
+    if (!(*v >= lo && *v <= hi)) {
+      throw std::invalid_argument(std::string(what) + " must be in [" + text(lo) + ", " + text(hi) + "], got " + text(*v));
+    }
+    out = *v;
+  };
+  // The ranges of the module files' keys (docs/networks.md).
+  set(environment, 0, 100, "paper.environment", params.paper.environment);
+  set(goal, 0, 100, "paper.goal", params.paper.goal);
+  set(predecessor, 0, 1, "paper.predecessor", params.paper.predecessor);
+  set(successor, 0, 1, "paper.successor", params.paper.successor);
+  set(conflictor, 0, 1, "paper.conflictor", params.paper.conflictor);
+  set(threshold, 1e-9, 1e6, "selection.threshold", params.selection.threshold);
+}
+
+Module load_module(const fs::path& file, std::shared_ptr<const Vocabulary> vocabulary, const NetworkOverrides& overrides) {
   const YamlDoc doc = YamlDoc::load(file);
-  return ModuleReader{doc, vocabulary, doc.folder(), variant}.module(doc.root(), true);
+  return ModuleReader{doc, vocabulary, doc.folder(), overrides}.module(doc.root(), true);
 }
 
 Module parse_module(const std::string& text, const std::string& name, std::shared_ptr<const Vocabulary> vocabulary,
-                    const fs::path& folder, std::optional<Variant> variant) {
+                    const fs::path& folder, const NetworkOverrides& overrides) {
   const YamlDoc doc = YamlDoc::parse(text, name);
-  return ModuleReader{doc, vocabulary, folder, variant}.module(doc.root(), true);
+  return ModuleReader{doc, vocabulary, folder, overrides}.module(doc.root(), true);
 }
 
-ModuleSet load_module_set(const fs::path& file, std::optional<Variant> variant) {
+ModuleSet load_module_set(const fs::path& file, const NetworkOverrides& overrides) {
   const YamlDoc doc = YamlDoc::load(file);
-  return module_set_from(doc, doc.folder(), variant);
+  return module_set_from(doc, doc.folder(), overrides);
 }
 
 ModuleSet parse_module_set(const std::string& text, const std::string& name, const fs::path& folder,
-                           std::optional<Variant> variant) {
-  return module_set_from(YamlDoc::parse(text, name), folder, variant);
+                           const NetworkOverrides& overrides) {
+  return module_set_from(YamlDoc::parse(text, name), folder, overrides);
 }
 
 }  // namespace officebot::behaviour

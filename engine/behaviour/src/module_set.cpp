@@ -132,11 +132,16 @@ const Decision& ModuleSet::step(const PropositionTable& observed) {
   vocabulary_->propositions.derive(truth_);
 
   const auto& modules = *modules_;
+  std::size_t work = 0;
   for (std::size_t i = 0; i < modules.size(); ++i) {
-    if (modules[i].role == ModuleRole::Common || active_ == i) modules[i].network.step(truth_, states_[i]);
+    if (modules[i].role == ModuleRole::Common || active_ == i) {
+      modules[i].network.step(truth_, states_[i]);
+      work += modules[i].network.size() + modules[i].network.links();
+    }
   }
 
   decision_ = Decision{};
+  decision_.work = work;
   decision_.task = active_;
   std::optional<std::size_t> delegated_to;
   if (active_) {

@@ -155,7 +155,7 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
         if (index) {
           behaviour::PropositionTable truth = parts.perceiver.propositions();
           vocab.derive(truth);
-          for (behaviour::PropositionId g : parts.modules.module(*index).network.goal()) achieved = achieved && truth[g];
+          for (behaviour::PropositionId g : parts.modules.module(*index).sub_goal()) achieved = achieved && truth[g];
         }
         if (achieved) check.events.push_back({SubGoalEvent::Kind::Achieved, active->room});
         const auto closed = vocab.find("door-closed");
@@ -184,6 +184,7 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
     }
     // Decide.
     const behaviour::Decision& decision = parts.modules.step(parts.perceiver.propositions());
+    result.selection_work += decision.work;
     // Act.
     rec.command = finished ? MotorCommand{}
                            : parts.primitives.execute(decision.action, {in.ir, in.light, parts.perceiver.percept()});

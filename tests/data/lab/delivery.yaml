@@ -1,6 +1,6 @@
 # A tiny delivery experiment for tests/app/lab_kinds_test.cpp: 2 -> 1 from the corridor, capped at
 # 600 steps (the robot is still looking for room 2's door then), and a variant with random rooms
-# and a random free start; two trials each.
+# and a random free start, and one with the monolithic network; two trials each.
 format: officebot-experiment/1
 name: delivery-test
 office: ../../../assets/office/office.yaml
@@ -19,6 +19,8 @@ variants:
   - name: corridor
   - name: random
     params: {from: random, to: random, start: random, start_area: anywhere, trace: true}
+  - name: monolithic
+    params: {modules: ../../../assets/networks/monolithic.yaml}
 tables:
   - id: delivery-test-steps
     type: summary

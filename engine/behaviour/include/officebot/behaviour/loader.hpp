@@ -25,22 +25,41 @@ inline constexpr int kNetworkFormatVersion = 1;
                                                                  const std::string& propositions_name = "propositions",
                                                                  const std::string& primitives_name = "primitives");
 
+/// What an experiment changes in every module it loads (the ablation and sensitivity studies):
+/// the activation form, the paper's weights of Eq. (1)-(2) and the selection threshold θ of the
+/// variant in force. Unset fields keep what the files say. Values out of the files' ranges throw
+/// std::invalid_argument.
+struct NetworkOverrides {
+  std::optional<Variant> variant;
+  std::optional<double> environment, goal, predecessor, successor, conflictor;  ///< PaperParams
+  std::optional<double> threshold;                                             ///< SelectionParams
+  NetworkOverrides() = default;
+  NetworkOverrides(std::nullopt_t) {}                            // NOLINT: a variant or nothing reads as
+  NetworkOverrides(std::optional<Variant> v) : variant(v) {}     // NOLINT: an override of the form alone
+  NetworkOverrides(Variant v) : variant(v) {}                    // NOLINT
+  [[nodiscard]] bool empty() const {
+    return !variant && !environment && !goal && !predecessor && !successor && !conflictor && !threshold;
+  }
+  /// Applies the overrides to one module's parameters (after the file's).
+  void apply(NetworkParams& params) const;
+};
+
 /// A module file (`kind: module`) over a vocabulary. The role is Task unless a module set says
-/// otherwise. `variant` overrides the file's `variant:` when given.
+/// otherwise. `overrides` change what the file says (NetworkOverrides).
 [[nodiscard]] Module load_module(const std::filesystem::path& file, std::shared_ptr<const Vocabulary> vocabulary,
-                                 std::optional<Variant> variant = std::nullopt);
+                                 const NetworkOverrides& overrides = {});
 /// From text; `name` stands for the file in messages, `folder` resolves `merge:` paths.
 [[nodiscard]] Module parse_module(const std::string& text, const std::string& name,
                                   std::shared_ptr<const Vocabulary> vocabulary,
                                   const std::filesystem::path& folder = {},
-                                  std::optional<Variant> variant = std::nullopt);
+                                  const NetworkOverrides& overrides = {});
 
 /// A module-set file (`kind: module-set`): its vocabulary, modules and arbitration rules.
-/// `variant` overrides the set's and every module's `variant:` when given (for experiments).
-[[nodiscard]] ModuleSet load_module_set(const std::filesystem::path& file, std::optional<Variant> variant = std::nullopt);
+/// `overrides` apply to the set's and every module's parameters (for experiments).
+[[nodiscard]] ModuleSet load_module_set(const std::filesystem::path& file, const NetworkOverrides& overrides = {});
 /// From text; relative paths inside resolve against `folder`.
 [[nodiscard]] ModuleSet parse_module_set(const std::string& text, const std::string& name,
                                          const std::filesystem::path& folder = {},
-                                         std::optional<Variant> variant = std::nullopt);
+                                         const NetworkOverrides& overrides = {});
 
 }  // namespace officebot::behaviour

@@ -48,7 +48,13 @@ struct Module {
   std::string file;                 ///< where it was loaded from ("" when built in code)
   std::vector<ModuleParameter> parameters;
   std::vector<SourceMark> behaviour_marks;  ///< where each behaviour was declared (for messages)
+  /// What ends the sub-goal the module is activated for (a task module): all of these hold. The
+  /// module file's `done_when`, by default its goal. A monolithic network pursues a wider goal
+  /// (the sub-goal's proposition and path-clear, moving) but is done with the sub-goal alone.
+  PropositionList done_when;
   [[nodiscard]] const std::string& name() const { return network.name(); }
+  /// done_when, or the goal when it is empty (modules built in code).
+  [[nodiscard]] const PropositionList& sub_goal() const { return done_when.empty() ? network.goal() : done_when; }
 };
 
 /// When an arbitration rule fires for its module.
@@ -75,6 +81,8 @@ struct Decision {
   std::string_view why;                    ///< that rule's reason ("" when none fired)
   std::optional<std::size_t> task;         ///< the active task module
   std::optional<BehaviourId> task_behaviour;  ///< what the task module selected (even if it lost or delegated)
+  /// Behaviours + links of the networks stepped (the selection's work, a machine-free cost).
+  std::size_t work = 0;
 };
 
 /// The modules of one configuration and their arbitration. Copies share the const modules and

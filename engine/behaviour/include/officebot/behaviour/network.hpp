@@ -173,6 +173,8 @@ class Network {
   [[nodiscard]] const Vocabulary& vocabulary() const { return *vocabulary_; }
   [[nodiscard]] const std::shared_ptr<const Vocabulary>& vocabulary_ptr() const { return vocabulary_; }
   [[nodiscard]] std::size_t size() const { return behaviours_.size(); }
+  /// Successor, predecessor and conflictor links together.
+  [[nodiscard]] std::size_t links() const { return successors_.size() + predecessors_.size() + conflictors_.size(); }
   [[nodiscard]] std::span<const Behaviour> behaviours() const { return behaviours_; }
   [[nodiscard]] const Behaviour& behaviour(BehaviourId id) const { return behaviours_[id]; }
   [[nodiscard]] std::optional<BehaviourId> find(std::string_view name) const;

@@ -167,6 +167,7 @@ struct DeliveryResult {
   double object_distance = 0;          ///< from the destination place, metres
   double place_radius = 0;
   robot::Pose2 final_pose;
+  std::uint64_t selection_work = 0;    ///< Σ over steps of behaviour::Decision::work
 };
 
 /// Runs one delivery until the sub-goal source finishes or `config.max_steps`. Deterministic for
