@@ -1,8 +1,10 @@
 # Perception on real rendered frames (OSMesa) of the built-in office.
 officebot_add_test(officebot_perception_test
   SOURCES doors_test.cpp propositions_test.cpp
-  LIBS officebot::perception officebot::render)
+  LIBS officebot::perception officebot::render opencv_core opencv_imgproc)
 target_include_directories(officebot_perception_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# doors_test.cpp checks the detector's tables against cv::inRange.
+target_include_directories(officebot_perception_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # Detector evaluation on labelled datasets (engine/perception/eval).
 officebot_add_test(officebot_perception_eval_test
   SOURCES eval_test.cpp

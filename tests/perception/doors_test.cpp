@@ -1,8 +1,13 @@
 // Tests engine/perception/src/doors.cpp on frames rendered by render::OsmesaCamera.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "officebot/perception/doors.hpp"
 #include "officebot/render/camera.hpp"
@@ -94,6 +99,71 @@ TEST(Doors, TheFloorAheadTellsTheRoom) {
   EXPECT_EQ(r.look(0.40, 0.20, 0.0).floor_room, 3);
   EXPECT_EQ(r.look(1.20, 0.20, kPi).floor_room, 4);
   EXPECT_EQ(r.look(0.30, 0.60, 0.0).floor_room, 0);
+}
+
+// --- the look-up tables against cv::inRange -----------------------------------------------------
+
+// The detector's classes as cv::inRange bands on OpenCV's 8-bit HSV (the detector before it used
+// look-up tables): the reference the tables must equal.
+cv::Mat reference_band(const cv::Mat& hsv, double hue, double tol, double s_min, double s_max, double v_min, double v_max) {
+  const auto sv = [](double x) { return std::clamp(x * 255.0, 0.0, 255.0); };
+  double lo = (hue - tol) / 2.0, hi = (hue + tol) / 2.0;
+  cv::Mat mask;
+  const cv::Scalar lo_s(0, sv(s_min), sv(v_min)), hi_s(180, sv(s_max), sv(v_max));
+  if (lo < 0 || hi >= 180) {
+    if (lo < 0) lo += 180;
+    if (hi >= 180) hi -= 180;
+    cv::Mat a, b;
+    cv::inRange(hsv, cv::Scalar(lo, lo_s[1], lo_s[2]), cv::Scalar(180, hi_s[1], hi_s[2]), a);
+    cv::inRange(hsv, cv::Scalar(0, lo_s[1], lo_s[2]), cv::Scalar(hi, hi_s[1], hi_s[2]), b);
+    cv::bitwise_or(a, b, mask);
+  } else {
+    cv::inRange(hsv, cv::Scalar(lo, lo_s[1], lo_s[2]), cv::Scalar(hi, hi_s[1], hi_s[2]), mask);
+  }
+  return mask;
+}
+
+// Every 24-bit colour once: a 4096 x 4096 frame.
+Image all_colours() {
+  Image img(4096, 4096);
+  for (std::uint32_t c = 0; c < (1u << 24); ++c) {
+    img.rgb[3 * c] = static_cast<std::uint8_t>(c >> 16);
+    img.rgb[3 * c + 1] = static_cast<std::uint8_t>(c >> 8);
+    img.rgb[3 * c + 2] = static_cast<std::uint8_t>(c);
+  }
+  return img;
+}
+
+TEST(Doors, EveryColourIsClassifiedExactlyAsInRangeSaysForEachClass) {
+  const DoorDetector& d = rig().detector;
+  const DetectorConfig& c = d.config();
+  const Image img = all_colours();
+  const cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.rgb.data()));
+  cv::Mat hsv;
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  const auto differing = [&](std::vector<std::uint8_t> a, const cv::Mat& b) {
+    const cv::Mat m(img.height, img.width, CV_8UC1, a.data());
+    cv::Mat diff;
+    cv::compare(m, b, diff, cv::CMP_NE);
+    return cv::countNonZero(diff);
+  };
+  const auto& rooms = rig().office.rooms;
+  for (std::size_t k = 0; k < rooms.size(); ++k) {
+    SCOPED_TRACE("room " + std::to_string(rooms[k].id));
+    const double hue = d.room_hues()[k];
+    const cv::Mat door = reference_band(hsv, hue, c.hue_tolerance, c.door_saturation, 1.0, c.door_value, 1.0);
+    const cv::Mat floor = reference_band(hsv, hue, c.hue_tolerance, c.floor_saturation_min, c.floor_saturation_max, 0.3, 1.0);
+    EXPECT_EQ(differing(d.mask(img, DoorDetector::PixelClass::Door, rooms[k].id), door), 0);
+    EXPECT_EQ(differing(d.mask(img, DoorDetector::PixelClass::RoomFloor, rooms[k].id), floor), 0);
+    EXPECT_GT(cv::countNonZero(door), 10000);  // the bands are not empty
+  }
+  cv::Mat black, grey;
+  cv::inRange(hsv, cv::Scalar(0, 0, 0), cv::Scalar(180, 255, c.black_value * 255.0), black);
+  cv::inRange(hsv, cv::Scalar(0, 0, 0.15 * 255), cv::Scalar(180, c.grey_saturation * 255, c.grey_value_max * 255), grey);
+  EXPECT_EQ(differing(d.mask(img, DoorDetector::PixelClass::Closed), black), 0);
+  EXPECT_EQ(differing(d.mask(img, DoorDetector::PixelClass::CorridorFloor), grey), 0);
+  EXPECT_EQ(cv::countNonZero(black), 21 * 21 * 21);  // V = max(R, G, B) <= 0.08 x 255 = 20.4
+  EXPECT_THROW((void)d.mask(img, DoorDetector::PixelClass::Door, 9), std::invalid_argument);
 }
 
 }  // namespace

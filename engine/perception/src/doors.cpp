@@ -1,7 +1,11 @@
 #include "officebot/perception/doors.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -29,6 +33,71 @@ void rgb_to_hsv(double r, double g, double b, double& h, double& s, double& v) {
   }
 }
 
+// A class of pixels as bands on OpenCV's 8-bit HSV channels (H in [0, 180): degrees / 2; S and V
+// in [0, 255]); on each channel the value must lie in one of the ranges (bounds inclusive, as
+// cv::inRange takes them).
+struct ClassBand {
+  std::vector<std::pair<double, double>> channel[3];
+};
+
+namespace {
+
+double sv(double x) { return std::clamp(x * 255.0, 0.0, 255.0); }
+
+// Hue band of `hue` ± `tol` degrees (wrapping around red), with S and V in the given [0, 1] ranges.
+ClassBand hue_band(double hue, double tol, double s_min, double s_max, double v_min, double v_max) {
+  ClassBand b;
+  double lo = (hue - tol) / 2.0, hi = (hue + tol) / 2.0;
+  if (lo < 0 || hi >= 180) {
+    if (lo < 0) lo += 180;
+    if (hi >= 180) hi -= 180;
+    b.channel[0] = {{lo, 180}, {0, hi}};
+  } else {
+    b.channel[0] = {{lo, hi}};
+  }
+  b.channel[1] = {{sv(s_min), sv(s_max)}};
+  b.channel[2] = {{sv(v_min), sv(v_max)}};
+  return b;
+}
+
+// Any hue; S and V in raw 8-bit bounds.
+ClassBand any_hue(double s_lo, double s_hi, double v_lo, double v_hi) {
+  ClassBand b;
+  b.channel[0] = {{0, 180}};
+  b.channel[1] = {{s_lo, s_hi}};
+  b.channel[2] = {{v_lo, v_hi}};
+  return b;
+}
+
+}  // namespace
+
+// The tables of up to eight classes each; a class's bit is its index within its table.
+std::vector<DoorDetector::ClassTable> DoorDetector::make_tables(const std::vector<ClassBand>& classes) {
+  cv::Mat ramp(1, 256, CV_8UC1);
+  for (int v = 0; v < 256; ++v) ramp.at<std::uint8_t>(0, v) = static_cast<std::uint8_t>(v);
+  std::vector<ClassTable> tables;
+  for (std::size_t first = 0; first < classes.size(); first += 8) {
+    ClassTable t;
+    t.classes = static_cast<int>(std::min<std::size_t>(8, classes.size() - first));
+    cv::Mat lut(1, 256, CV_8UC3, t.lut.data());
+    for (int c = 0; c < t.classes; ++c) {
+      const ClassBand& band = classes[first + static_cast<std::size_t>(c)];
+      for (int k = 0; k < 3; ++k) {
+        cv::Mat in = cv::Mat::zeros(1, 256, CV_8UC1), m;
+        for (const auto& [lo, hi] : band.channel[k]) {
+          cv::inRange(ramp, cv::Scalar(lo), cv::Scalar(hi), m);
+          cv::bitwise_or(in, m, in);
+        }
+        for (int v = 0; v < 256; ++v) {
+          if (in.at<std::uint8_t>(0, v) != 0) lut.at<cv::Vec3b>(0, v)[k] |= static_cast<std::uint8_t>(1u << c);
+        }
+      }
+    }
+    tables.push_back(std::move(t));
+  }
+  return tables;
+}
+
 DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics,
                            DetectorConfig config)
     : config_(config) {
@@ -39,28 +108,52 @@ DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::Camera
     hues_.push_back(h);
   }
   focal_px_per_width_ = 0.5 / std::tan(0.5 * intrinsics.horizontal_fov);
+
+  const DetectorConfig& c = config_;
+  std::vector<ClassBand> frame, floor;
+  for (double hue : hues_) frame.push_back(hue_band(hue, c.hue_tolerance, c.door_saturation, 1.0, c.door_value, 1.0));
+  frame.push_back(any_hue(0, 255, 0, c.black_value * 255.0));
+  floor.push_back(any_hue(0, c.grey_saturation * 255, 0.15 * 255, c.grey_value_max * 255));
+  for (double hue : hues_) {
+    floor.push_back(hue_band(hue, c.hue_tolerance, c.floor_saturation_min, c.floor_saturation_max, 0.3, 1.0));
+  }
+  frame_tables_ = make_tables(frame);
+  floor_tables_ = make_tables(floor);
 }
 
 namespace {
 
-// OpenCV's 8-bit HSV: H in [0, 180) (degrees / 2), S and V in [0, 255].
-cv::Mat hue_band(const cv::Mat& hsv, double hue, double tol, double s_min, double s_max, double v_min, double v_max) {
-  const auto sv = [](double x) { return std::clamp(x * 255.0, 0.0, 255.0); };
-  double lo = (hue - tol) / 2.0, hi = (hue + tol) / 2.0;
-  cv::Mat mask;
-  const cv::Scalar lo_s(0, sv(s_min), sv(v_min)), hi_s(180, sv(s_max), sv(v_max));
-  if (lo < 0 || hi >= 180) {
-    // The band wraps around red.
-    if (lo < 0) lo += 180;
-    if (hi >= 180) hi -= 180;
-    cv::Mat a, b;
-    cv::inRange(hsv, cv::Scalar(lo, lo_s[1], lo_s[2]), cv::Scalar(180, hi_s[1], hi_s[2]), a);
-    cv::inRange(hsv, cv::Scalar(0, lo_s[1], lo_s[2]), cv::Scalar(hi, hi_s[1], hi_s[2]), b);
-    cv::bitwise_or(a, b, mask);
-  } else {
-    cv::inRange(hsv, cv::Scalar(lo, lo_s[1], lo_s[2]), cv::Scalar(hi, hi_s[1], hi_s[2]), mask);
+// Per-thread buffers of one frame's classification (sized once, reused).
+struct Scratch {
+  cv::Mat hsv, looked_up, channels[3], bits, mask, labels, stats, centroids, hist;
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+// Classifies `hsv` by `table` into s.bits (bit c: class c) and counts each class's pixels.
+void classify(const cv::Mat& hsv, const std::array<std::uint8_t, 256 * 3>& table, int classes, Scratch& s,
+              std::array<int, 8>& count) {
+  const cv::Mat lut(1, 256, CV_8UC3, const_cast<std::uint8_t*>(table.data()));
+  cv::LUT(hsv, lut, s.looked_up);
+  cv::split(s.looked_up, s.channels);
+  cv::bitwise_and(s.channels[0], s.channels[1], s.bits);
+  cv::bitwise_and(s.bits, s.channels[2], s.bits);
+  const int size = 256;
+  const float range[] = {0, 256};
+  const float* ranges[] = {range};
+  const int channel = 0;
+  cv::calcHist(&s.bits, 1, &channel, cv::Mat(), s.hist, 1, &size, ranges);
+  count.fill(0);
+  for (int v = 1; v < 256; ++v) {
+    const int n = static_cast<int>(s.hist.at<float>(v));
+    if (n == 0) continue;
+    for (int c = 0; c < classes; ++c) {
+      if (v & (1 << c)) count[static_cast<std::size_t>(c)] += n;
+    }
   }
-  return mask;
 }
 
 struct Blob {
@@ -82,25 +175,26 @@ int lowest_row(const cv::Mat& labels, const cv::Rect& box, int label, int c0, in
   return box.y + box.height;
 }
 
-Blob largest_blob(const cv::Mat& mask) {
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+// The largest 8-connected blob of class bit `bit` in s.bits.
+Blob largest_blob(Scratch& s, int bit) {
+  cv::bitwise_and(s.bits, cv::Scalar(bit), s.mask);
+  const int n = cv::connectedComponentsWithStats(s.mask, s.labels, s.stats, s.centroids, 8, CV_32S);
   Blob best;
   for (int i = 1; i < n; ++i) {
-    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+    const int area = s.stats.at<int>(i, cv::CC_STAT_AREA);
     if (area > best.area) {
       best.area = area;
-      best.box = cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                          stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
-      best.cx = centroids.at<double>(i, 0);
+      best.box = cv::Rect(s.stats.at<int>(i, cv::CC_STAT_LEFT), s.stats.at<int>(i, cv::CC_STAT_TOP),
+                          s.stats.at<int>(i, cv::CC_STAT_WIDTH), s.stats.at<int>(i, cv::CC_STAT_HEIGHT));
+      best.cx = s.centroids.at<double>(i, 0);
       best.label = i;
     }
   }
   if (best.area > 0) {
     // The outer tenth of the box's columns (at least one) on each side.
     const int k = std::max(1, best.box.width / 10);
-    best.bottom_left = lowest_row(labels, best.box, best.label, best.box.x, best.box.x + k);
-    best.bottom_right = lowest_row(labels, best.box, best.label, best.box.x + best.box.width - k, best.box.x + best.box.width);
+    best.bottom_left = lowest_row(s.labels, best.box, best.label, best.box.x, best.box.x + k);
+    best.bottom_right = lowest_row(s.labels, best.box, best.label, best.box.x + best.box.width - k, best.box.x + best.box.width);
   }
   return best;
 }
@@ -110,52 +204,80 @@ Blob largest_blob(const cv::Mat& mask) {
 Findings DoorDetector::detect(const Image& frame) const {
   Findings out;
   if (frame.empty()) return out;
+  Scratch& s = scratch();
   const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-  cv::Mat hsv;
-  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  cv::cvtColor(rgb, s.hsv, cv::COLOR_RGB2HSV);
   const double w = frame.width, h = frame.height;
   const int min_area = std::max(1, static_cast<int>(config_.min_area * w * h));
   // Bearing of a column: positive to the left of the optical axis.
   const auto bearing = [&](double cx) { return std::atan2(0.5 - (cx + 0.5) / w, focal_px_per_width_); };
 
-  for (std::size_t k = 0; k < room_ids_.size(); ++k) {
-    const cv::Mat mask = hue_band(hsv, hues_[k], config_.hue_tolerance, config_.door_saturation, 1.0, config_.door_value, 1.0);
-    const Blob b = largest_blob(mask);
-    if (b.area < min_area) continue;
-    out.doors.push_back({room_ids_[k], bearing(b.cx), b.box.width / w, b.box.height / h, b.area, (b.box.y + b.box.height) / h,
-                         b.box.x / w, (b.box.x + b.box.width) / w, b.bottom_left / h, b.bottom_right / h});
+  // Doors: each room's colour, then black. A class with fewer pixels than the smallest blob
+  // cannot hold one: its blobs are not sought.
+  const std::size_t rooms = room_ids_.size();
+  std::array<int, 8> count{};
+  for (std::size_t t = 0; t < frame_tables_.size(); ++t) {
+    const ClassTable& table = frame_tables_[t];
+    classify(s.hsv, table.lut, table.classes, s, count);
+    for (int c = 0; c < table.classes; ++c) {
+      const std::size_t k = t * 8 + static_cast<std::size_t>(c);
+      if (count[static_cast<std::size_t>(c)] < min_area) continue;
+      const Blob b = largest_blob(s, 1 << c);
+      if (b.area < min_area) continue;
+      if (k < rooms) {
+        out.doors.push_back({room_ids_[k], bearing(b.cx), b.box.width / w, b.box.height / h, b.area,
+                             (b.box.y + b.box.height) / h, b.box.x / w, (b.box.x + b.box.width) / w, b.bottom_left / h,
+                             b.bottom_right / h});
+      } else {
+        out.closed.push_back({bearing(b.cx), b.box.width / w, b.box.height / h, b.area});
+      }
+    }
   }
-  {
-    cv::Mat black;
-    cv::inRange(hsv, cv::Scalar(0, 0, 0), cv::Scalar(180, 255, config_.black_value * 255.0), black);
-    const Blob b = largest_blob(black);
-    if (b.area >= min_area) out.closed.push_back({bearing(b.cx), b.box.width / w, b.box.height / h, b.area});
-  }
-  // The floor just ahead: the bottom strip's majority class.
+  // The floor just ahead: the bottom strip's majority class (grey corridor first, then rooms).
   {
     const int rows = std::max(1, static_cast<int>(config_.floor_strip * h));
-    const cv::Mat strip = hsv.rowRange(frame.height - rows, frame.height);
+    const cv::Mat strip = s.hsv.rowRange(frame.height - rows, frame.height);
     const double total = static_cast<double>(strip.total());
-    cv::Mat grey;
-    cv::inRange(strip, cv::Scalar(0, 0, 0.15 * 255), cv::Scalar(180, config_.grey_saturation * 255, config_.grey_value_max * 255), grey);
     int best_room = -1;
     double best_share = config_.floor_majority;
-    const double grey_share = cv::countNonZero(grey) / total;
-    if (grey_share >= best_share) {
-      best_room = 0;
-      best_share = grey_share;
-    }
-    for (std::size_t k = 0; k < room_ids_.size(); ++k) {
-      const cv::Mat m = hue_band(strip, hues_[k], config_.hue_tolerance, config_.floor_saturation_min,
-                                 config_.floor_saturation_max, 0.3, 1.0);
-      const double share = cv::countNonZero(m) / total;
-      if (share >= best_share) {
-        best_share = share;
-        best_room = room_ids_[k];
+    for (std::size_t t = 0; t < floor_tables_.size(); ++t) {
+      const ClassTable& table = floor_tables_[t];
+      classify(strip, table.lut, table.classes, s, count);
+      for (int c = 0; c < table.classes; ++c) {
+        const std::size_t k = t * 8 + static_cast<std::size_t>(c);
+        const double share = count[static_cast<std::size_t>(c)] / total;
+        if (share >= best_share) {
+          best_share = share;
+          best_room = k == 0 ? 0 : room_ids_[k - 1];
+        }
       }
     }
     out.floor_room = best_room;
   }
+  return out;
+}
+
+std::vector<std::uint8_t> DoorDetector::mask(const Image& frame, PixelClass what, int room) const {
+  std::size_t k = 0;
+  const std::size_t rooms = room_ids_.size();
+  if (what == PixelClass::Door || what == PixelClass::RoomFloor) {
+    const auto it = std::find(room_ids_.begin(), room_ids_.end(), room);
+    if (it == room_ids_.end()) throw std::invalid_argument("no room " + std::to_string(room) + " in the detector's office");
+    k = static_cast<std::size_t>(it - room_ids_.begin()) + (what == PixelClass::RoomFloor ? 1 : 0);
+  } else if (what == PixelClass::Closed) {
+    k = rooms;
+  }
+  const bool floor = what == PixelClass::CorridorFloor || what == PixelClass::RoomFloor;
+  const ClassTable& table = (floor ? floor_tables_ : frame_tables_)[k / 8];
+  Scratch s;
+  const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::cvtColor(rgb, s.hsv, cv::COLOR_RGB2HSV);
+  std::array<int, 8> count{};
+  classify(s.hsv, table.lut, table.classes, s, count);
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
+  cv::Mat m(frame.height, frame.width, CV_8UC1, out.data());
+  cv::bitwise_and(s.bits, cv::Scalar(1 << (k % 8)), s.mask);
+  cv::compare(s.mask, cv::Scalar(0), m, cv::CMP_NE);  // writes into `out` (same size and type)
   return out;
 }
 

@@ -135,7 +135,7 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
       in.grip_closed = g.closed;
       in.object_present = g.object_present;
       in.odometry = parts.robot.odometry();
-      frame = parts.camera.capture(parts.world.scene(), parts.robot.camera_pose(), model.camera);
+      parts.camera.capture_into(parts.world.scene(), parts.robot.camera_pose(), model.camera, frame);
     }
     // Perceive.
     {

@@ -22,7 +22,7 @@ EpisodeResult run_episode(EpisodeParts parts, const Controller& controller, cons
       rec.senses.light = parts.robot.read_light(light_noise);
       rec.senses.object_present = parts.robot.gripper().object_present;
       if (parts.camera != nullptr && config.camera_every > 0 && (step - 1) % config.camera_every == 0) {
-        frame = parts.camera->capture(parts.world.scene(), parts.robot.camera_pose(), parts.robot.model().camera);
+        parts.camera->capture_into(parts.world.scene(), parts.robot.camera_pose(), parts.robot.model().camera, frame);
         rec.senses.frame = &frame;
       }
     }

@@ -46,7 +46,7 @@ class OsmesaCamera final : public robot::CameraPort {
                 const robot::CameraIntrinsics& intrinsics) override;
   /// The same into `out`, reusing its storage.
   void capture_into(const world::SceneState& scene, const Eigen::Isometry3d& camera_to_world,
-                    const robot::CameraIntrinsics& intrinsics, Image& out);
+                    const robot::CameraIntrinsics& intrinsics, Image& out) override;
 
   /// The colour frame (exactly capture_into's bytes) and its ground truth: label ids, depth in
   /// metres, and the doors in view with their boxes, visible fractions, distances and bearings

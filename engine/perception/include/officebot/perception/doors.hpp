@@ -1,6 +1,8 @@
 #pragma once
 /// \file Door detection by colour on camera frames (OpenCV). The colours to look for come from
 /// the office file, never from code: each room's colour gives a hue band.
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "officebot/core/image.hpp"
@@ -57,18 +59,42 @@ struct DetectorConfig {
   double floor_majority = 0.5;     ///< share of the strip one class needs to decide
 };
 
+struct ClassBand;  // doors.cpp: a class of pixels as bands on the HSV channels
+
 /// Finds doors by colour. Const after construction: one detector serves many frames and threads.
+///
+/// Each pixel's classes (a room's door band, black, the corridor's grey, a room's floor band) come
+/// from look-up tables on its 8-bit HSV channels, built at construction with cv::inRange on a
+/// 0..255 ramp, so a pixel's class is exactly what cv::inRange with the same bounds says
+/// (tests/perception/doors_test.cpp checks all 2^24 colours); the largest blob is sought only for
+/// classes with enough pixels. Scratch buffers are per thread: nothing is allocated per frame.
 class DoorDetector {
  public:
   DoorDetector(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics, DetectorConfig config = {});
   [[nodiscard]] Findings detect(const Image& frame) const;
+
+  /// The pixel classes detect() reads.
+  enum class PixelClass { Door, Closed, CorridorFloor, RoomFloor };
+  /// The pixels of one class over the whole frame, row-major, 255 in it and 0 elsewhere: a door
+  /// band or a floor band of room `room` (an id), black, or the corridor's grey. For looking at
+  /// what perception sees (and for its tests). Throws std::invalid_argument for an unknown room.
+  [[nodiscard]] std::vector<std::uint8_t> mask(const Image& frame, PixelClass what, int room = 0) const;
   [[nodiscard]] const DetectorConfig& config() const { return config_; }
   /// Hue of each room's colour, degrees, in room order.
   [[nodiscard]] const std::vector<double>& room_hues() const { return hues_; }
 
  private:
+  /// Up to eight classes per table: bit c of channel k's entry v says whether value v of HSV
+  /// channel k lies in class c's band; a pixel is in class c when all three say so.
+  struct ClassTable {
+    std::array<std::uint8_t, 256 * 3> lut{};  ///< 1 x 256 x 3 channels (a cv::LUT table)
+    int classes = 0;
+  };
+  static std::vector<ClassTable> make_tables(const std::vector<ClassBand>& classes);
   std::vector<int> room_ids_;
   std::vector<double> hues_;
+  std::vector<ClassTable> frame_tables_;  ///< classes: each room's door band, then black
+  std::vector<ClassTable> floor_tables_;  ///< classes: the corridor's grey, then each room's floor band
   double focal_px_per_width_ = 0;  ///< focal length / image width
   DetectorConfig config_;
 };

@@ -26,6 +26,12 @@ class CameraPort {
   /// Renders the office in `scene` as seen from `camera_to_world`.
   virtual Image capture(const world::SceneState& scene, const Eigen::Isometry3d& camera_to_world,
                         const CameraIntrinsics& intrinsics) = 0;
+  /// The same into `out`, reusing its storage when the size fits (the control loop's path: no
+  /// allocation per frame). By default a capture() moved into `out`.
+  virtual void capture_into(const world::SceneState& scene, const Eigen::Isometry3d& camera_to_world,
+                            const CameraIntrinsics& intrinsics, Image& out) {
+    out = capture(scene, camera_to_world, intrinsics);
+  }
 };
 
 }  // namespace officebot::robot
