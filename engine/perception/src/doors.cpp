@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace officebot::perception {
@@ -101,6 +102,10 @@ std::vector<DoorDetector::ClassTable> DoorDetector::make_tables(const std::vecto
 DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics,
                            DetectorConfig config)
     : config_(config) {
+  // OpenCV's own worker threads (TBB) cost more than they buy on 19,200-pixel frames, and they
+  // compete with the lab's workers for the cores: OpenCV runs on the calling thread. (Process-wide;
+  // every OpenCV call of officebot is per frame or per figure.)
+  cv::setNumThreads(0);
   for (const auto& room : office.rooms) {
     double h = 0, s = 0, v = 0;
     rgb_to_hsv(room.colour.r, room.colour.g, room.colour.b, h, s, v);
