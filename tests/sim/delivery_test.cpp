@@ -93,5 +93,55 @@ TEST(Delivery, TheSameSeedGivesAByteIdenticalTrace) {
   EXPECT_NE(a.trace, c.trace);
 }
 
+// Observers see the camera frame the step's perception got (what --video films), and the last
+// step is marked as such.
+TEST(Delivery, EachRecordCarriesItsStepsCameraFrameAndTheLastIsMarked) {
+  // A camera port that keeps a copy of what it last returned.
+  class Recording final : public robot::CameraPort {
+   public:
+    explicit Recording(robot::CameraPort& inner) : inner_(inner) {}
+    Image capture(const world::SceneState& scene, const Eigen::Isometry3d& pose, const robot::CameraIntrinsics& k) override {
+      last = inner_.capture(scene, pose, k);
+      return last;
+    }
+    Image last;
+
+   private:
+    robot::CameraPort& inner_;
+  };
+  class Check final : public DeliveryObserver {
+   public:
+    explicit Check(const Recording& camera) : camera_(camera) {}
+    void on_step(const DeliveryRecord& r) override {
+      if (r.frame != nullptr && r.frame->width == 160 && r.frame->height == 120 && r.frame->rgb == camera_.last.rgb) ++same;
+      if (r.last) lasts.push_back(r.step);
+    }
+    int same = 0;
+    std::vector<long> lasts;
+
+   private:
+    const Recording& camera_;
+  };
+  const test::Assets& a = test::assets();
+  const auto* s = a.office.start("corridor");
+  world::World world(a.office);
+  robot::Robot robot(a.khepera, world, {s->pose.x(), s->pose.y(), s->pose.z()});
+  render::OsmesaCamera osmesa(a.office);
+  Recording camera(osmesa);
+  const perception::DoorDetector detector(a.office, a.khepera.camera, a.perception.detector);
+  perception::Perceiver perceiver(a.modules.vocabulary(), a.khepera, a.perception);
+  behaviour::ModuleSet modules = a.modules;
+  const MotorPrimitives primitives(modules.vocabulary().primitives, a.khepera);
+  FixedSubGoals goals = FixedSubGoals::delivery(2, 1);
+  DeliveryConfig config;
+  config.max_steps = 40;
+  Check check(camera);
+  const DeliveryResult r =
+      run_delivery({world, robot, camera, detector, perceiver, modules, primitives, goals}, {2, 1}, config, {&check});
+  EXPECT_EQ(r.steps, 40);
+  EXPECT_EQ(check.same, 40);
+  EXPECT_EQ(check.lasts, std::vector<long>{40});
+}
+
 }  // namespace
 }  // namespace officebot::sim

@@ -211,6 +211,8 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
       rec.light = in.light;
       rec.modules = &parts.modules;
       rec.percept = &parts.perceiver.percept();
+      rec.frame = &frame;
+      rec.last = finished || step == config.max_steps;
       const behaviour::PropositionTable& now = parts.modules.propositions();
       for (behaviour::PropositionId p = 0; p < vocab.size(); ++p) {
         if (now[p] == before[p]) continue;

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include "officebot/behaviour/module_set.hpp"
+#include "officebot/core/image.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/perception/propositions.hpp"
 #include "officebot/robot/robot.hpp"
@@ -127,6 +128,9 @@ struct DeliveryRecord {
   std::string changed;                 ///< propositions that changed this step: "+door-seen -in-corridor"
   std::vector<std::string> events;     ///< sub-goal records, gripper events
   bool held = false;                   ///< the gripper holds an object
+  /// The camera frame of this step's sense phase, as perception got it (160 x 120 RGB by default).
+  const Image* frame = nullptr;
+  bool last = false;                   ///< the episode ends after this step (finished, or the step cap)
 };
 
 class DeliveryObserver {
