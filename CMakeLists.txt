@@ -26,7 +26,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(Bullet REQUIRED)                       # CMake's FindBullet (Debian's config file is broken)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)   # lighter than assimp's config (needs draco)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)   # videoio: app/episode_video.cpp
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 

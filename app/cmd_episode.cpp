@@ -1,15 +1,18 @@
 // officebot episode: one delivery from room --from to room --to, driven by the behaviour networks
 // (the fixed sub-goal list of a delivery sequences the task modules); writes trace.csv,
-// trajectory.png and summary.json.
+// trajectory.png and summary.json, and with --video FILE a video of the run (episode_video.hpp).
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
 #include "episode_setup.hpp"
+#include "episode_video.hpp"
 #include "officebot/behaviour/loader.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/perception/propositions.hpp"
@@ -32,13 +35,31 @@ struct EpisodeArgs {
   int from = 0, to = 0;
   long max_steps = 12000;
   std::uint64_t seed = 1;
+  std::string video;
+  int video_every = 4;
+  double video_fps = 30.0;
 };
 
-// One colour per sub-goal of the sequence (the legend names them).
-const world::Rgb kModuleColours[] = {
-    {0.12f, 0.47f, 0.71f}, {1.00f, 0.50f, 0.05f}, {0.58f, 0.40f, 0.74f}, {0.84f, 0.15f, 0.16f},
-    {0.17f, 0.63f, 0.17f}, {0.55f, 0.34f, 0.29f}, {0.89f, 0.47f, 0.76f}, {0.50f, 0.50f, 0.50f},
-};
+// --video: the path is checked with the other input (exit 2, nothing written).
+void check_video_arg(const EpisodeArgs& a) {
+  if (a.video.empty()) return;
+  if (const std::string problem = video_path_problem(a.video); !problem.empty()) throw CLI::ValidationError("--video", problem);
+}
+
+// Opens the video (before the output folder is touched: a writer that does not open is bad input).
+std::optional<EpisodeVideo> open_video(const EpisodeArgs& a, const world::World& world, const robot::RobotModel& model,
+                                       const std::string& title) try {
+  std::optional<EpisodeVideo> video;
+  if (a.video.empty()) return video;
+  VideoOptions o;
+  o.every = a.video_every;
+  o.fps = a.video_fps;
+  o.title = title;
+  video.emplace(world, model, a.video, o);
+  return video;
+} catch (const VideoError& e) {
+  throw CLI::ValidationError("--video", e.what());
+}
 
 // What both forms of the command load and check before the output folder is touched
 // (episode_setup.hpp); a module set that does not fit is the --modules option's fault.
@@ -61,37 +82,42 @@ void run_episode_command(const EpisodeArgs& a) {
   if (sim::place_of_room(office, a.to) < 0) {
     throw CLI::ValidationError("--to", "room " + std::to_string(a.to) + " has no place to deliver to");
   }
-  const std::filesystem::path out = a.out;
-  prepare_out_dir(out);
+  check_video_arg(a);
+  const std::string task = std::to_string(a.from) + " -> " + std::to_string(a.to);
 
   world::World world(office);
   robot::Robot robot(model, world, start);
+  std::optional<EpisodeVideo> video = open_video(a, world, model, "delivery " + task + ", seed " + std::to_string(a.seed));
+  const std::filesystem::path out = a.out;
+  prepare_out_dir(out);
   render::OsmesaCamera camera(office);
   const perception::DoorDetector detector(office, model.camera, perception_config.detector);
   sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(a.from, a.to);
   std::ostringstream trace_text;
   sim::DeliveryCsvTrace trace(trace_text);
+  std::vector<sim::DeliveryObserver*> observers{&trace};
+  if (video) observers.push_back(&*video);
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps;
   config.seed = a.seed;
   const sim::DeliveryResult result = sim::run_delivery(
-      {world, robot, camera, detector, *perceiver, modules, *primitives, goals}, {a.from, a.to}, config, {&trace});
+      {world, robot, camera, detector, *perceiver, modules, *primitives, goals}, {a.from, a.to}, config, observers);
   write_atomically(out / "trace.csv", trace_text.str());
+  if (video) video->finish();
 
   // The path coloured by the sub-goal active on each segment, one legend entry per sub-goal.
   render::TopDownOptions figure_options;
   figure_options.legend_width = 340;  // room for "find-objects deliver 4 (step 12345)"
   render::TopDownFigure figure(office, figure_options);
-  const std::string task = std::to_string(a.from) + " -> " + std::to_string(a.to);
   std::vector<render::Trajectory> paths;
   render::Trajectory path{"delivery " + task + ", seed " + std::to_string(a.seed), result.path, {0.1f, 0.1f, 0.1f}, {}};
   for (int m : result.path_module) {
-    path.segment_colours.push_back(m < 0 ? world::Rgb{0.1f, 0.1f, 0.1f} : kModuleColours[m % std::size(kModuleColours)]);
+    path.segment_colours.push_back(m < 0 ? world::Rgb{0.1f, 0.1f, 0.1f} : subgoal_colour(static_cast<std::size_t>(m)));
   }
   paths.push_back(path);
   for (std::size_t m = 0; m < result.modules.size(); ++m) {
     paths.push_back({result.modules[m].label + " (step " + std::to_string(result.modules[m].step) + ")", {},
-                     kModuleColours[m % std::size(kModuleColours)], {}});
+                     subgoal_colour(m), {}});
   }
   const std::string title = office.name + ": delivery " + task + ", " + std::to_string(result.steps) + " steps, " +
                             (result.success ? "delivered" : "failed");
@@ -127,6 +153,7 @@ void run_episode_command(const EpisodeArgs& a) {
               task.c_str(), result.success ? "success" : "failure", result.steps, world.time(), result.path_length,
               out.string().c_str());
   std::printf("%s\n", result.outcome.c_str());
+  if (video) std::printf("video: %s (%ld frames)\n", a.video.c_str(), video->frames());
 }
 
 // officebot episode --tasks FILE: every task of a task file in one episode, sequenced by the
@@ -139,25 +166,32 @@ void run_tasks_command(const EpisodeArgs& a) {
   if (a.no_adjustment) settings.adjustment = false;
   planner::BehaviourLibrary library = planner::BehaviourLibrary::load(a.library);
   const planner::TaskFile tasks = planner::TaskFile::load(a.tasks);
-  const std::filesystem::path out = a.out;
-  prepare_out_dir(out);
+  check_video_arg(a);
 
   std::vector<int> rooms;
   for (const auto& r : office.rooms) rooms.push_back(r.id);
   planner::Planner plan(settings, library, rooms);
   world::World world(office);
   robot::Robot robot(model, world, start);
+  std::optional<EpisodeVideo> video =
+      open_video(a, world, model, tasks.name + (settings.adjustment ? ", adjustment on" : ", adjustment off") + ", seed " +
+                                      std::to_string(a.seed));
+  const std::filesystem::path out = a.out;
+  prepare_out_dir(out);
   render::OsmesaCamera camera(office);
   const perception::DoorDetector detector(office, model.camera, perception_config.detector);
   sim::PlannerSubGoals goals(plan, tasks, world, robot);
   std::ostringstream trace_text;
   sim::DeliveryCsvTrace trace(trace_text);
+  std::vector<sim::DeliveryObserver*> observers{&trace};
+  if (video) observers.push_back(&*video);
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps;
   config.seed = a.seed;
   const sim::TasksResult result =
-      sim::run_tasks({world, robot, camera, detector, *perceiver, modules, *primitives, goals}, goals, config, {&trace});
+      sim::run_tasks({world, robot, camera, detector, *perceiver, modules, *primitives, goals}, goals, config, observers);
   write_atomically(out / "trace.csv", trace_text.str());
+  if (video) video->finish();
   std::string log;
   for (const auto& line : goals.log()) log += line + "\n";
   write_atomically(out / "planner.log", log);
@@ -169,7 +203,7 @@ void run_tasks_command(const EpisodeArgs& a) {
                               std::to_string(a.seed),
                           result.episode.path, {0.1f, 0.1f, 0.1f}, {}};
   for (int m : result.episode.path_module) {
-    path.segment_colours.push_back(m < 0 ? world::Rgb{0.1f, 0.1f, 0.1f} : kModuleColours[m % std::size(kModuleColours)]);
+    path.segment_colours.push_back(m < 0 ? world::Rgb{0.1f, 0.1f, 0.1f} : subgoal_colour(static_cast<std::size_t>(m)));
   }
   const std::string title = office.name + ": " + tasks.name + ", " + std::to_string(result.episode.steps) + " steps, " +
                             result.episode.outcome;
@@ -203,6 +237,7 @@ void run_tasks_command(const EpisodeArgs& a) {
   std::printf("%s (%s): %s in %ld steps; wrote %s/{trace.csv,planner.log,trajectory.png,summary.json}\n", tasks.name.c_str(),
               settings.adjustment ? "adjustment on" : "adjustment off", result.episode.outcome.c_str(), result.episode.steps,
               out.string().c_str());
+  if (video) std::printf("video: %s (%ld frames)\n", a.video.c_str(), video->frames());
 }
 
 }  // namespace
@@ -213,7 +248,7 @@ void add_episode_command(CLI::App& app) {
   args->robot = (assets_dir() / "robots/khepera2.yaml").string();
   args->modules = (assets_dir() / "networks/paper.yaml").string();
   args->perception = (assets_dir() / "networks/perception.yaml").string();
-  CLI::App* cmd = app.add_subcommand("episode", "Run one delivery (fetch in room --from, deliver to room --to) with the behaviour networks; write a trace, a trajectory figure and a summary");
+  CLI::App* cmd = app.add_subcommand("episode", "Run one delivery (fetch in room --from, deliver to room --to) with the behaviour networks; write a trace, a trajectory figure and a summary (and with --video a video)");
   args->planner = (assets_dir() / "library/planner.yaml").string();
   args->library = (assets_dir() / "library/library.yaml").string();
   auto* from = cmd->add_option("--from", args->from, "Departure room: its object is fetched");
@@ -232,6 +267,20 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--robot", args->robot, "Robot YAML file")->check(CLI::ExistingFile)->capture_default_str();
   cmd->add_option("--modules", args->modules, "Module-set file (behaviour networks)")->check(CLI::ExistingFile)->capture_default_str();
   cmd->add_option("--perception", args->perception, "Perception thresholds file")->check(CLI::ExistingFile)->capture_default_str();
+  std::string formats;
+  for (const auto& f : video_formats()) formats += (formats.empty() ? "" : ", ") + f.extension + ": " + f.description;
+  auto* video = cmd->add_option("--video", args->video,
+                  "Also write a video of the run: the camera frame (x3) beside the office from above with the path and the "
+                  "robot, and the step, sub-goal, module, behaviour, arbitration reason and events under them. The "
+                  "extension picks the codec (" + formats + "); missing folders are made");
+  cmd->add_option("--video-every", args->video_every, "With --video: a frame at every K-th step (and at the last step)")
+      ->check(CLI::Range(1, 100000))
+      ->needs(video)
+      ->capture_default_str();
+  cmd->add_option("--video-fps", args->video_fps, "With --video: frames per second of the file")
+      ->check(CLI::Range(1.0, 240.0))
+      ->needs(video)
+      ->capture_default_str();
   cmd->callback([args, from, to] {
     if (!args->tasks.empty()) {
       run_tasks_command(*args);

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "episode_setup.hpp"
+#include "episode_video.hpp"
 #include "officebot/core/rng.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/planner/library.hpp"
@@ -208,6 +209,16 @@ struct ParamCheck {
     }
   }
 
+  // video (bool), video_every (steps per frame).
+  void video() const {
+    const bool on = doc.boolean_or(p, "video", false);
+    if (p["video_every"]) {
+      if (!on) doc.fail(p["video_every"], "video_every is for video: true");
+      const long k = doc.integer(p, "video_every");
+      if (k < 1 || k > 100000) doc.fail(p["video_every"], "video_every: expected an integer in 1..100000");
+    }
+  }
+
   long max_steps(long fallback) const {
     if (!p["max_steps"]) return fallback;
     const long v = doc.integer(p, "max_steps");
@@ -327,6 +338,32 @@ class TraceFile {
   std::optional<sim::DeliveryCsvTrace> trace_;
 };
 
+// With `video: true`: video.mp4 in the run folder (docs/episode.md, "The video"). Its name depends
+// only on the params, so the artefact list in results.json stays a function of the trial.
+class VideoFile {
+ public:
+  static constexpr const char* kName = "video.mp4";
+  VideoFile(const json& p, const lab::Trial& t, const world::World& world, const robot::RobotModel& model,
+            const std::string& title) {
+    if (!p.value("video", false)) return;
+    VideoOptions o;
+    o.every = p.value("video_every", o.every);
+    o.title = title;
+    video_.emplace(world, model, t.run_dir / kName, o);
+  }
+  void add_to(std::vector<sim::DeliveryObserver*>& observers) {
+    if (video_) observers.push_back(&*video_);
+  }
+  void close(lab::TrialResult& out) {
+    if (!video_) return;
+    video_->finish();
+    out.artefacts.push_back(kName);
+  }
+
+ private:
+  std::optional<EpisodeVideo> video_;
+};
+
 std::string module_of(const std::string& label) { return label.substr(0, label.find(' ')); }
 
 // module_sequence [[step, label], ...] and the timeline's segments [[start, end, lane, label], ...]:
@@ -374,8 +411,8 @@ class DeliveryKind final : public lab::TrialKind {
   }
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
-    doc.expect_map(p, {"from", "to", "start", "start_area", "start_jitter", "max_steps", "trace", "modules", "perception",
-                       "activation"});
+    doc.expect_map(p, {"from", "to", "start", "start_area", "start_jitter", "max_steps", "trace", "video", "video_every",
+                       "modules", "perception", "activation"});
     const ParamCheck c{doc, p, e, "delivery"};
     const auto& entry = c.episode(cache_, *offices_);
     const world::OfficeModel& office = entry.loaded->office;
@@ -402,6 +439,7 @@ class DeliveryKind final : public lab::TrialKind {
     c.start(entry);
     (void)c.max_steps(12000);
     (void)doc.boolean_or(p, "trace", false);
+    c.video();
   }
 
   std::unique_ptr<lab::WorkerContext> make_worker_context(const lab::Experiment&) const override {
@@ -434,12 +472,16 @@ class DeliveryKind final : public lab::TrialKind {
 
     lab::TrialResult out;
     TraceFile trace(t.run_dir / "trace.csv", p.value("trace", false));
+    VideoFile video(p, t, world, l.model,
+                    "delivery " + std::to_string(from) + " -> " + std::to_string(to) + ", seed " + std::to_string(t.seed));
     EventLog log;
     std::vector<sim::DeliveryObserver*> observers{&log};
     trace.add_to(observers);
+    video.add_to(observers);
     const sim::DeliveryResult r = sim::run_delivery({world, robot, s.camera, s.detector, perceiver, modules, *l.primitives, goals},
                                                     {from, to}, config, observers);
     trace.close(out);
+    video.close(out);
 
     json& m = out.metrics;
     m["steps"] = r.steps;
@@ -506,7 +548,7 @@ class TasksKind final : public lab::TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"tasks", "adjustment", "switch_slack_steps", "deadline_unit_steps", "start", "start_area",
-                       "start_jitter", "max_steps", "trace", "modules", "perception", "activation"});
+                       "start_jitter", "max_steps", "trace", "video", "video_every", "modules", "perception", "activation"});
     const ParamCheck c{doc, p, e, "tasks"};
     c.need_asset("planner", "a planner settings file");
     c.need_asset("library", "a behaviour library file");
@@ -531,6 +573,7 @@ class TasksKind final : public lab::TrialKind {
     c.start(entry);
     (void)c.max_steps(30000);
     (void)doc.boolean_or(p, "trace", false);
+    c.video();
   }
 
   std::unique_ptr<lab::WorkerContext> make_worker_context(const lab::Experiment&) const override {
@@ -566,12 +609,17 @@ class TasksKind final : public lab::TrialKind {
     lab::TrialResult out;
     const bool traced = p.value("trace", false);
     TraceFile trace(t.run_dir / "trace.csv", traced);
+    VideoFile video(p, t, world, l.model,
+                    tasks.name + (settings.adjustment ? ", adjustment on" : ", adjustment off") + ", seed " +
+                        std::to_string(t.seed));
     EventLog log;
     std::vector<sim::DeliveryObserver*> observers{&log};
     trace.add_to(observers);
+    video.add_to(observers);
     const sim::TasksResult r = sim::run_tasks({world, robot, s.camera, s.detector, perceiver, modules, *l.primitives, goals},
                                               goals, config, observers);
     trace.close(out);
+    video.close(out);
     if (traced) {
       std::ofstream f(t.run_dir / "planner.log", std::ios::binary | std::ios::trunc);
       for (const auto& line : goals.log()) f << line << "\n";

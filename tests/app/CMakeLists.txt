@@ -20,3 +20,11 @@ officebot_add_test(officebot_lab_kinds_test
 target_include_directories(officebot_lab_kinds_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(officebot_lab_kinds_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
 add_dependencies(officebot_lab_kinds_test officebot)
+# --video (app/episode_video.*): real episodes filmed, read back with OpenCV's VideoCapture.
+officebot_add_test(officebot_episode_video_test
+  SOURCES episode_video_test.cpp
+  LIBS officebot::app opencv_videoio opencv_core nlohmann_json::nlohmann_json)
+target_include_directories(officebot_episode_video_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(officebot_episode_video_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(officebot_episode_video_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
+add_dependencies(officebot_episode_video_test officebot)

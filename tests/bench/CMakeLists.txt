@@ -19,3 +19,7 @@ endfunction()
 #    the top-down figure; prints the camera / bare ratios at the end (and holds main());
 #  - bench_physics.cpp: Bullet steps, the 16 sensor rays, asset loading.
 officebot_add_bench(officebot_bench SOURCES render_bench.cpp bench_physics.cpp LIBS officebot::render officebot::robot)
+
+# video_bench.cpp: one --video frame per codec, with and without the top-down background
+# rendered again, and a step between frames (docs/episode.md, "The video").
+officebot_add_bench(officebot_bench_video SOURCES video_bench.cpp LIBS officebot::app)
