@@ -13,10 +13,14 @@ target_link_libraries(officebot_app_lib PUBLIC officebot::lab officebot::sim off
 # Where the shipped assets are when no --office/--robot is given (overridden by OFFICEBOT_ASSETS).
 target_compile_definitions(officebot_app_lib PRIVATE OFFICEBOT_DEFAULT_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 
-add_executable(officebot main.cpp cmd_render.cpp cmd_drive.cpp cmd_episode.cpp cmd_lab.cpp cmd_frames.cpp cmd_perceive.cpp)
+add_executable(officebot main.cpp cmd_render.cpp cmd_drive.cpp cmd_episode.cpp cmd_lab.cpp cmd_frames.cpp cmd_perceive.cpp
+  cmd_bench.cpp)
 target_link_libraries(officebot PRIVATE officebot_app_lib officebot::lab officebot::perception_eval officebot::sim officebot::perception officebot::behaviour officebot::render officebot::robot officebot::world
   CLI11::CLI11 nlohmann_json::nlohmann_json officebot_options)
 target_compile_definitions(officebot PRIVATE OFFICEBOT_VERSION="${PROJECT_VERSION}")
+# `officebot bench` measures bare Bullet and bare OpenCV beside the engine's own steps.
+target_include_directories(officebot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(officebot PRIVATE officebot_bullet opencv_core opencv_imgproc)
 # Provenance of experiment runs: the versions of the libraries only the app links (lab_setup.cpp).
 pkg_check_modules(OFFICEBOT_BULLET_PC QUIET bullet)
 set_property(SOURCE lab_setup.cpp APPEND PROPERTY COMPILE_DEFINITIONS

@@ -29,5 +29,6 @@ void add_episode_command(CLI::App& app);
 void add_lab_commands(CLI::App& app);
 void add_frames_command(CLI::App& app);
 void add_perceive_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace officebot::app

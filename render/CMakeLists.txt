@@ -12,7 +12,8 @@ add_library(officebot_render
   src/png.cpp
   src/ground_truth.cpp
   src/camera_effects.cpp
-  src/dataset.cpp)
+  src/dataset.cpp
+  src/bare_frame.cpp)
 add_library(officebot::render ALIAS officebot_render)
 target_include_directories(officebot_render PUBLIC include)
 

@@ -26,7 +26,7 @@ params:
   trace: false
 variants:
   - name: door-closes
-    description: room 1's door closes at step 200 (task 1 departs there) and opens at step 4000
+    description: room 1's door closes at step 200 (task 1 departs there) and opens at step 9000
     params: {tasks: tasks/qualitative/door-closes.yaml}
   - name: wait
     description: Wait on task 1 at step 300, for 6000 steps
@@ -35,7 +35,7 @@ variants:
     description: Critical on task 2 at step 300, while task 1 is in progress
     params: {tasks: tasks/qualitative/critical.yaml}
   - name: minor
-    description: Minor on task 1 at step 300, while it is in progress
+    description: Minor on task 1 at step 1, before it starts
     params: {tasks: tasks/qualitative/minor.yaml}
 tables:
   - id: qualitative-steps
@@ -53,7 +53,7 @@ tables:
 figures:
   - id: qualitative-door-timeline
     type: timeline
-    title: "Room 1's door closes at step 200 and opens at step 4000"
+    title: "Room 1's door closes at step 200 and opens at step 9000"
     variant: door-closes
     run: 0
   - id: qualitative-wait-timeline
@@ -68,7 +68,7 @@ figures:
     run: 0
   - id: qualitative-minor-timeline
     type: timeline
-    title: "Minor on task 1 at step 300"
+    title: "Minor on task 1 at step 1"
     variant: minor
     run: 0
   - id: qualitative-door-trajectory

@@ -16,9 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "officebot/render/bare_frame.hpp"
 #include "officebot/render/camera.hpp"
-#include "officebot/render/gl_api.hpp"
-#include "officebot/render/gl_objects.hpp"
 #include "officebot/render/png.hpp"
 #include "officebot/render/top_down.hpp"
 #include "officebot/world/office.hpp"
@@ -53,71 +52,15 @@ robot::CameraIntrinsics intrinsics(int width) {
   return i;
 }
 
-// The bare baseline: raw OSMesa, every part's triangles in one buffer, one draw call.
+// The bare baseline: render::BareFrame (raw OSMesa, one draw call of the same meshes).
 class BareOsmesa {
  public:
-  explicit BareOsmesa(int width) : width_(width), height_(width * 3 / 4) {
-    if (!std::getenv("LP_NUM_THREADS")) ::setenv("LP_NUM_THREADS", "0", 0);
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
-    buffer_.resize(static_cast<std::size_t>(width_) * height_ * 4);
-    pixels_.resize(buffer_.size());
-    make_current();
-    std::vector<float> positions;
-    for (const auto& part : office().parts)
-      for (std::uint32_t i : part.indices)
-        for (int k = 0; k < 3; ++k) positions.push_back(part.positions[i][k]);
-    vertex_count_ = static_cast<GLsizei>(positions.size() / 3);
-    program_ = render::build_program("bare", R"(#version 330 core
-layout(location = 0) in vec3 a_position;
-uniform mat4 u_view_projection;
-void main() { gl_Position = u_view_projection * vec4(a_position, 1.0); })",
-                                     R"(#version 330 core
-out vec4 o_colour;
-void main() { o_colour = vec4(0.8, 0.3, 0.2, 1.0); })");
-    vao_ = render::VertexArray::create();
-    vbo_ = render::Buffer::create();
-    glBindVertexArray(vao_.id());
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions.size() * sizeof(float)), positions.data(),
-                 GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glUseProgram(program_.id());
-    // The camera's projection is mirrored (top row first): front faces are clockwise.
-    const Eigen::Matrix4f vp = render::camera_view_projection(corridor_pose(), intrinsics(width_));
-    glUniformMatrix4fv(glGetUniformLocation(program_.id(), "u_view_projection"), 1, GL_FALSE, vp.data());
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_CULL_FACE);
-    glFrontFace(GL_CW);
-    glViewport(0, 0, width_, height_);
-  }
-  ~BareOsmesa() {
-    make_current();
-    program_.reset();
-    vao_.reset();
-    vbo_.reset();
-    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-    OSMesaDestroyContext(context_);
-  }
-  void make_current() { OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_); }
-  void frame() {
-    glClearColor(0.3f, 0.3f, 0.32f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels_.data());
-  }
-  [[nodiscard]] const std::vector<std::uint8_t>& pixels() const { return pixels_; }
+  explicit BareOsmesa(int width) : frame_(office(), intrinsics(width), corridor_pose()) {}
+  void frame() { frame_.frame(); }
+  [[nodiscard]] const std::vector<std::uint8_t>& pixels() const { return frame_.pixels(); }
 
  private:
-  int width_, height_;
-  OSMesaContext context_ = nullptr;
-  std::vector<std::uint8_t> buffer_, pixels_;
-  render::Program program_;
-  render::VertexArray vao_;
-  render::Buffer vbo_;
-  GLsizei vertex_count_ = 0;
+  render::BareFrame frame_;
 };
 
 void BM_BareOsmesa(benchmark::State& state) {

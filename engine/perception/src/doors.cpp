@@ -180,26 +180,32 @@ int lowest_row(const cv::Mat& labels, const cv::Rect& box, int label, int c0, in
   return box.y + box.height;
 }
 
-// The largest 8-connected blob of class bit `bit` in s.bits.
+// The largest 8-connected blob of class bit `bit` in s.bits. The labelling runs on the bounding
+// box of the class's pixels only: the same blobs, in the same raster order, with the centroid
+// rebuilt from OpenCV's integer column sum so it equals a whole-frame labelling's to the bit.
 Blob largest_blob(Scratch& s, int bit) {
   cv::bitwise_and(s.bits, cv::Scalar(bit), s.mask);
-  const int n = cv::connectedComponentsWithStats(s.mask, s.labels, s.stats, s.centroids, 8, CV_32S);
+  const cv::Rect roi = cv::boundingRect(s.mask);
+  const int n = cv::connectedComponentsWithStats(s.mask(roi), s.labels, s.stats, s.centroids, 8, CV_32S);
   Blob best;
+  cv::Rect local;
   for (int i = 1; i < n; ++i) {
     const int area = s.stats.at<int>(i, cv::CC_STAT_AREA);
     if (area > best.area) {
       best.area = area;
-      best.box = cv::Rect(s.stats.at<int>(i, cv::CC_STAT_LEFT), s.stats.at<int>(i, cv::CC_STAT_TOP),
-                          s.stats.at<int>(i, cv::CC_STAT_WIDTH), s.stats.at<int>(i, cv::CC_STAT_HEIGHT));
-      best.cx = s.centroids.at<double>(i, 0);
+      local = cv::Rect(s.stats.at<int>(i, cv::CC_STAT_LEFT), s.stats.at<int>(i, cv::CC_STAT_TOP),
+                       s.stats.at<int>(i, cv::CC_STAT_WIDTH), s.stats.at<int>(i, cv::CC_STAT_HEIGHT));
+      const auto column_sum = static_cast<long long>(std::llround(s.centroids.at<double>(i, 0) * area));
+      best.cx = static_cast<double>(column_sum + static_cast<long long>(area) * roi.x) / area;
       best.label = i;
     }
   }
   if (best.area > 0) {
+    best.box = local + roi.tl();
     // The outer tenth of the box's columns (at least one) on each side.
-    const int k = std::max(1, best.box.width / 10);
-    best.bottom_left = lowest_row(s.labels, best.box, best.label, best.box.x, best.box.x + k);
-    best.bottom_right = lowest_row(s.labels, best.box, best.label, best.box.x + best.box.width - k, best.box.x + best.box.width);
+    const int k = std::max(1, local.width / 10);
+    best.bottom_left = roi.y + lowest_row(s.labels, local, best.label, local.x, local.x + k);
+    best.bottom_right = roi.y + lowest_row(s.labels, local, best.label, local.x + local.width - k, local.x + local.width);
   }
   return best;
 }

@@ -1,5 +1,6 @@
 #include "officebot/sim/delivery.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -121,11 +122,24 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
   bool door_closed_reported = false;
   bool was_held = parts.robot.gripper().held >= 0;
 
+  if (config.camera_every < 1) throw std::invalid_argument("camera_every must be at least 1");
+  perception::Findings findings;
+  // Phase times (config.profile): lap(p) adds the time since the last lap to phase p.
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point lap_start;
+  const auto lap = [&](StepProfile::Phase p) {
+    if (config.profile == nullptr) return;
+    const Clock::time_point now = Clock::now();
+    config.profile->seconds[p] += std::chrono::duration<double>(now - lap_start).count();
+    lap_start = now;
+  };
+
   for (long step = 1; step <= config.max_steps; ++step) {
+    if (config.profile != nullptr) lap_start = Clock::now();
     DeliveryRecord rec;
     rec.step = step;
     perception::SensorInput in;
-    perception::Findings findings;
+    const bool framed = (step - 1) % config.camera_every == 0;
     // Sense.
     {
       in.ir = parts.robot.read_ir(ir_noise);
@@ -135,13 +149,20 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
       in.grip_closed = g.closed;
       in.object_present = g.object_present;
       in.odometry = parts.robot.odometry();
-      parts.camera.capture_into(parts.world.scene(), parts.robot.camera_pose(), model.camera, frame);
+      lap(StepProfile::Sensors);
+      if (framed) {
+        parts.camera.capture_into(parts.world.scene(), parts.robot.camera_pose(), model.camera, frame);
+        if (config.profile != nullptr) ++config.profile->frames;
+      }
+      lap(StepProfile::Camera);
     }
     // Perceive.
     {
-      findings = parts.detector.detect(frame);
+      if (framed) findings = parts.detector.detect(frame);
+      lap(StepProfile::Detect);
       in.findings = &findings;
       parts.perceiver.update(in);
+      lap(StepProfile::Perceive);
     }
     // Check: does the active module's goal hold? The source answers what runs now.
     bool finished = false;
@@ -182,18 +203,22 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
         parts.perceiver.update(in);
       }
     }
+    lap(StepProfile::Check);
     // Decide.
     const behaviour::Decision& decision = parts.modules.step(parts.perceiver.propositions());
     result.selection_work += decision.work;
+    lap(StepProfile::Networks);
     // Act.
     rec.command = finished ? MotorCommand{}
                            : parts.primitives.execute(decision.action, {in.ir, in.light, parts.perceiver.percept()});
     rec.command.apply(parts.robot);
+    lap(StepProfile::Act);
     // Physics.
     {
       parts.world.step();
       parts.robot.after_step();
     }
+    lap(StepProfile::Physics);
     // Record.
     {
       rec.time = parts.world.time();
@@ -235,6 +260,8 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
       result.path_module.push_back(active ? static_cast<int>(result.modules.size()) - 1 : -1);
       for (DeliveryObserver* o : observers) o->on_step(rec);
     }
+    lap(StepProfile::Record);
+    if (config.profile != nullptr) ++config.profile->steps;
     result.steps = step;
     result.final_pose = rec.pose;
     if (finished) {

@@ -14,6 +14,7 @@
 ///   record    -> observers see the step; nothing above writes a file
 ///
 /// The true pose is used only for the record and to judge success, never for the propositions.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <ostream>
@@ -104,9 +105,35 @@ struct DeliveryTask {
   int to = 0;                          ///< destination room (delivered under its light)
 };
 
+/// Where the time of the control steps goes (`officebot bench`): wall seconds per phase, summed
+/// over the steps, measured with std::chrono::steady_clock at the phases' borders.
+struct StepProfile {
+  enum Phase : std::uint8_t {
+    Sensors,     ///< IR and light rays, gripper, odometry
+    Camera,      ///< the camera frame: draw and read-back (CameraPort::capture_into)
+    Detect,      ///< DoorDetector::detect (OpenCV)
+    Perceive,    ///< Perceiver::update: the propositions
+    Check,       ///< the sub-goal check (with a planner: Planner::check)
+    Networks,    ///< ModuleSet::step: the behaviour networks and arbitration
+    Act,         ///< the motor primitive
+    Physics,     ///< World::step (4 Bullet sub-steps) and the robot's bookkeeping
+    Record,      ///< the step's record and the observers (trace, video)
+    kPhases
+  };
+  static constexpr std::array<const char*, kPhases> kNames{"sensors", "camera", "detect", "perceive", "check",
+                                                           "networks", "act", "physics", "record"};
+  std::array<double, kPhases> seconds{};
+  long steps = 0;
+  long frames = 0;  ///< camera frames taken
+};
+
 struct DeliveryConfig {
   long max_steps = 12000;              ///< step cap (32 ms each: 6.4 simulated minutes)
   std::uint64_t seed = 1;              ///< every random stream derives from it ("ir", "light")
+  /// A camera frame (and door detection) every this many steps, from the first; between frames
+  /// perception reads the last frame's findings. 1 (every step) is the paper's setting.
+  int camera_every = 1;
+  StepProfile* profile = nullptr;      ///< when set, the phases' times are added to it
 };
 
 /// Everything known about one step, for observers; valid during on_step only.

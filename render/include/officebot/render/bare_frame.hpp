@@ -1,0 +1,35 @@
+#pragma once
+/// \file The bare limit the camera is measured against (`officebot bench`, tests/bench): raw
+/// OSMesa drawing the office's meshes at a camera's size with nothing of the camera's own — its
+/// own context drawing into the OSMesa buffer, every part's triangles in one buffer, a minimal
+/// shader, one draw call, depth test and back-face culling like the camera, glReadPixels in RGBA.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "officebot/robot/camera.hpp"
+#include "officebot/world/office.hpp"
+
+namespace officebot::render {
+
+class BareFrame {
+ public:
+  /// Makes its own OSMesa context (core 3.3) of the intrinsics' size, looking from `camera_to_world`.
+  BareFrame(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics,
+            const Eigen::Isometry3d& camera_to_world);
+  ~BareFrame();
+  BareFrame(const BareFrame&) = delete;
+  BareFrame& operator=(const BareFrame&) = delete;
+
+  /// Clear, draw, read back (RGBA). Makes the context current first.
+  void frame();
+  [[nodiscard]] const std::vector<std::uint8_t>& pixels() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace officebot::render

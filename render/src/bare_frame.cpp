@@ -1,0 +1,95 @@
+#include "officebot/render/bare_frame.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include "officebot/render/camera.hpp"
+#include "officebot/render/gl_api.hpp"
+#include "officebot/render/gl_objects.hpp"
+
+namespace officebot::render {
+
+struct BareFrame::Impl {
+  int width = 0, height = 0;
+  OSMesaContext context = nullptr;
+  std::vector<std::uint8_t> buffer, pixels;
+  Program program;
+  VertexArray vao;
+  Buffer vbo;
+  GLsizei vertex_count = 0;
+
+  void make_current() {
+    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+      throw std::runtime_error("OSMesaMakeCurrent failed for the bare frame");
+    }
+  }
+};
+
+BareFrame::BareFrame(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics,
+                     const Eigen::Isometry3d& camera_to_world)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  if (std::getenv("LP_NUM_THREADS") == nullptr) ::setenv("LP_NUM_THREADS", "0", 0);
+  m.width = intrinsics.width;
+  m.height = intrinsics.height;
+  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  m.context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (m.context == nullptr) throw std::runtime_error("OSMesaCreateContextAttribs failed for the bare frame");
+  m.buffer.resize(static_cast<std::size_t>(m.width) * static_cast<std::size_t>(m.height) * 4);
+  m.pixels.resize(m.buffer.size());
+  m.make_current();
+  std::vector<float> positions;
+  for (const auto& part : office.parts) {
+    for (std::uint32_t i : part.indices) {
+      for (int k = 0; k < 3; ++k) positions.push_back(part.positions[i][k]);
+    }
+  }
+  m.vertex_count = static_cast<GLsizei>(positions.size() / 3);
+  m.program = build_program("bare", R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_view_projection;
+void main() { gl_Position = u_view_projection * vec4(a_position, 1.0); })",
+                            R"(#version 330 core
+out vec4 o_colour;
+void main() { o_colour = vec4(0.8, 0.3, 0.2, 1.0); })");
+  m.vao = VertexArray::create();
+  m.vbo = Buffer::create();
+  glBindVertexArray(m.vao.id());
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo.id());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glUseProgram(m.program.id());
+  // The camera's projection is mirrored (top row first): front faces are clockwise.
+  const Eigen::Matrix4f vp = camera_view_projection(camera_to_world, intrinsics);
+  glUniformMatrix4fv(glGetUniformLocation(m.program.id(), "u_view_projection"), 1, GL_FALSE, vp.data());
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  glFrontFace(GL_CW);
+  glViewport(0, 0, m.width, m.height);
+}
+
+BareFrame::~BareFrame() {
+  Impl& m = *impl_;
+  if (m.context == nullptr) return;
+  m.make_current();
+  m.program.reset();
+  m.vao.reset();
+  m.vbo.reset();
+  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  OSMesaDestroyContext(m.context);
+}
+
+void BareFrame::frame() {
+  Impl& m = *impl_;
+  m.make_current();
+  glClearColor(0.3f, 0.3f, 0.32f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDrawArrays(GL_TRIANGLES, 0, m.vertex_count);
+  glReadPixels(0, 0, m.width, m.height, GL_RGBA, GL_UNSIGNED_BYTE, m.pixels.data());
+}
+
+const std::vector<std::uint8_t>& BareFrame::pixels() const { return impl_->pixels; }
+
+}  // namespace officebot::render
