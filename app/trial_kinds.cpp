@@ -259,6 +259,13 @@ struct ParamCheck {
     return v;
   }
 
+  // camera_every: a camera frame every this many steps.
+  void camera_every() const {
+    if (!p["camera_every"]) return;
+    const long v = doc.integer(p, "camera_every");
+    if (v < 1 || v > 1000) doc.fail(p["camera_every"], "camera_every: expected an integer in 1..1000");
+  }
+
   // start, start_area, start_jitter.
   void start(const ValidationCache::Entry& entry) const {
     const world::OfficeModel& office = entry.loaded->office;
@@ -467,7 +474,7 @@ class DeliveryKind final : public lab::TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"from", "to", "start", "start_area", "start_jitter", "max_steps", "trace", "video", "video_every",
-                       "modules", "perception", "activation", "network"});
+                       "camera_every", "modules", "perception", "activation", "network"});
     const ParamCheck c{doc, p, e, "delivery"};
     const auto& entry = c.episode(cache_, *offices_);
     const world::OfficeModel& office = entry.loaded->office;
@@ -493,6 +500,7 @@ class DeliveryKind final : public lab::TrialKind {
     }
     c.start(entry);
     (void)c.max_steps(12000);
+    c.camera_every();
     (void)doc.boolean_or(p, "trace", false);
     c.video();
   }
@@ -524,6 +532,7 @@ class DeliveryKind final : public lab::TrialKind {
     sim::DeliveryConfig config;
     config.max_steps = p.value("max_steps", 12000L);
     config.seed = t.seed;
+    config.camera_every = p.value("camera_every", 1);
 
     lab::TrialResult out;
     TraceFile trace(t.run_dir / "trace.csv", p.value("trace", false));
@@ -604,8 +613,8 @@ class TasksKind final : public lab::TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"tasks", "adjustment", "switch_slack_steps", "deadline_unit_steps", "start", "start_area",
-                       "start_jitter", "max_steps", "trace", "video", "video_every", "modules", "perception", "activation",
-                       "network"});
+                       "start_jitter", "max_steps", "trace", "video", "video_every", "camera_every", "modules", "perception",
+                       "activation", "network"});
     const ParamCheck c{doc, p, e, "tasks"};
     c.need_asset("planner", "a planner settings file");
     c.need_asset("library", "a behaviour library file");
@@ -629,6 +638,7 @@ class TasksKind final : public lab::TrialKind {
     (void)doc.number_in_or(p, "deadline_unit_steps", 1, 1e9, 1);
     c.start(entry);
     (void)c.max_steps(30000);
+    c.camera_every();
     (void)doc.boolean_or(p, "trace", false);
     c.video();
   }
@@ -662,6 +672,7 @@ class TasksKind final : public lab::TrialKind {
     sim::DeliveryConfig config;
     config.max_steps = p.value("max_steps", 30000L);
     config.seed = t.seed;
+    config.camera_every = p.value("camera_every", 1);
 
     lab::TrialResult out;
     const bool traced = p.value("trace", false);

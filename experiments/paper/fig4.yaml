@@ -53,3 +53,6 @@ figures:
     title: "Fig. 4(a): module timeline"
     variant: 2to1
     run: 0
+discussion: |
+  - The paper shows the trajectories only. Ours are drawn over the top-down render of the built-in
+    office, coloured by the active sub-goal, with the step counts in the tables above.

@@ -78,3 +78,14 @@ figures:
     variant: adjustment
     run: median
     colour_by: module
+discussion: |
+  - Absolute steps are several times the paper's. Our step is 32 ms and the simulated Khepera II
+    drives at most 0.15 m/s (docs/robot.md); the behaviours cruise at 0.04-0.05 m/s, so the 1.6 m
+    corridor alone takes about 1,000 steps. The paper's Webots step length and speeds are not
+    given, so only ratios compare.
+  - The paper reports every episode complete. Ours can give a task up (the planner's budgets,
+    docs/planner.md) or reach the step cap when the reactive level loses its door, mostly when
+    leaving a room it did not enter by a tracked door; such runs count at their end step, which
+    raises both means. The outcomes table gives the counts.
+  - The reduction is a paired comparison over 30 seeds (start jitter and sensor noise); the paper
+    gives one run per variant and no interval.

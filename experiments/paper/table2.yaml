@@ -57,3 +57,11 @@ figures:
     title: "Fig. 5(b): the run with the fewest steps"
     run: min
     colour_by: module
+discussion: |
+  - Absolute steps are several times the paper's. Our step is 32 ms and the simulated Khepera II
+    drives at most 0.15 m/s (docs/robot.md); the behaviours cruise at 0.04-0.05 m/s, so the 1.6 m
+    corridor alone takes about 1,000 steps. The paper's Webots step length and speeds are not
+    given, so only ratios compare.
+  - Our random starts include rooms with any heading; a delivery that starts inside a room must
+    first find its way out by colour. Corridor starts succeed far more often (docs/episode.md, the
+    24 pairs). Failures count at the 12,000-step cap, so the maximum is the cap whenever one fails.

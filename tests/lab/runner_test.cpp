@@ -31,6 +31,23 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
 
 bool is_png(const fs::path& p) { return read_file(p).substr(0, 8) == "\x89PNG\r\n\x1a\n"; }
 
+TEST(Runner, TheDiscussionFollowsItsExperimentInBothReports) {
+  const auto dir = scratch("runner_discussion");
+  const auto file = test::table1_experiment(dir, 2, 0.2,
+                                            "discussion: |\n  Our steps are longer.\n\n  - first reason\n"
+                                            "    continued\n  - second <reason>\n");
+  (void)test::run(file, dir / "out", 1);
+  const std::string md = read_file(dir / "out/report.md");
+  const auto heading = md.find("**Where ours differ from the paper, and why**\n\nOur steps are longer.\n\n- first reason\n");
+  ASSERT_NE(heading, std::string::npos) << md;
+  EXPECT_LT(md.find("figures/timeline.png"), heading);  // after the experiment's figures
+  EXPECT_LT(heading, md.find("## Provenance"));
+  const std::string html = read_file(dir / "out/report.html");
+  EXPECT_NE(html.find("<h3>Where ours differ from the paper, and why</h3>\n<p>Our steps are longer.</p>\n"
+                      "<ul>\n<li>first reason continued</li>\n<li>second &lt;reason&gt;</li>\n</ul>\n"),
+            std::string::npos);
+}
+
 TEST(Runner, ARunWritesEveryExpectedFile) {
   const auto dir = scratch("runner_files");
   const auto file = test::table1_experiment(dir, 5);

@@ -80,7 +80,7 @@ TEST(Spec, EveryErrorNamesItsPlace) {
             "x.yaml:1:1: an experiment file needs a 'kind' (what each trial runs) or an 'include' list");
   EXPECT_EQ(error_of("key", good_head() + "repetition: 3\n"),
             "x.yaml:16:1: unknown key 'repetition' (expected one of: format, name, description, include, office, robot, "
-            "modules, planner, library, kind, params, variants, sweep, seed, repetitions, paper, tables, figures)");
+            "modules, planner, library, kind, params, variants, sweep, seed, repetitions, paper, tables, figures, discussion)");
   EXPECT_EQ(error_of("param", good_head() + "  jiter: 0.1\n"),
             "x.yaml:16:3: unknown key 'jiter' (expected one of: tasks, rooms, travel, fetch_steps, deliver_steps, "
             "start_room, jitter, max_steps, adjustment, switch_slack_steps, deadline_unit_steps, trace, order)");

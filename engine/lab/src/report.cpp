@@ -181,6 +181,47 @@ std::string base64(std::string_view bytes) {
   return out;
 }
 
+namespace {
+
+// A discussion's markdown as HTML: paragraphs split on blank lines; a paragraph whose lines all
+// start with "- " is a list (continuation lines indented by two spaces join their item).
+std::string discussion_html(const std::string& text) {
+  std::vector<std::vector<std::string>> paragraphs(1);
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.find_first_not_of(' ') == std::string::npos) {
+      if (!paragraphs.back().empty()) paragraphs.emplace_back();
+      continue;
+    }
+    paragraphs.back().push_back(line);
+  }
+  std::string out;
+  for (const auto& p : paragraphs) {
+    if (p.empty()) continue;
+    if (p.front().rfind("- ", 0) == 0) {
+      out += "<ul>\n";
+      std::string item;
+      for (const auto& line : p) {
+        if (line.rfind("- ", 0) == 0) {
+          if (!item.empty()) out += "<li>" + esc(item) + "</li>\n";
+          item = line.substr(2);
+        } else {
+          item += " " + line.substr(line.find_first_not_of(' '));
+        }
+      }
+      if (!item.empty()) out += "<li>" + esc(item) + "</li>\n";
+      out += "</ul>\n";
+    } else {
+      std::string joined;
+      for (const auto& line : p) joined += (joined.empty() ? "" : " ") + line;
+      out += "<p>" + esc(joined) + "</p>\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 void write_report(const fs::path& dir, const Registry& registry) {
   const fs::path results_file = dir / "results.json";
   if (!fs::exists(results_file)) throw std::runtime_error(results_file.string() + " does not exist: no complete run here");
@@ -244,6 +285,10 @@ void write_report(const fs::path& dir, const Registry& registry) {
         md << "**Figure " << f.id << " could not be drawn:** " << error << "\n\n";
         ht << "<p class=\"error\">Figure " << esc(f.id) << " could not be drawn: " << esc(error) << "</p>\n";
       }
+    }
+    if (!e.discussion.empty()) {
+      md << "**Where ours differ from the paper, and why**\n\n" << e.discussion << (e.discussion.back() == '\n' ? "\n" : "\n\n");
+      ht << "<h3>Where ours differ from the paper, and why</h3>\n" << discussion_html(e.discussion);
     }
     ht << "</section>\n";
   }

@@ -70,7 +70,7 @@ struct Loader {
     const YAML::Node& root = doc.root();
     doc.expect_map(root, {"format", "name", "description", "include", "office", "robot", "modules", "planner",
                           "library", "kind", "params", "variants", "sweep", "seed", "repetitions", "paper", "tables",
-                          "figures"});
+                          "figures", "discussion"});
     doc.expect_format(kFormat, 1);
     const bool top = stack.size() == 1;
     const std::string name = doc.string_or(root, "name", file.stem().string());
@@ -113,6 +113,7 @@ struct Loader {
     }
     experiment_owner[e.name] = doc.file();
     e.description = doc.string_or(root, "description", "");
+    e.discussion = doc.string_or(root, "discussion", "");
     e.file = relative(file);
     e.folder = doc.folder();
     for (const auto& key : kAssetKeys) {
@@ -438,6 +439,7 @@ json Plan::to_json() const {
     json x;
     x["name"] = e.name;
     x["description"] = e.description;
+    if (!e.discussion.empty()) x["discussion"] = e.discussion;
     x["file"] = e.file;
     x["kind"] = e.kind;
     x["seed"] = e.seed;
@@ -471,6 +473,7 @@ Plan Plan::from_json(const json& j) {
     Experiment e;
     e.name = x.at("name").get<std::string>();
     e.description = x.value("description", "");
+    e.discussion = x.value("discussion", "");
     e.file = x.value("file", "");
     e.kind = x.at("kind").get<std::string>();
     e.seed = x.at("seed").get<std::uint64_t>();

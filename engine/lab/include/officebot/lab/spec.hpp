@@ -66,6 +66,9 @@ struct FileHash {
 struct Experiment {
   std::string name;
   std::string description;
+  /// Where ours differ from the paper and why (markdown: paragraphs, "- " lists), printed after
+  /// the experiment's tables and figures. Reasons only: the numbers are in the tables.
+  std::string discussion;
   /// The file it came from, relative to the top file's folder; `folder` is where its relative
   /// paths are resolved (absolute or relative to the working directory).
   std::string file;
