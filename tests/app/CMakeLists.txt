@@ -1,7 +1,7 @@
 # Runs the officebot binary as a user would.
 officebot_add_test(officebot_app_test
   SOURCES cli_test.cpp
-  LIBS officebot::render)
+  LIBS officebot::render nlohmann_json::nlohmann_json)
 target_include_directories(officebot_app_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(officebot_app_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
 add_dependencies(officebot_app_test officebot)

@@ -3,6 +3,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 #include "officebot/render/png.hpp"
@@ -26,6 +30,42 @@ Outcome officebot(const std::string& args) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// officebot bench --quick: every phase of the control step is measured and the bare limits sit
+// beside the camera, detection and physics phases (the figures themselves are not asserted:
+// speed is the bench's business, never a test's).
+TEST(Cli, BenchMeasuresEveryPhaseBesideItsBareLimit) {
+  const auto dir = test::scratch("bench_cli");
+  const auto json_file = dir / "bench.json";
+  const Outcome r = officebot("bench --quick --no-throughput --json " + json_file.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(test::read_file(json_file));
+  EXPECT_EQ(j.at("format"), "officebot-bench/1");
+  std::map<std::string, nlohmann::json> rows;
+  for (const auto& row : j.at("rows")) rows[row.at("what").get<std::string>()] = row;
+  for (const char* phase : {"sensors", "camera", "detect", "perceive", "check", "networks", "act", "physics", "record"}) {
+    const auto it = rows.find(std::string("phase ") + phase);
+    ASSERT_NE(it, rows.end()) << phase;
+    EXPECT_GT(it->second.at("value").get<double>(), 0.0) << phase;
+  }
+  for (const char* limited : {"phase camera", "phase detect", "phase physics", "whole step (wall / steps)"}) {
+    EXPECT_GT(rows.at(limited).at("limit_value").get<double>(), 0.0) << limited;
+    EXPECT_NEAR(rows.at(limited).at("ratio").get<double>(),
+                rows.at(limited).at("value").get<double>() / rows.at(limited).at("limit_value").get<double>(), 1e-9);
+  }
+  for (const char* rate : {"camera 80x60 every step", "camera 160x120 every step", "camera 320x240 every step",
+                           "camera 160x120 every 4th step"}) {
+    ASSERT_TRUE(rows.count(rate)) << rate;
+    EXPECT_GT(rows.at(rate).at("value").get<double>(), 0.0) << rate;
+  }
+  // Four synthetic networks of 10 to 10,000 behaviours, each measured.
+  int networks = 0;
+  for (const auto& [what, row] : rows) {
+    if (what.rfind("flat network of ", 0) == 0) networks += row.at("value").get<double>() > 0 ? 1 : 0;
+  }
+  EXPECT_EQ(networks, 4);
+  EXPECT_NE(r.output.find("[control step"), std::string::npos) << r.output;
 }
 
 TEST(Cli, TwoDrivesWithTheSameSeedWriteByteIdenticalTraces) {

@@ -28,31 +28,48 @@ inline const Assets& assets() {
   return a;
 }
 
+/// The parts of one episode from a start pose of the office, each fresh: for tests that call
+/// run_delivery or run_tasks themselves (with their own camera port or config).
+struct Rig {
+  world::World world{assets().office};
+  robot::Robot robot;
+  render::OsmesaCamera camera{assets().office};
+  perception::DoorDetector detector{assets().office, assets().khepera.camera, assets().perception.detector};
+  perception::Perceiver perceiver{assets().modules.vocabulary(), assets().khepera, assets().perception};
+  behaviour::ModuleSet modules = assets().modules;  // copies share the model, own their state
+  MotorPrimitives primitives{modules.vocabulary().primitives, assets().khepera};
+
+  explicit Rig(const std::string& start = "corridor") : robot(assets().khepera, world, pose_of(start)) {}
+  /// The episode's parts with `goals`, seen through `port` (default: the OSMesa camera).
+  DeliveryParts parts(SubGoalSource& goals, robot::CameraPort* port = nullptr) {
+    return {world, robot, port != nullptr ? *port : camera, detector, perceiver, modules, primitives, goals};
+  }
+
+ private:
+  static robot::Pose2 pose_of(const std::string& start) {
+    const auto* s = assets().office.start(start);
+    return {s->pose.x(), s->pose.y(), s->pose.z()};
+  }
+};
+
 struct Run {
   DeliveryResult result;
   std::string trace;
 };
 
 /// One delivery from `start` (a start pose name of the office) with its own world and camera.
-inline Run deliver(int from, int to, std::uint64_t seed, long max_steps, const std::string& start = "corridor") {
-  const Assets& a = assets();
-  const auto* s = a.office.start(start);
-  world::World world(a.office);
-  robot::Robot robot(a.khepera, world, {s->pose.x(), s->pose.y(), s->pose.z()});
-  render::OsmesaCamera camera(a.office);
-  const perception::DoorDetector detector(a.office, a.khepera.camera, a.perception.detector);
-  perception::Perceiver perceiver(a.modules.vocabulary(), a.khepera, a.perception);
-  behaviour::ModuleSet modules = a.modules;  // copies share the model, own their state
-  const MotorPrimitives primitives(modules.vocabulary().primitives, a.khepera);
+inline Run deliver(int from, int to, std::uint64_t seed, long max_steps, const std::string& start = "corridor",
+                   StepProfile* profile = nullptr) {
+  Rig rig(start);
   FixedSubGoals goals = FixedSubGoals::delivery(from, to);
   std::ostringstream text;
   DeliveryCsvTrace trace(text);
   DeliveryConfig config;
   config.seed = seed;
   config.max_steps = max_steps;
+  config.profile = profile;
   Run run;
-  run.result = run_delivery({world, robot, camera, detector, perceiver, modules, primitives, goals}, {from, to}, config,
-                            {&trace});
+  run.result = run_delivery(rig.parts(goals), {from, to}, config, {&trace});
   run.trace = text.str();
   return run;
 }
@@ -65,26 +82,18 @@ struct PlannedRun {
 /// A task file's text through the shipped planner in one episode from the corridor start
 /// (`adjustment` overrides the planner file's switch).
 inline PlannedRun run_tasks_text(const std::string& text, std::uint64_t seed, long max_steps, bool adjustment = true) {
-  const Assets& a = assets();
-  const auto* s = a.office.start("corridor");
-  world::World world(a.office);
-  robot::Robot robot(a.khepera, world, {s->pose.x(), s->pose.y(), s->pose.z()});
-  render::OsmesaCamera camera(a.office);
-  const perception::DoorDetector detector(a.office, a.khepera.camera, a.perception.detector);
-  perception::Perceiver perceiver(a.modules.vocabulary(), a.khepera, a.perception);
-  behaviour::ModuleSet modules = a.modules;
-  const MotorPrimitives primitives(modules.vocabulary().primitives, a.khepera);
+  Rig rig;
   planner::PlannerSettings settings = planner::PlannerSettings::load(officebot::test::asset("library/planner.yaml"));
   settings.adjustment = adjustment;
   planner::Planner plan(settings, planner::BehaviourLibrary::load(officebot::test::asset("library/library.yaml")),
                         {1, 2, 3, 4});
   const planner::TaskFile tasks = planner::TaskFile::parse(text, "inline.yaml");
-  PlannerSubGoals goals(plan, tasks, world, robot);
+  PlannerSubGoals goals(plan, tasks, rig.world, rig.robot);
   DeliveryConfig config;
   config.seed = seed;
   config.max_steps = max_steps;
   PlannedRun run;
-  run.result = run_tasks({world, robot, camera, detector, perceiver, modules, primitives, goals}, goals, config);
+  run.result = run_tasks(rig.parts(goals), goals, config);
   run.log = goals.log();
   return run;
 }

@@ -122,25 +122,60 @@ TEST(Delivery, EachRecordCarriesItsStepsCameraFrameAndTheLastIsMarked) {
    private:
     const Recording& camera_;
   };
-  const test::Assets& a = test::assets();
-  const auto* s = a.office.start("corridor");
-  world::World world(a.office);
-  robot::Robot robot(a.khepera, world, {s->pose.x(), s->pose.y(), s->pose.z()});
-  render::OsmesaCamera osmesa(a.office);
-  Recording camera(osmesa);
-  const perception::DoorDetector detector(a.office, a.khepera.camera, a.perception.detector);
-  perception::Perceiver perceiver(a.modules.vocabulary(), a.khepera, a.perception);
-  behaviour::ModuleSet modules = a.modules;
-  const MotorPrimitives primitives(modules.vocabulary().primitives, a.khepera);
+  test::Rig rig;
+  Recording camera(rig.camera);
   FixedSubGoals goals = FixedSubGoals::delivery(2, 1);
   DeliveryConfig config;
   config.max_steps = 40;
   Check check(camera);
-  const DeliveryResult r =
-      run_delivery({world, robot, camera, detector, perceiver, modules, primitives, goals}, {2, 1}, config, {&check});
+  const DeliveryResult r = run_delivery(rig.parts(goals, &camera), {2, 1}, config, {&check});
   EXPECT_EQ(r.steps, 40);
   EXPECT_EQ(check.same, 40);
   EXPECT_EQ(check.lasts, std::vector<long>{40});
+}
+
+TEST(Delivery, AProfiledRunIsTheSameRunWithEachPhaseTimed) {
+  const test::Run plain = test::deliver(4, 3, 7, 300);
+  StepProfile profile;
+  const test::Run timed = test::deliver(4, 3, 7, 300, "corridor", &profile);
+  EXPECT_EQ(timed.trace, plain.trace);
+  EXPECT_EQ(profile.steps, 300);
+  EXPECT_EQ(profile.frames, 300);
+  // Every phase took time; the camera frame and the physics take more than the decision.
+  for (std::size_t p = 0; p < StepProfile::kPhases; ++p) EXPECT_GT(profile.seconds[p], 0.0) << StepProfile::kNames[p];
+  EXPECT_GT(profile.seconds[StepProfile::Camera], profile.seconds[StepProfile::Networks]);
+}
+
+TEST(Delivery, TheCameraEveryKthStepLooksOnceInKSteps) {
+  class Counting final : public robot::CameraPort {
+   public:
+    explicit Counting(robot::CameraPort& inner) : inner_(inner) {}
+    Image capture(const world::SceneState& scene, const Eigen::Isometry3d& pose, const robot::CameraIntrinsics& k) override {
+      ++captures;
+      return inner_.capture(scene, pose, k);
+    }
+    int captures = 0;
+
+   private:
+    robot::CameraPort& inner_;
+  };
+  for (const int every : {1, 4, 7}) {
+    test::Rig rig;
+    Counting camera(rig.camera);
+    FixedSubGoals goals = FixedSubGoals::delivery(2, 1);
+    DeliveryConfig config;
+    config.max_steps = 100;
+    config.camera_every = every;
+    const DeliveryResult r = run_delivery(rig.parts(goals, &camera), {2, 1}, config);
+    EXPECT_EQ(r.steps, 100);
+    // Frames at steps 1, 1 + k, 1 + 2k, ...: ceil(100 / k).
+    EXPECT_EQ(camera.captures, (100 + every - 1) / every) << every;
+  }
+  test::Rig rig;
+  FixedSubGoals goals = FixedSubGoals::delivery(2, 1);
+  DeliveryConfig bad;
+  bad.camera_every = 0;
+  EXPECT_THROW((void)run_delivery(rig.parts(goals), {2, 1}, bad), std::invalid_argument);
 }
 
 }  // namespace
