@@ -425,10 +425,15 @@ void run_bench(const BenchArgs& a) {
           std::string("phase ") + sim::StepProfile::kNames[p], us, "us", "", 0, ""};
     if (p == sim::StepProfile::Camera) r.limit = "bare OSMesa 160x120", r.limit_value = bare_gl[1];
     if (p == sim::StepProfile::Detect) r.limit = "bare OpenCV (table)", r.limit_value = bare_cv_table;
-    if (p == sim::StepProfile::Physics) r.limit = "bare Bullet 32 ms step + 16 rays", r.limit_value = bare_bullet;
     add(r);
   }
   const std::string step_section = rows.back().section;
+  // Our Bullet work is the sensors' 16 rays and the physics' 4 sub-steps: together against the bare
+  // step (one sub-step) with the same 16 rays.
+  const double bullet_us = (ep.profile.seconds[sim::StepProfile::Sensors] + ep.profile.seconds[sim::StepProfile::Physics]) /
+                           static_cast<double>(ep.steps) * 1e6;
+  add({step_section, "sensors + physics (Bullet: 16 rays, 4 sub-steps)", bullet_us, "us",
+       "bare Bullet 32 ms step + 16 rays", bare_bullet, ""});
   const double bare_sum = bare_bullet + bare_gl[1] + bare_cv_table;
   add({step_section, "whole step (wall / steps)", per_step, "us", "sum of bare Bullet + OSMesa + OpenCV", bare_sum,
        "phases add up to " + number(phases_sum) + " us"});

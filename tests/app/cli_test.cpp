@@ -49,7 +49,8 @@ TEST(Cli, BenchMeasuresEveryPhaseBesideItsBareLimit) {
     ASSERT_NE(it, rows.end()) << phase;
     EXPECT_GT(it->second.at("value").get<double>(), 0.0) << phase;
   }
-  for (const char* limited : {"phase camera", "phase detect", "phase physics", "whole step (wall / steps)"}) {
+  for (const char* limited : {"phase camera", "phase detect", "sensors + physics (Bullet: 16 rays, 4 sub-steps)",
+                              "whole step (wall / steps)"}) {
     EXPECT_GT(rows.at(limited).at("limit_value").get<double>(), 0.0) << limited;
     EXPECT_NEAR(rows.at(limited).at("ratio").get<double>(),
                 rows.at(limited).at("value").get<double>() / rows.at(limited).at("limit_value").get<double>(), 1e-9);
