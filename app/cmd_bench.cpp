@@ -57,6 +57,7 @@ struct BenchArgs {
   std::string out;
   bool quick = false;
   bool no_throughput = false;
+  int soak = 0;
 };
 
 // One line of the table: a measured figure and, when it has one, the bare limit it is held to.
@@ -337,6 +338,38 @@ double mpirun_seconds(const fs::path& file, const fs::path& out) {
   return seconds_since(t0);
 }
 
+// --- memory -------------------------------------------------------------------------------------
+
+// The resident set now (not the peak), MB, from /proc/self/statm.
+double resident_mb() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+// `episodes` deliveries of 300 steps in turn, as one lab worker runs its trials: one camera and
+// detector for all, a fresh world, robot, perceiver and module state each. The resident set
+// after 1, 10, 100, 1,000 ... episodes.
+std::vector<std::pair<int, double>> soak(Loaded& l, int episodes) {
+  render::OsmesaCamera camera(l.office);
+  const perception::DoorDetector detector(l.office, l.model.camera, l.perception_config.detector);
+  std::vector<std::pair<int, double>> out;
+  for (int i = 1; i <= episodes; ++i) {
+    world::World world(l.office);
+    robot::Robot robot(l.model, world, parse_pose("corridor", l.office));
+    perception::Perceiver& perceiver = l.fresh_perceiver();
+    behaviour::ModuleSet modules = l.modules;
+    sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(2, 1);
+    sim::DeliveryConfig config;
+    config.max_steps = 300;
+    config.seed = static_cast<std::uint64_t>(i);
+    (void)sim::run_delivery({world, robot, camera, detector, perceiver, modules, *l.primitives, goals}, {2, 1}, config);
+    if (i == 1 || i == 10 || i == 100 || i == 1000 || i == 10000 || i == episodes) out.emplace_back(i, resident_mb());
+  }
+  return out;
+}
+
 // --- the table ----------------------------------------------------------------------------------
 
 std::string number(double v) {
@@ -497,6 +530,13 @@ void run_bench(const BenchArgs& a) {
   std::error_code ec;
   fs::remove_all(scratch, ec);
 
+  if (a.soak > 0) {
+    const double before = resident_mb();
+    for (const auto& [done, mb] : soak(loaded, a.soak)) {
+      add({"memory", "resident set after " + std::to_string(done) + " episode(s) of 300 steps, one worker", mb, "MB", "", 0,
+           "before the soak: " + number(before) + " MB"});
+    }
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   add({"memory", "peak resident set of this process", static_cast<double>(usage.ru_maxrss) / 1024.0, "MB", "", 0, ""});
@@ -538,6 +578,8 @@ void add_bench_command(CLI::App& app) {
       "bench", "Measure every phase of the control step beside its bare limit (Bullet, OSMesa, OpenCV) in one run");
   cmd->add_flag("--quick", args->quick, "Fewer repetitions and shorter episodes (a smoke run)");
   cmd->add_flag("--no-throughput", args->no_throughput, "Skip the experiment throughput (--jobs 1/2, mpirun)");
+  cmd->add_option("--soak", args->soak, "Also run N short episodes as one worker and report the resident set after 1, 10, 100, 1000, N")
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("--json", args->json, "Also write the table as JSON to this file");
   cmd->add_option("--out", args->out, "Folder for bench.json and the network-scaling chart");
   cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->capture_default_str();
