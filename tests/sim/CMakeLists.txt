@@ -5,8 +5,8 @@ target_include_directories(officebot_sim_test PRIVATE ${PROJECT_SOURCE_DIR}/test
 
 # Real delivery episodes (Bullet + OSMesa + OpenCV + behaviour networks): 2 -> 1 and determinism.
 officebot_add_test(officebot_delivery_test
-  SOURCES delivery_test.cpp planned_test.cpp
-  LIBS officebot::sim officebot::render)
+  SOURCES delivery_test.cpp planned_test.cpp golden_trace_test.cpp
+  LIBS officebot::sim officebot::render officebot::lab)
 target_include_directories(officebot_delivery_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # All 12 ordered room pairs x 2 seeds (label "long": `ctest -L quick` skips them; CI runs all).
