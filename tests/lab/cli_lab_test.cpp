@@ -1,6 +1,8 @@
 // officebot validate / run / merge / report as a user runs them: exit codes, messages, files.
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include "cli_support.hpp"
 #include "support.hpp"
 
@@ -19,6 +21,30 @@ TEST(LabCli, ValidateDescribesTheShippedExample) {
   EXPECT_NE(r.output.find(": valid"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("1 experiment(s), 60 trial(s)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("2 variant(s) x 30 repetition(s): no-adjustment, adjustment"), std::string::npos) << r.output;
+}
+
+// tests/data/bad/: every case is refused with its place and message by validate and by run,
+// exit code 2, and run writes nothing.
+TEST(LabCli, EveryCatalogueCaseIsRefused) {
+  const fs::path bad = officebot::test::source_dir() / "tests/data/bad";
+  const YAML::Node catalogue = YAML::LoadFile((bad / "catalogue.yaml").string());
+  ASSERT_GE(catalogue["cases"].size(), 13u);
+  const auto out = scratch("labcli_catalogue") / "out";
+  for (const auto& c : catalogue["cases"]) {
+    const std::string file = c["file"].as<std::string>();
+    SCOPED_TRACE(file);
+    const std::string want = (bad / c["at"].as<std::string>()).string() + ": " + c["message"].as<std::string>();
+    const auto v = officebot("validate " + (bad / file).string());
+    EXPECT_EQ(v.code, 2) << v.output;
+    EXPECT_NE(v.output.find(want), std::string::npos) << "want: " << want << "\ngot: " << v.output;
+    if (c["then"]) {
+      EXPECT_GT(v.output.find(c["then"].as<std::string>()), v.output.find(want)) << v.output;
+    }
+    const auto r = officebot("run " + (bad / file).string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(want), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 TEST(LabCli, BadInputIsRefusedWithItsPlaceAndNothingIsWritten) {

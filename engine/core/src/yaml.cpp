@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace officebot {
 namespace {
@@ -34,12 +36,48 @@ YamlDoc YamlDoc::load(const std::filesystem::path& path) {
   return doc;
 }
 
+namespace {
+
+// Every loader walks its document, and YAML aliases make a walk revisit the node they name: nine
+// aliases of nine aliases ... ("billion laughs") make a few hundred bytes a walk of 10^9 nodes.
+// A document is refused when its walk, aliases expanded, passes kMaxNodes nodes or kMaxDepth
+// levels: officebot's files have a few thousand.
+constexpr std::size_t kMaxNodes = 1'000'000;
+constexpr std::size_t kMaxDepth = 64;
+
+void check_size(const YAML::Node& root, const std::string& name) {
+  std::vector<std::pair<YAML::Node, std::size_t>> stack{{root, 0}};
+  std::size_t visited = 0;
+  while (!stack.empty()) {
+    auto [node, depth] = std::move(stack.back());
+    stack.pop_back();
+    if (++visited > kMaxNodes) {
+      throw LoadError(mark_of(name, node.Mark()), "the document expands to more than " + std::to_string(kMaxNodes) +
+                                                      " nodes (YAML aliases that repeat aliases?)");
+    }
+    if (depth > kMaxDepth) {
+      throw LoadError(mark_of(name, node.Mark()), "nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    }
+    if (node.IsMap()) {
+      for (const auto& kv : node) {
+        stack.emplace_back(kv.first, depth + 1);
+        stack.emplace_back(kv.second, depth + 1);
+      }
+    } else if (node.IsSequence()) {
+      for (const auto& item : node) stack.emplace_back(item, depth + 1);
+    }
+  }
+}
+
+}  // namespace
+
 YamlDoc YamlDoc::parse(const std::string& text, std::string name) {
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) {
       throw LoadError(mark_of(name, root.Mark()), "expected a YAML map at the top of the file");
     }
+    check_size(root, name);
     return YamlDoc(root, std::move(name), {});
   } catch (const YAML::Exception& e) {
     throw LoadError(mark_of(name, e.mark), "malformed YAML: " + e.msg);

@@ -16,6 +16,10 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr const char* kFormat = "officebot-experiment";
+// A plan larger than this is a mistake (a sweep of long lists, a stray zero), not a study: it is
+// refused at load rather than enumerated.
+constexpr std::size_t kMaxVariants = 10'000;     // per experiment, after crossing with the sweep
+constexpr std::size_t kMaxTrials = 1'000'000;    // in the whole plan
 const std::vector<std::string> kAssetKeys = {"office", "robot", "modules", "planner", "library"};
 const std::vector<std::string> kLabFigures = {"bars", "histogram", "heatmap", "timeline", "trace"};
 
@@ -169,9 +173,15 @@ struct Loader {
     if (root["sweep"]) {
       const YAML::Node sweep = root["sweep"];
       if (!sweep.IsMap() || sweep.size() == 0) doc.fail(sweep, "sweep: expected a map of parameter path -> list of values");
+      std::size_t cells = raws.size();
       for (const auto& kv : sweep) {
         doc.expect_sequence(kv.second, "a sweep's values: a non-empty list");
         if (kv.second.size() == 0) doc.fail(kv.second, "a sweep's values: the list is empty");
+        cells *= kv.second.size();
+        if (cells > kMaxVariants) {
+          doc.fail(kv.second, "the sweep makes more than " + std::to_string(kMaxVariants) +
+                                  " variants (variants x the product of the lists' lengths)");
+        }
       }
       std::vector<Raw> crossed;
       for (const auto& base : raws) {
@@ -209,6 +219,13 @@ struct Loader {
       if (v.params.is_null()) v.params = json::object();
       hash_param_files(v.params, e.folder);
       e.variants.push_back(std::move(v));
+    }
+    std::size_t trials = e.variants.size() * static_cast<std::size_t>(e.repetitions);
+    for (const auto& other : plan.experiments) trials += other.variants.size() * static_cast<std::size_t>(other.repetitions);
+    if (trials > kMaxTrials) {
+      doc.fail(root["repetitions"] ? root["repetitions"] : root,
+               "the plan would have " + std::to_string(trials) + " trials; at most " + std::to_string(kMaxTrials) +
+                   " (variants x repetitions, summed over the experiments)");
     }
 
     load_tables(doc, e);

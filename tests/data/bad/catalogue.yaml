@@ -1,0 +1,19 @@
+# Malformed inputs a user can give (tests/lab/cli_lab_test.cpp, LabCli.EveryCatalogueCaseIsRefused):
+# each experiment file is refused by `officebot validate` and by `officebot run` with exit code 2,
+# the place (file:line:column) and the message below (and `then` later on the line, when given),
+# and `run` writes nothing. Files named by no case (include-cycle-b.yaml, bad-tasks.yaml) are
+# parts of the cases that name them.
+cases:
+  - {file: alias-bomb.yaml, at: "alias-bomb.yaml:10:24", message: "the document expands to more than 1000000 nodes (YAML aliases that repeat aliases?)"}
+  - {file: bad-task-file.yaml, at: "bad-tasks.yaml:4:56", message: "unknown key 'colour' (expected one of: id, user, type, deadline, departure, destination)"}
+  - {file: deep-nesting.yaml, at: "deep-nesting.yaml:10:73", message: "nested more than 64 levels deep"}
+  - {file: escaping-name.yaml, at: "escaping-name.yaml:11:12", message: "variant name '../../evil': names are 1-100 characters"}
+  - {file: huge-number.yaml, at: "huge-number.yaml:10:14", message: "'repetitions' = 1e+300 is out of range: expected a number in [1, 1e+06]"}
+  - {file: include-cycle.yaml, at: "include-cycle.yaml", message: "include cycle: include-cycle.yaml -> include-cycle-b.yaml -> include-cycle.yaml"}
+  - {file: missing-file.yaml, at: "missing-file.yaml:4:10", message: "planner file '", then: "assets/library/nowhere.yaml' does not exist"}
+  - {file: nan.yaml, at: "nan.yaml:10:11", message: "expected a finite number for jitter, got '.nan'"}
+  - {file: sweep-explosion.yaml, at: "sweep-explosion.yaml:15:24", message: "the sweep makes more than 10000 variants"}
+  - {file: too-many-trials.yaml, at: "too-many-trials.yaml:10:14", message: "the plan would have 2000000 trials; at most 1000000"}
+  - {file: truncated.yaml, at: "truncated.yaml:12:1", message: "malformed YAML: end of sequence flow not found"}
+  - {file: unknown-kind.yaml, at: "unknown-kind.yaml:6:7", message: "unknown trial kind 'teleport' (registered: abstract-tasks, delivery, tasks)"}
+  - {file: wrong-type.yaml, at: "wrong-type.yaml:10:14", message: "expected a number for repetitions, got 'many'"}

@@ -1,0 +1,11 @@
+# A variant name that would write outside the output folder.
+format: officebot-experiment/1
+name: escaping-name
+planner: ../../../assets/library/planner.yaml
+library: ../../../assets/library/library.yaml
+kind: abstract-tasks
+params:
+  tasks: ../../../experiments/paper/tasks/table1.yaml
+  travel: [[0, 1, 1, 1, 1], [1, 0, 1, 1, 1], [1, 1, 0, 1, 1], [1, 1, 1, 0, 1], [1, 1, 1, 1, 0]]
+variants:
+  - {name: ../../evil}

@@ -1,0 +1,10 @@
+# A NaN where a number is expected.
+format: officebot-experiment/1
+name: nan
+planner: ../../../assets/library/planner.yaml
+library: ../../../assets/library/library.yaml
+kind: abstract-tasks
+params:
+  tasks: ../../../experiments/paper/tasks/table1.yaml
+  travel: [[0, 1, 1, 1, 1], [1, 0, 1, 1, 1], [1, 1, 0, 1, 1], [1, 1, 1, 0, 1], [1, 1, 1, 1, 0]]
+  jitter: .nan
