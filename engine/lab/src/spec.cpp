@@ -90,6 +90,11 @@ struct Loader {
         const fs::path p = doc.folder() / doc.as_string(item, "an experiment file path");
         std::error_code ec;
         if (!fs::is_regular_file(p, ec)) doc.fail(item, "included file '" + p.string() + "' does not exist");
+        if (std::find(stack.begin(), stack.end(), fs::weakly_canonical(p)) != stack.end()) {
+          std::string chain;
+          for (const auto& f : stack) chain += f.filename().string() + " -> ";
+          doc.fail(item, "include cycle: " + chain + p.filename().string());
+        }
         load(p);
       }
     }

@@ -9,7 +9,7 @@ cases:
   - {file: deep-nesting.yaml, at: "deep-nesting.yaml:10:73", message: "nested more than 64 levels deep"}
   - {file: escaping-name.yaml, at: "escaping-name.yaml:11:12", message: "variant name '../../evil': names are 1-100 characters"}
   - {file: huge-number.yaml, at: "huge-number.yaml:10:14", message: "'repetitions' = 1e+300 is out of range: expected a number in [1, 1e+06]"}
-  - {file: include-cycle.yaml, at: "include-cycle.yaml", message: "include cycle: include-cycle.yaml -> include-cycle-b.yaml -> include-cycle.yaml"}
+  - {file: include-cycle.yaml, at: "include-cycle-b.yaml:4:11", message: "include cycle: include-cycle.yaml -> include-cycle-b.yaml -> include-cycle.yaml"}
   - {file: missing-file.yaml, at: "missing-file.yaml:4:10", message: "planner file '", then: "assets/library/nowhere.yaml' does not exist"}
   - {file: nan.yaml, at: "nan.yaml:10:11", message: "expected a finite number for jitter, got '.nan'"}
   - {file: sweep-explosion.yaml, at: "sweep-explosion.yaml:15:24", message: "the sweep makes more than 10000 variants"}
