@@ -69,6 +69,62 @@ TEST(LabLong, ARunKilledAtARandomMomentAndResumedEqualsAnUninterruptedOne) {
   EXPECT_FALSE(fs::exists(out / ".incomplete"));
 }
 
+// SIGKILL in a loop: a run is killed after a random number of stored trials, resumed and killed
+// again, several times; after every kill each stored result.json parses and the folder never
+// looks like a report; the last resume completes and equals an uninterrupted run.
+TEST(LabLong, ARunKilledAgainAndAgainAndResumedEqualsAnUninterruptedOne) {
+  const auto dir = scratch("lablong_kill_loop");
+  const auto file = test::table1_experiment(dir, 300);  // 600 trials
+  ASSERT_EQ(officebot("run " + file.string() + " -q --jobs 2 --out " + (dir / "whole").string()).code, 0);
+  const unsigned seed = static_cast<unsigned>(std::random_device{}());
+  std::mt19937 pick(seed);
+  const fs::path out = dir / "killed";
+  std::size_t stored = 0;
+  int kills = 0;
+  for (int round = 0; round < 6; ++round) {
+    const std::size_t kill_after = stored + std::uniform_int_distribution<std::size_t>(5, 80)(pick);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      std::freopen("/dev/null", "w", stdout);
+      std::freopen("/dev/null", "w", stderr);
+      if (round == 0) {
+        execl(OFFICEBOT_BIN, OFFICEBOT_BIN, "run", file.c_str(), "-q", "--jobs", "2", "--out", out.c_str(), nullptr);
+      } else {
+        execl(OFFICEBOT_BIN, OFFICEBOT_BIN, "run", file.c_str(), "-q", "--resume", "--jobs", "2", "--out", out.c_str(),
+              nullptr);
+      }
+      _exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (count_results(out) < kill_after && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    if (!WIFSIGNALED(status)) break;  // it finished first: nothing left to kill
+    ++kills;
+    EXPECT_FALSE(fs::exists(out / "results.json")) << "seed " << seed << ", round " << round;
+    EXPECT_FALSE(fs::exists(out / "report.html")) << "seed " << seed << ", round " << round;
+    std::error_code ec;
+    std::size_t parsed = 0;
+    for (auto it = fs::recursive_directory_iterator(out / "runs", ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
+      if (it->path().filename() != "result.json") continue;
+      EXPECT_TRUE(nlohmann::json::accept(read_file(it->path()))) << it->path() << ", seed " << seed;
+      ++parsed;
+    }
+    EXPECT_GE(parsed, stored) << "a stored trial was lost (seed " << seed << ")";
+    stored = parsed;
+  }
+  EXPECT_GE(kills, 3) << "seed " << seed;
+  const auto r = officebot("run " + file.string() + " --resume --jobs 2 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(read_file(out / "results.json"), read_file(dir / "whole/results.json")) << "seed " << seed << ", " << kills << " kills";
+  EXPECT_FALSE(fs::exists(out / ".incomplete"));
+}
+
 TEST(LabLong, MpirunWithTwoRanksEqualsALocalRun) {
   const std::string mpiexec = OFFICEBOT_MPIEXEC;
   if (mpiexec.empty() || !fs::exists(mpiexec)) GTEST_SKIP() << "mpirun is not installed";
