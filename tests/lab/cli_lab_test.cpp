@@ -1,6 +1,10 @@
 // officebot validate / run / merge / report as a user runs them: exit codes, messages, files.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <yaml-cpp/yaml.h>
 
 #include "cli_support.hpp"
@@ -23,27 +27,40 @@ TEST(LabCli, ValidateDescribesTheShippedExample) {
   EXPECT_NE(r.output.find("2 variant(s) x 30 repetition(s): no-adjustment, adjustment"), std::string::npos) << r.output;
 }
 
-// tests/data/bad/: every case is refused with its place and message by validate and by run,
-// exit code 2, and run writes nothing.
+// tests/data/bad/: every case is refused with its place and message, exit code 2, and writes
+// nothing: an experiment file by validate and by run; another file by the command that reads it.
 TEST(LabCli, EveryCatalogueCaseIsRefused) {
   const fs::path bad = officebot::test::source_dir() / "tests/data/bad";
   const YAML::Node catalogue = YAML::LoadFile((bad / "catalogue.yaml").string());
-  ASSERT_GE(catalogue["cases"].size(), 13u);
+  ASSERT_GE(catalogue["cases"].size(), 16u);
   const auto out = scratch("labcli_catalogue") / "out";
+  const auto expand = [&](std::string command, const fs::path& file) {
+    for (const auto& [key, value] : {std::pair<std::string, std::string>{"{file}", file.string()}, {"{out}", out.string()}}) {
+      for (auto at = command.find(key); at != std::string::npos; at = command.find(key)) command.replace(at, key.size(), value);
+    }
+    return command;
+  };
   for (const auto& c : catalogue["cases"]) {
     const std::string file = c["file"].as<std::string>();
     SCOPED_TRACE(file);
     const std::string want = (bad / c["at"].as<std::string>()).string() + ": " + c["message"].as<std::string>();
-    const auto v = officebot("validate " + (bad / file).string());
-    EXPECT_EQ(v.code, 2) << v.output;
-    EXPECT_NE(v.output.find(want), std::string::npos) << "want: " << want << "\ngot: " << v.output;
-    if (c["then"]) {
-      EXPECT_GT(v.output.find(c["then"].as<std::string>()), v.output.find(want)) << v.output;
+    std::vector<std::string> commands;
+    if (c["command"]) {
+      commands.push_back(expand(c["command"].as<std::string>(), bad / file));
+    } else {
+      commands.push_back("validate " + (bad / file).string());
+      commands.push_back("run " + (bad / file).string() + " --out " + out.string());
     }
-    const auto r = officebot("run " + (bad / file).string() + " --out " + out.string());
-    EXPECT_EQ(r.code, 2) << r.output;
-    EXPECT_NE(r.output.find(want), std::string::npos) << r.output;
-    EXPECT_FALSE(fs::exists(out));
+    for (const auto& command : commands) {
+      // Relative paths in a command are the catalogue folder's.
+      const auto r = test::shell("cd '" + bad.string() + "' && " + OFFICEBOT_BIN + " " + command);
+      EXPECT_EQ(r.code, 2) << command << "\n" << r.output;
+      EXPECT_NE(r.output.find(want), std::string::npos) << command << "\nwant: " << want << "\ngot: " << r.output;
+      if (c["then"]) {
+        EXPECT_GT(r.output.find(c["then"].as<std::string>()), r.output.find(want)) << r.output;
+      }
+      EXPECT_FALSE(fs::exists(out)) << command;
+    }
   }
 }
 

@@ -17,3 +17,8 @@ cases:
   - {file: truncated.yaml, at: "truncated.yaml:12:1", message: "malformed YAML: end of sequence flow not found"}
   - {file: unknown-kind.yaml, at: "unknown-kind.yaml:6:7", message: "unknown trial kind 'teleport' (registered: abstract-tasks, delivery, tasks)"}
   - {file: wrong-type.yaml, at: "wrong-type.yaml:10:14", message: "expected a number for repetitions, got 'many'"}
+# The other loaders, through the command that reads them: {file} is the case's file, {out} a
+# folder that must not be made.
+  - {file: library-cycle.yaml, command: "episode --library {file} --tasks ../../../experiments/paper/tasks/table1.yaml --out {out}", at: "library-cycle.yaml:15:9", message: "cycle in the library: deliver -> relay -> deliver"}
+  - {file: tasks-unknown-event.yaml, command: "episode --tasks {file} --out {out}", at: "tasks-unknown-event.yaml:6:17", message: "unknown key 'earthquake' (expected step and one of: door, object_moved, command, feedback, release, teach)"}
+  - {file: module-unknown-proposition.yaml, command: "episode --from 2 --to 1 --modules {file} --out {out}", at: "module-unknown-proposition.yaml:15:40", message: "unknown proposition 'door-telepathy' in 'preconditions' of 'hope'"}
