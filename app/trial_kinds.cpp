@@ -52,22 +52,6 @@ EpisodeFiles files_of(const lab::Experiment& e, const std::string& modules, cons
   return f;
 }
 
-// The keys of the `network` param, each a NetworkOverrides field, with its range (the module
-// files' ranges, docs/networks.md).
-struct NetworkKey {
-  const char* key;
-  std::optional<double> behaviour::NetworkOverrides::*field;
-  double lo, hi;
-};
-constexpr std::array<NetworkKey, 6> kNetworkKeys{{
-    {"environment", &behaviour::NetworkOverrides::environment, 0, 100},
-    {"goal", &behaviour::NetworkOverrides::goal, 0, 100},
-    {"predecessor", &behaviour::NetworkOverrides::predecessor, 0, 1},
-    {"successor", &behaviour::NetworkOverrides::successor, 0, 1},
-    {"conflictor", &behaviour::NetworkOverrides::conflictor, 0, 1},
-    {"threshold", &behaviour::NetworkOverrides::threshold, 1e-9, 1e6},
-}};
-
 EpisodeFiles files_of(const lab::Experiment& e, const json& p) {
   EpisodeFiles f = files_of(e, p.value("modules", std::string()), p.value("perception", std::string()));
   // `activation: paper | maes` switches every module's activation form (the ablation of Eq. (1)-(2));
@@ -76,8 +60,8 @@ EpisodeFiles files_of(const lab::Experiment& e, const json& p) {
     f.network.variant = p.at("activation").get<std::string>() == "maes" ? behaviour::Variant::Maes : behaviour::Variant::Paper;
   }
   if (p.contains("network")) {
-    for (const NetworkKey& k : kNetworkKeys) {
-      if (p.at("network").contains(k.key)) f.network.*k.field = p.at("network").at(k.key).get<double>();
+    for (const auto& k : behaviour::NetworkOverrides::keys()) {
+      if (p.at("network").contains(k.name)) f.network.*k.field = p.at("network").at(k.name).get<double>();
     }
   }
   return f;
@@ -87,8 +71,8 @@ using FilesKey = std::array<std::string, 5>;
 FilesKey key_of(const EpisodeFiles& f) {
   const auto& n = f.network;
   std::string v = !n.variant ? "" : *n.variant == behaviour::Variant::Maes ? "maes" : "paper";
-  for (const NetworkKey& k : kNetworkKeys) {
-    if (n.*k.field) v += std::string(" ") + k.key + "=" + json(*(n.*k.field)).dump();
+  for (const auto& k : behaviour::NetworkOverrides::keys()) {
+    if (n.*k.field) v += std::string(" ") + k.name + "=" + json(*(n.*k.field)).dump();
   }
   return {f.office.string(), f.robot.string(), f.modules.string(), f.perception.string(), v};
 }
@@ -219,8 +203,8 @@ struct ParamCheck {
     if (p["network"]) {
       const YAML::Node n = p["network"];
       doc.expect_map(n, {"environment", "goal", "predecessor", "successor", "conflictor", "threshold"});
-      for (const NetworkKey& k : kNetworkKeys) {
-        if (n[k.key]) (void)doc.number_in(n, k.key, k.lo, k.hi);
+      for (const auto& k : behaviour::NetworkOverrides::keys()) {
+        if (n[k.name]) (void)doc.number_in(n, k.name, k.lo, k.hi);
       }
     }
     std::error_code ec;

@@ -2,35 +2,20 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "officebot/render/png.hpp"
 #include "support/paths.hpp"
+#include "support/process.hpp"
 
 namespace officebot::app {
 namespace {
 
-struct Outcome {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome officebot(const std::string& args) {
-  const std::string cmd = std::string(OFFICEBOT_BIN) + " " + args + " 2>&1";
-  Outcome r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p) != nullptr) r.output += buf;
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using officebot::test::officebot;
+using officebot::test::Outcome;
 
 // officebot bench --quick: every phase of the control step is measured and the bare limits sit
 // beside the camera, detection and physics phases (the figures themselves are not asserted:

@@ -5,9 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <map>
-#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -24,6 +22,7 @@
 #include "officebot/render/camera.hpp"
 #include "officebot/sim/delivery.hpp"
 #include "support/paths.hpp"
+#include "support/process.hpp"
 
 namespace officebot::app {
 namespace {
@@ -31,22 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Outcome {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome officebot(const std::string& args) {
-  const std::string cmd = std::string(OFFICEBOT_BIN) + " " + args + " 2>&1";
-  Outcome r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p) != nullptr) r.output += buf;
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using officebot::test::officebot;
+using officebot::test::Outcome;
 
 std::vector<cv::Mat> decode(const fs::path& file) {
   cv::VideoCapture in(file.string(), cv::CAP_FFMPEG);

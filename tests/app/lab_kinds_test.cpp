@@ -6,9 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +20,7 @@
 #include "officebot/render/png.hpp"
 #include "officebot/sim/start_pose.hpp"
 #include "support/paths.hpp"
+#include "support/process.hpp"
 #include "trajectory_figure.hpp"
 
 namespace officebot::app {
@@ -277,14 +276,8 @@ TEST(DeliveryKindParams, BadParametersAreRefusedAtTheirLine) {
 TEST(DeliveryKindParams, ValidateExitsWithTwoAndFileLineColumn) {
   const auto dir = officebot::test::scratch("lab_kinds_cli");
   const fs::path file = bad_file(dir, "  from: 3\n  to: 3\n");
-  const std::string cmd = std::string(OFFICEBOT_BIN) + " validate " + file.string() + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string output;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p) != nullptr) output += buf;
-  const int status = pclose(p);
-  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2) << output;
+  const auto [code, output] = officebot::test::officebot("validate " + file.string());
+  EXPECT_EQ(code, 2) << output;
   EXPECT_NE(output.find(file.string() + ":9:7: to: the destination must differ from the departure room"), std::string::npos)
       << output;
 }

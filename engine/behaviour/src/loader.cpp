@@ -595,26 +595,33 @@ std::shared_ptr<const Vocabulary> parse_vocabulary(const std::string& propositio
                          YamlDoc::parse(primitives_text, primitives_name));
 }
 
+const std::array<NetworkOverrides::Key, 6>& NetworkOverrides::keys() {
+  static const std::array<Key, 6> all{{
+      {"environment", "paper", &NetworkOverrides::environment, 0, 100, [](NetworkParams& p) -> double& { return p.paper.environment; }},
+      {"goal", "paper", &NetworkOverrides::goal, 0, 100, [](NetworkParams& p) -> double& { return p.paper.goal; }},
+      {"predecessor", "paper", &NetworkOverrides::predecessor, 0, 1, [](NetworkParams& p) -> double& { return p.paper.predecessor; }},
+      {"successor", "paper", &NetworkOverrides::successor, 0, 1, [](NetworkParams& p) -> double& { return p.paper.successor; }},
+      {"conflictor", "paper", &NetworkOverrides::conflictor, 0, 1, [](NetworkParams& p) -> double& { return p.paper.conflictor; }},
+      {"threshold", "selection", &NetworkOverrides::threshold, 1e-9, 1e6, [](NetworkParams& p) -> double& { return p.selection.threshold; }},
+  }};
+  return all;
+}
+
 void NetworkOverrides::apply(NetworkParams& params) const {
   const auto text = [](double x) {
     std::ostringstream o;
     o << x;
     return o.str();
   };
-  const auto set = [&](std::optional<double> v, double lo, double hi, const char* what, double& out) {
-    if (!v) return;
-    if (!(*v >= lo && *v <= hi)) {
-      throw std::invalid_argument(std::string(what) + " must be in [" + text(lo) + ", " + text(hi) + "], got " + text(*v));
+  for (const Key& k : keys()) {
+    const std::optional<double>& v = this->*k.field;
+    if (!v) continue;
+    if (!(*v >= k.lo && *v <= k.hi)) {
+      throw std::invalid_argument(std::string(k.block) + "." + k.name + " must be in [" + text(k.lo) + ", " +
+                                  text(k.hi) + "], got " + text(*v));
     }
-    out = *v;
-  };
-  // The ranges of the module files' keys (docs/networks.md).
-  set(environment, 0, 100, "paper.environment", params.paper.environment);
-  set(goal, 0, 100, "paper.goal", params.paper.goal);
-  set(predecessor, 0, 1, "paper.predecessor", params.paper.predecessor);
-  set(successor, 0, 1, "paper.successor", params.paper.successor);
-  set(conflictor, 0, 1, "paper.conflictor", params.paper.conflictor);
-  set(threshold, 1e-9, 1e6, "selection.threshold", params.selection.threshold);
+    k.target(params) = *v;
+  }
 }
 
 Module load_module(const fs::path& file, std::shared_ptr<const Vocabulary> vocabulary, const NetworkOverrides& overrides) {

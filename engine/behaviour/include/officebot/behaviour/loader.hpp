@@ -1,6 +1,7 @@
 #pragma once
 /// \file Loading module files (`format: officebot-network/1`, docs/networks.md) from a file or
 /// from a string. Every problem throws officebot::LoadError naming file, line and column.
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -42,6 +43,18 @@ struct NetworkOverrides {
   }
   /// Applies the overrides to one module's parameters (after the file's).
   void apply(NetworkParams& params) const;
+
+  /// The overridable numbers: the name experiments give them (`network: {goal: 1.5}`), the
+  /// module files' block it belongs to, the field, its range (the module files' range,
+  /// docs/networks.md) and where it goes.
+  struct Key {
+    const char* name;
+    const char* block;  ///< "paper" or "selection"
+    std::optional<double> NetworkOverrides::*field;
+    double lo, hi;
+    double& (*target)(NetworkParams&);
+  };
+  [[nodiscard]] static const std::array<Key, 6>& keys();
 };
 
 /// A module file (`kind: module`) over a vocabulary. The role is Task unless a module set says
