@@ -2,7 +2,9 @@
 # (anywhere: the corridor or a room) between two distinct random rooms (trial kind delivery). The
 # paper reports min / mean / max steps 804 / 1,930 / 5,370, and draws the trajectories of the
 # maximum (a) and the minimum (b) run. Each trial's seed draws its rooms (stream "rooms"), its start
-# (stream "start") and the sensor noise. About a minute per 10 trials on one core:
+# (stream "start") and the sensor noise. The set of 30 is then drawn again under four more
+# experiment seeds (the variants' own `seed`), and the spread of min / mean / max over the five
+# sets is reported. About a minute per 10 trials on one core:
 #   officebot run experiments/paper/table2.yaml --out out/table2
 format: officebot-experiment/1
 name: table2
@@ -23,24 +25,44 @@ params:
   start_area: anywhere
   max_steps: 12000
   trace: false
+# The paper's one set of 30 (seed 2012, the experiment's), then the same 30 drawn again under
+# other seeds: other rooms, starts and noise.
+variants:
+  - name: seed-2012
+    description: the set of Table 2 and Fig. 5 (the experiment's seed)
+  - {name: seed-2013, seed: 2013}
+  - {name: seed-2014, seed: 2014}
+  - {name: seed-2015, seed: 2015}
+  - {name: seed-2016, seed: 2016}
 tables:
   - id: table2
     title: "Table 2: minimum, average and maximum steps of 30 random deliveries"
     type: summary
     metric: steps
+    variants: [seed-2012]
+  - id: table2-spread
+    title: "Table 2 repeated: the 30 random deliveries under five seeds"
+    type: spread
+    metric: steps
   - id: table2-success
-    title: "Table 2: deliveries that succeeded within 12,000 steps"
+    title: "Table 2: deliveries that succeeded within 12,000 steps, per set"
     type: outcomes
     metric: success
 paper:
   table2:
-    default: {min: 804, mean: 1930, max: 5370}
+    seed-2012: {min: 804, mean: 1930, max: 5370}
     source: Yoon & Cho (2012), Table 2 and section 3.3 (simulated Khepera II, Webots)
+  table2-spread:
+    min: 804
+    mean: 1930
+    max: 5370
+    source: Yoon & Cho (2012), Table 2 (one set of 30)
 figures:
   - id: table2-histogram
     type: histogram
     title: "Steps of 30 random deliveries"
     metric: steps
+    variants: [seed-2012]
     bins: 12
   - id: fig5
     type: trajectory

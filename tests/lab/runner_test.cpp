@@ -2,7 +2,11 @@
 // resumption; the expected files; the report's numbers are results.json's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
 
 #include "officebot/core/error.hpp"
 #include "officebot/lab/files.hpp"
@@ -242,6 +246,70 @@ TEST(Runner, TheReportShowsTheNumbersOfResultsJson) {
   write_report(dir / "out", test::registry());
   EXPECT_EQ(read_file(dir / "out/report.md"), md);
   EXPECT_EQ(read_file(dir / "out/figures/bars.png"), bars);
+}
+
+// The same experiment over three seeds: each set's min / mean / max are those of its own trials,
+// the spread across the sets is worked from them, and the report prints both.
+TEST(Runner, ASpreadTableRepeatsTheTrialsOverSeeds) {
+  const auto dir = scratch("runner_spread");
+  const auto src = officebot::test::source_dir();
+  const std::string text = "format: officebot-experiment/1\nname: spread\nkind: abstract-tasks\nseed: 3\nrepetitions: 6\n"
+                           "planner: " + (src / "assets/library/planner.yaml").string() +
+                           "\nlibrary: " + (src / "assets/library/library.yaml").string() +
+                           "\nparams:\n  tasks: " + (src / "experiments/paper/tasks/table1.yaml").string() +
+                           "\n  jitter: 0.3\n" + test::kOfficeParams +
+                           "variants:\n  - {name: s3}\n  - {name: s4, seed: 4}\n  - {name: s5, seed: 5}\n"
+                           "tables:\n  - {id: sp, type: spread, metric: steps}\n"
+                           "paper:\n  sp: {min: 804, mean: 1930, max: 5370}\n";
+  const auto file = officebot::test::write_file(dir / "spread.yaml", text);
+  (void)test::run(file, dir / "out", 2);
+  const json results = json::parse(read_file(dir / "out/results.json"));
+  std::map<std::string, std::vector<double>> steps;
+  std::map<std::string, std::set<std::uint64_t>> seeds;
+  for (const auto& t : results.at("trials")) {
+    steps[t.at("variant")].push_back(t.at("metrics").at("steps").get<double>());
+    seeds[t.at("variant")].insert(t.at("seed").get<std::uint64_t>());
+  }
+  ASSERT_EQ(steps.size(), 3u);
+  // Other seeds, other draws: no trial seed is shared between the sets.
+  for (const auto& [v, s] : seeds) EXPECT_EQ(s.size(), 6u) << v;
+  EXPECT_NE(steps["s3"], steps["s4"]);
+  const json& table = results.at("tables")[0];
+  ASSERT_EQ(table.at("type"), "spread");
+  std::vector<double> means;
+  double lowest_min = 1e18, highest_max = 0, sum_of_maxes = 0;
+  for (const auto& row : table.at("rows")) {
+    const auto& x = steps[row.at("variant").get<std::string>()];
+    double sum = 0;
+    for (double v : x) sum += v;
+    EXPECT_NEAR(row.at("mean").get<double>(), sum / x.size(), 1e-9);
+    EXPECT_EQ(row.at("min").get<double>(), *std::min_element(x.begin(), x.end()));
+    EXPECT_EQ(row.at("max").get<double>(), *std::max_element(x.begin(), x.end()));
+    means.push_back(sum / x.size());
+    lowest_min = std::min(lowest_min, row.at("min").get<double>());
+    highest_max = std::max(highest_max, row.at("max").get<double>());
+    sum_of_maxes += row.at("max").get<double>();
+  }
+  EXPECT_EQ(table.at("rows")[1].at("seed"), 4);
+  EXPECT_EQ(table.at("rows")[0].at("seed"), 3);
+  const double m = (means[0] + means[1] + means[2]) / 3;
+  double ss = 0;
+  for (double v : means) ss += (v - m) * (v - m);
+  const json& across_mean = table.at("across")[1];
+  ASSERT_EQ(across_mean.at("statistic"), "mean");
+  EXPECT_EQ(across_mean.at("sets"), 3);
+  EXPECT_NEAR(across_mean.at("mean").get<double>(), m, 1e-9);
+  EXPECT_NEAR(across_mean.at("sd").get<double>(), std::sqrt(ss / 2), 1e-9);
+  EXPECT_EQ(across_mean.at("low").get<double>(), *std::min_element(means.begin(), means.end()));
+  EXPECT_EQ(across_mean.at("paper"), 1930);
+  EXPECT_EQ(table.at("across")[0].at("low").get<double>(), lowest_min);
+  EXPECT_NEAR(table.at("across")[2].at("mean").get<double>(), sum_of_maxes / 3, 1e-9);
+  EXPECT_EQ(table.at("pooled").at("n"), 18);
+  EXPECT_EQ(table.at("pooled").at("max").get<double>(), highest_max);
+  const std::string md = read_file(dir / "out/report.md");
+  EXPECT_NE(md.find("| mean | 3 | " + format_number(m) + " | " + format_number(std::sqrt(ss / 2)) + " | "), std::string::npos) << md;
+  EXPECT_NE(md.find("| s4 | 4 | 6 | "), std::string::npos) << md;
+  EXPECT_NE(md.find("| all, pooled |  | 18 | "), std::string::npos) << md;
 }
 
 // A 2-D sweep drawn as a heat map, and a trace figure from the runs' trace.csv.

@@ -1,6 +1,7 @@
 // Experiment files: loading, every error with its place, variants, sweeps, includes and seeds.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <set>
 
 #include "officebot/core/error.hpp"
@@ -91,7 +92,7 @@ TEST(Spec, EveryErrorNamesItsPlace) {
   EXPECT_EQ(error_of("baseline", good_head() + "tables:\n  - {id: t, type: compare, metric: steps, baseline: off, treatment: default}\n"),
             "x.yaml:17:53: unknown variant 'off' (variants: default)");
   EXPECT_EQ(error_of("table", good_head() + "tables:\n  - {id: t, type: pie, metric: steps}\n"),
-            "x.yaml:17:19: unknown table type 'pie' (expected compare, summary or outcomes)");
+            "x.yaml:17:19: unknown table type 'pie' (expected compare, summary, outcomes or spread)");
   EXPECT_EQ(error_of("paper", good_head() + "paper:\n  table9: {default: 1}\n"), "x.yaml:17:3: paper: no table 'table9' in this file");
   EXPECT_EQ(error_of("figure", good_head() + "figures:\n  - {id: f, type: pie}\n"),
             "x.yaml:17:19: unknown figure type 'pie' (expected one of: bars, histogram, heatmap, timeline, trace)");
@@ -185,6 +186,42 @@ TEST(Spec, TrialSeedsDependOnlyOnTheExperimentSeedAndTheIndex) {
   EXPECT_EQ(other.trial_seed(5), e.trial_seed(5));
   other.seed = 2013;
   EXPECT_NE(other.trial_seed(5), e.trial_seed(5));
+}
+
+// A variant's own seed (listed, or a sweep over `seed`) re-draws its trials; the others keep the
+// experiment's seed and stay paired. Bad seeds and a one-variant spread are refused at their place.
+TEST(Spec, AVariantsOwnSeedRedrawsItsTrials) {
+  const auto dir = scratch("spec_variant_seed");
+  const auto file = write_file(dir / "s.yaml", good_head() + "seed: 2012\nvariants:\n  - {name: a}\n  - {name: b, seed: 2013}\n"
+                                                             "sweep:\n  seed: [5, 6]\n");
+  const Plan plan = load_plan(file, test::registry());
+  const Experiment& e = plan.experiments[0];
+  ASSERT_EQ(e.variants.size(), 4u);
+  EXPECT_EQ(e.variants[0].name, "a@seed=5");
+  EXPECT_EQ(e.variants[3].name, "b@seed=6");
+  EXPECT_EQ(e.variants[3].seed, std::optional<std::uint64_t>(6));  // the sweep's value wins over the listed one
+  EXPECT_FALSE(e.variants[3].params.contains("seed"));             // not a parameter of the kind
+  EXPECT_EQ(e.trial_seed(e.variants[0], 3), Rng(5).derive(std::uint64_t{3}).seed());
+  EXPECT_EQ(e.trial_seed(e.variants[3], 3), Rng(6).derive(std::uint64_t{3}).seed());
+  EXPECT_EQ(Plan::from_json(plan.to_json()).experiments[0].variants[1].seed, std::optional<std::uint64_t>(6));
+
+  const auto listed = write_file(dir / "l.yaml", good_head() + "seed: 2012\nvariants:\n  - {name: a}\n  - {name: b, seed: 2013}\n");
+  const Plan p2 = load_plan(listed, test::registry());
+  const auto& v = p2.experiments[0].variants;
+  EXPECT_FALSE(v[0].seed.has_value());
+  EXPECT_EQ(p2.experiments[0].trial_seed(v[0], 4), p2.experiments[0].trial_seed(4));
+  EXPECT_EQ(p2.experiments[0].trial_seed(v[1], 4), Rng(2013).derive(std::uint64_t{4}).seed());
+
+  EXPECT_EQ(error_of("seed_neg", good_head() + "variants:\n  - {name: a, seed: -1}\n"),
+            "x.yaml:17:21: a seed must be an integer in [0, 2^53]");
+  EXPECT_EQ(error_of("seed_frac", good_head() + "sweep:\n  seed: [1, 2.5]\n"), "x.yaml:17:13: a seed must be an integer in [0, 2^53]");
+  EXPECT_EQ(error_of("seed_text", good_head() + "seed: lots\n"),
+            "x.yaml:16:7: expected a number for a seed (an integer >= 0), got 'lots'");
+  EXPECT_EQ(error_of("spread_one", good_head() + "tables:\n  - {id: t, type: spread, metric: steps}\n"),
+            "x.yaml:17:19: a spread table needs at least two variants (the same trials under other seeds)");
+  EXPECT_EQ(error_of("spread_paper", good_head() + "variants:\n  - {name: a}\n  - {name: b, seed: 3}\n"
+                                                   "tables:\n  - {id: t, type: spread, metric: steps}\npaper:\n  t: {a: 3}\n"),
+            "x.yaml:22:7: paper.t: expected min, mean, max (and source, note)");
 }
 
 TEST(Spec, ThePlanSurvivesItsJsonForm) {

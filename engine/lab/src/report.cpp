@@ -85,6 +85,33 @@ std::vector<TextTable> text_tables(const json& t) {
                         format_number(r.at("sd")), paper, diff});
     }
     out.push_back(std::move(a));
+  } else if (type == "spread") {
+    TextTable a{t.at("title").get<std::string>(),
+                {"variant", "seed", "n", "min", "mean", conf, "max", "sd"},
+                {},
+                "Each variant repeats the same trials under its own experiment seed (other rooms, starts and "
+                "noise); " + conf + " of the mean by Student's t within the set."};
+    for (const auto& r : t.at("rows")) {
+      a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("seed").get<std::uint64_t>()),
+                        std::to_string(r.at("n").get<long>()), format_number(r.at("min")), format_number(r.at("mean")),
+                        ci(r.at("ci_low"), r.at("ci_high")), format_number(r.at("max")), format_number(r.at("sd"))});
+    }
+    const json& p = t.at("pooled");
+    a.rows.push_back({"all, pooled", "", std::to_string(p.at("n").get<long>()), format_number(p.at("min")),
+                      format_number(p.at("mean")), ci(p.at("ci_low"), p.at("ci_high")), format_number(p.at("max")),
+                      format_number(p.at("sd"))});
+    out.push_back(std::move(a));
+    TextTable b{"Spread over the sets of " + metric,
+                {"statistic of a set", "sets", "mean over the sets", "sd", "lowest", "highest", "paper (one set)"},
+                {},
+                "How much a set's min, mean and max move when the same experiment is drawn again under another "
+                "seed; sd over the sets (n - 1)."};
+    for (const auto& r : t.at("across")) {
+      b.rows.push_back({r.at("statistic").get<std::string>(), std::to_string(r.at("sets").get<long>()),
+                        format_number(r.at("mean")), format_number(r.at("sd")), format_number(r.at("low")),
+                        format_number(r.at("high")), r.at("paper").is_number() ? format_number(r.at("paper")) : ""});
+    }
+    out.push_back(std::move(b));
   } else {
     TextTable a{t.at("title").get<std::string>(), {"variant", "n"}, {}, "Trials by value of " + metric + "."};
     for (const auto& v : t.at("values")) a.header.push_back(v.get<std::string>());

@@ -68,7 +68,7 @@ struct Expected {
 Expected expected(const Plan& plan, const TrialRef& r) {
   const Experiment& e = plan.experiments[r.experiment];
   const Variant& v = e.variants[r.variant];
-  return {e.name, v.name, run_id(e, v, r.index), r.index, e.trial_seed(r.index), &v.params};
+  return {e.name, v.name, run_id(e, v, r.index), r.index, e.trial_seed(v, r.index), &v.params};
 }
 
 // The stored result of a trial if it is there, whole and of this very trial.
@@ -313,7 +313,7 @@ RunSummary run_plan(const Plan& plan, const Registry& registry, const RunOptions
         const fs::path run_dir = scratch / "runs" / id;
         fs::remove_all(run_dir);
         fs::create_directories(run_dir);
-        const Trial trial{e, v, r.index, e.trial_seed(r.index), v.params, run_dir};
+        const Trial trial{e, v, r.index, e.trial_seed(v, r.index), v.params, run_dir};
         TrialResult result = kind->run(trial, ctx.get());
         std::sort(result.artefacts.begin(), result.artefacts.end());
         Done done;

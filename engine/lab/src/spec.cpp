@@ -1,5 +1,6 @@
 // Loading experiment files (format officebot-experiment/1) into a Plan.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -27,6 +28,16 @@ std::string join(const std::vector<std::string>& v) {
   std::string out;
   for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
   return out;
+}
+
+// A seed (the experiment's, a variant's or a sweep's value): an integer in [0, 2^53], which a
+// YAML number and results.json both hold exactly.
+std::uint64_t seed_value(const YamlDoc& doc, const YAML::Node& node) {
+  const double v = doc.as_number(node, "a seed (an integer >= 0)");
+  if (v < 0 || v != std::floor(v) || v > 9007199254740992.0) {
+    doc.fail(node, "a seed must be an integer in [0, 2^53]");
+  }
+  return static_cast<std::uint64_t>(v);
 }
 
 struct Loader {
@@ -138,9 +149,7 @@ struct Loader {
     if (kind == nullptr) {
       doc.fail(root["kind"], "unknown trial kind '" + e.kind + "' (registered: " + join(registry.kind_names()) + ")");
     }
-    const long seed = doc.integer_or(root, "seed", 1);
-    if (seed < 0) doc.fail(root["seed"], "seed must be >= 0");
-    e.seed = static_cast<std::uint64_t>(seed);
+    e.seed = root["seed"] ? seed_value(doc, root["seed"]) : 1;
     e.repetitions = static_cast<int>(doc.number_in_or(root, "repetitions", 1, 1000000, 1));
     if (root["repetitions"] && doc.integer(root, "repetitions") != e.repetitions) {
       doc.fail(root["repetitions"], "repetitions must be an integer");
@@ -155,6 +164,7 @@ struct Loader {
       std::string name, description;
       YAML::Node overrides, mark;
       json sweep = json::object();
+      std::optional<std::uint64_t> seed;
     };
     std::vector<Raw> raws;
     if (root["variants"]) {
@@ -162,18 +172,19 @@ struct Loader {
       doc.expect_sequence(vs, "variants: a list of {name, description, params}");
       if (vs.size() == 0) doc.fail(vs, "variants: the list is empty");
       for (const auto& v : vs) {
-        doc.expect_map(v, {"name", "description", "params"});
+        doc.expect_map(v, {"name", "description", "params", "seed"});
         // A fresh node (not the invalid one a missing key gives), so that it can be assigned later.
         YAML::Node overrides;
         if (v["params"]) overrides.reset(v["params"]);
         Raw r{doc.string(v, "name"), doc.string_or(v, "description", ""), overrides, static_cast<const YAML::Node&>(v),
-              json::object()};
+              json::object(), std::nullopt};
+        if (v["seed"]) r.seed = seed_value(doc, v["seed"]);
         if (!is_safe_name(r.name)) doc.fail(v["name"], "variant name '" + r.name + "': " + kNameRule);
         if (!r.overrides.IsNull() && !r.overrides.IsMap()) doc.fail(r.overrides, "params: expected a map of overrides");
         raws.push_back(std::move(r));
       }
     } else {
-      raws.push_back({"default", "", YAML::Node(), root, json::object()});
+      raws.push_back({"default", "", YAML::Node(), root, json::object(), std::nullopt});
     }
     if (root["sweep"]) {
       const YAML::Node sweep = root["sweep"];
@@ -197,10 +208,15 @@ struct Loader {
           for (const auto& g : grid) {
             for (const auto& value : kv.second) {
               Raw r = g;
-              YAML::Node ov(YAML::NodeType::Map);
-              detail::set_path(ov, path, value);
-              // reset() rebinds the handle; operator= would write through it into the shared node.
-              r.overrides.reset(detail::merge(g.overrides ? g.overrides : YAML::Node(YAML::NodeType::Map), ov));
+              if (path == "seed") {
+                // Not a parameter: the variant's own experiment seed (the same trials, other draws).
+                r.seed = seed_value(doc, value);
+              } else {
+                YAML::Node ov(YAML::NodeType::Map);
+                detail::set_path(ov, path, value);
+                // reset() rebinds the handle; operator= would write through it into the shared node.
+                r.overrides.reset(detail::merge(g.overrides ? g.overrides : YAML::Node(YAML::NodeType::Map), ov));
+              }
               const std::string text = value.IsScalar() ? value.Scalar() : std::to_string(next.size());
               r.name += (r.sweep.empty() ? "@" : ",") + path + "=" + text;
               r.sweep[path] = detail::to_json(value);
@@ -220,7 +236,7 @@ struct Loader {
       if (!is_safe_name(r.name)) doc.fail(r.mark, "variant name '" + r.name + "': " + kNameRule);
       const YAML::Node merged = detail::merge(params, r.overrides);
       kind->validate(doc, merged, e);
-      Variant v{r.name, r.description, detail::to_json(merged), r.sweep};
+      Variant v{r.name, r.description, detail::to_json(merged), r.sweep, r.seed};
       if (v.params.is_null()) v.params = json::object();
       hash_param_files(v.params, e.folder);
       e.variants.push_back(std::move(v));
@@ -277,8 +293,8 @@ struct Loader {
         ids.insert(s.id);
         s.title = doc.string_or(t, "title", s.id);
         s.type = doc.string(t, "type");
-        if (s.type != "compare" && s.type != "summary" && s.type != "outcomes") {
-          doc.fail(t["type"], "unknown table type '" + s.type + "' (expected compare, summary or outcomes)");
+        if (s.type != "compare" && s.type != "summary" && s.type != "outcomes" && s.type != "spread") {
+          doc.fail(t["type"], "unknown table type '" + s.type + "' (expected compare, summary, outcomes or spread)");
         }
         s.metric = doc.string(t, "metric");
         s.variants = variant_list(doc, t, e);
@@ -289,7 +305,11 @@ struct Loader {
           need_variant(doc, t["treatment"], e, s.treatment);
           if (s.baseline == s.treatment) doc.fail(t["treatment"], "treatment and baseline are the same variant");
           if (!t["variants"]) s.variants = {s.baseline, s.treatment};
-        } else {
+        } else if (s.type == "spread" && s.variants.size() < 2) {
+          doc.fail(t["variants"] ? t["variants"] : t["type"],
+                   "a spread table needs at least two variants (the same trials under other seeds)");
+        }
+        if (s.type != "compare") {
           for (const char* k : {"baseline", "treatment", "paired"}) {
             if (t[k]) doc.fail(t[k], std::string("'") + k + "' is for compare tables only");
           }
@@ -323,6 +343,14 @@ struct Loader {
       }
       if (t.type == "compare" && key == "reduction_percent") {
         (void)doc.as_number(kv.second, "a percentage");
+        continue;
+      }
+      if (t.type == "spread") {
+        // The paper's one set: its min / mean / max, beside the spread of ours over the sets.
+        if (key != "min" && key != "mean" && key != "max") {
+          doc.fail(kv.first, "paper." + t.id + ": expected min, mean, max (and source, note)");
+        }
+        (void)doc.as_number(kv.second, "the paper's " + key + " of " + t.metric);
         continue;
       }
       need_variant(doc, kv.first, e, key);
@@ -433,6 +461,10 @@ std::uint64_t Experiment::trial_seed(int index) const {
   return Rng(seed).derive(static_cast<std::uint64_t>(index)).seed();
 }
 
+std::uint64_t Experiment::trial_seed(const Variant& v, int index) const {
+  return Rng(v.seed.value_or(seed)).derive(static_cast<std::uint64_t>(index)).seed();
+}
+
 const Variant* Experiment::variant(std::string_view n) const {
   for (const auto& v : variants) {
     if (v.name == n) return &v;
@@ -469,7 +501,9 @@ json Plan::to_json() const {
     x["params"] = e.params;
     x["variants"] = json::array();
     for (const auto& v : e.variants) {
-      x["variants"].push_back({{"name", v.name}, {"description", v.description}, {"params", v.params}, {"sweep", v.sweep}});
+      json vj = {{"name", v.name}, {"description", v.description}, {"params", v.params}, {"sweep", v.sweep}};
+      if (v.seed) vj["seed"] = *v.seed;
+      x["variants"].push_back(std::move(vj));
     }
     x["tables"] = json::array();
     for (const auto& t : e.tables) {
@@ -502,8 +536,10 @@ Plan Plan::from_json(const json& j) {
     e.repetitions = x.at("repetitions").get<int>();
     e.params = x.at("params");
     for (const auto& v : x.at("variants")) {
-      e.variants.push_back({v.at("name").get<std::string>(), v.value("description", ""), v.at("params"),
-                            v.value("sweep", json::object())});
+      Variant var{v.at("name").get<std::string>(), v.value("description", ""), v.at("params"),
+                  v.value("sweep", json::object()), std::nullopt};
+      if (v.contains("seed")) var.seed = v.at("seed").get<std::uint64_t>();
+      e.variants.push_back(std::move(var));
     }
     for (const auto& t : x.at("tables")) {
       TableSpec s;

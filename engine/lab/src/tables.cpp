@@ -109,6 +109,43 @@ json summary_table(const TableSpec& t, const std::vector<const json*>& trials) {
   return out;
 }
 
+// How a set of trials repeated over several seeds varies: each variant (one seed each) gives its
+// min / mean / max; across the variants, the mean, sd, lowest and highest of each of those three;
+// and all the trials pooled.
+json spread_table(const TableSpec& t, const Experiment& e, const std::vector<const json*>& trials) {
+  json out = json::object();
+  out["rows"] = json::array();
+  std::map<std::string, std::vector<double>> per_stat;
+  std::vector<double> pooled;
+  for (const auto& v : t.variants) {
+    const MetricValues m = metric_values(trials, v, t.metric);
+    const Summary s = summarize(m.value, t.confidence);
+    json row = summary_row(v, s);
+    const Variant* var = e.variant(v);
+    row["seed"] = var != nullptr ? var->seed.value_or(e.seed) : e.seed;
+    out["rows"].push_back(std::move(row));
+    if (s.n == 0) continue;
+    per_stat["min"].push_back(s.min);
+    per_stat["mean"].push_back(s.mean);
+    per_stat["max"].push_back(s.max);
+    pooled.insert(pooled.end(), m.value.begin(), m.value.end());
+  }
+  out["across"] = json::array();
+  for (const char* k : {"min", "mean", "max"}) {
+    const Summary a = summarize(per_stat[k], t.confidence);
+    const json paper = t.paper.is_object() && t.paper.contains(k) ? t.paper.at(k) : json(nullptr);
+    out["across"].push_back({{"statistic", k},
+                             {"sets", a.n},
+                             {"mean", num(a.mean)},
+                             {"sd", num(a.sd)},
+                             {"low", num(a.min)},
+                             {"high", num(a.max)},
+                             {"paper", paper}});
+  }
+  out["pooled"] = summary_row("all", summarize(pooled, t.confidence));
+  return out;
+}
+
 std::string category(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
 json outcomes_table(const TableSpec& t, const std::vector<const json*>& trials) {
@@ -166,6 +203,7 @@ json compute_tables(const Plan& plan, const std::vector<json>& trials) {
     for (const auto& t : e.tables) {
       json table = t.type == "compare"   ? compare_table(t, mine)
                    : t.type == "summary" ? summary_table(t, mine)
+                   : t.type == "spread"  ? spread_table(t, e, mine)
                                          : outcomes_table(t, mine);
       table["id"] = t.id;
       table["title"] = t.title;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct Variant {
   nlohmann::json params = nlohmann::json::object();
   /// Values set by a sweep (dotted parameter path -> value); empty for listed variants.
   nlohmann::json sweep = nlohmann::json::object();
+  /// The variant's own experiment seed (`seed:` in the variant, or a sweep over `seed`), for
+  /// repeating the same trials over other draws; unset: the experiment's seed (paired variants).
+  std::optional<std::uint64_t> seed;
 };
 
 /// A table of the report (declarative). Types:
@@ -78,7 +82,8 @@ struct Experiment {
   std::string kind;
   nlohmann::json params = nlohmann::json::object();
   std::vector<Variant> variants;
-  /// The experiment seed; trial i of every variant runs with trial_seed(i) (paired variants).
+  /// The experiment seed; trial i of every variant without a seed of its own runs with
+  /// trial_seed(i) (paired variants).
   std::uint64_t seed = 1;
   int repetitions = 1;
   std::vector<TableSpec> tables;
@@ -86,6 +91,8 @@ struct Experiment {
 
   /// Rng(seed).derive(index).seed(): a function of the experiment seed and the index only.
   [[nodiscard]] std::uint64_t trial_seed(int index) const;
+  /// The seed of trial `index` of `variant`: Rng(variant.seed or seed).derive(index).seed().
+  [[nodiscard]] std::uint64_t trial_seed(const Variant& variant, int index) const;
   [[nodiscard]] const Variant* variant(std::string_view name) const;
 };
 
