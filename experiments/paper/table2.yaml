@@ -87,3 +87,7 @@ discussion: |
   - Our random starts include rooms with any heading; a delivery that starts inside a room must
     first find its way out by colour. Corridor starts succeed far more often (docs/episode.md, the
     24 pairs). Failures count at the 12,000-step cap, so the maximum is the cap whenever one fails.
+  - The paper gives one set of 30. Drawn again under other seeds, a set's mean moves by a few
+    hundred steps and its minimum by more (one short delivery decides it), while its maximum stays
+    at the cap: the spread table shows how far one set of 30 can be trusted, and that the gap to
+    the paper's numbers is far larger than the spread.
