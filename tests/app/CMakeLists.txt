@@ -28,3 +28,16 @@ target_include_directories(officebot_episode_video_test PRIVATE ${PROJECT_SOURCE
 target_include_directories(officebot_episode_video_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(officebot_episode_video_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
 add_dependencies(officebot_episode_video_test officebot)
+
+# The asan preset only: 100 episodes with the OSMesa camera through `officebot run --jobs 1`,
+# under LeakSanitizer (tests/sanitizers/lsan.supp lists the third-party leaks it ignores); any
+# leak or sanitizer report, or a trial short of the 100, fails it.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  set(leaks_out ${CMAKE_CURRENT_BINARY_DIR}/leaks-run)
+  add_test(NAME Leaks.HundredEpisodesWithTheCamera
+    COMMAND sh -c "rm -rf '${leaks_out}' && exec '$<TARGET_FILE:officebot>' run '${PROJECT_SOURCE_DIR}/tests/data/lab/leaks.yaml' --jobs 1 --out '${leaks_out}'")
+  set_tests_properties(Leaks.HundredEpisodesWithTheCamera PROPERTIES LABELS "leaks"
+    ENVIRONMENT "LP_NUM_THREADS=0;ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=1"
+    PASS_REGULAR_EXPRESSION "100 of 100 trial\\(s\\) run"
+    FAIL_REGULAR_EXPRESSION "ERROR: LeakSanitizer;ERROR: AddressSanitizer;runtime error:")
+endif()

@@ -4,7 +4,9 @@
 
 #include <chrono>
 #include <csignal>
+#include <map>
 #include <random>
+#include <set>
 #include <thread>
 #include <unistd.h>
 
@@ -140,6 +142,80 @@ TEST(LabLong, MpirunWithTwoRanksEqualsALocalRun) {
   EXPECT_EQ(read_file(dir / "mpi/runs/t1/adjustment/0005/trace.csv"), read_file(dir / "local/runs/t1/adjustment/0005/trace.csv"));
   const auto prov = nlohmann::json::parse(read_file(dir / "mpi/provenance.json"));
   EXPECT_EQ(prov.at("ranks"), 2);
+}
+
+// Every file of a results folder that must not depend on how the run was spread: results.json,
+// plan.json, the figures and every run's result.json and artefacts (traces, paths), by path
+// relative to the folder. (report.* and provenance.json hold wall times and the command.)
+std::map<std::string, std::string> outputs(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const char* f : {"results.json", "plan.json"}) out[f] = read_file(dir / f);
+  for (const char* sub : {"runs", "figures"}) {
+    for (const auto& e : fs::recursive_directory_iterator(dir / sub)) {
+      if (e.is_regular_file()) out[fs::relative(e.path(), dir).generic_string()] = read_file(e.path());
+    }
+  }
+  return out;
+}
+
+void expect_same_outputs(const fs::path& a, const fs::path& b) {
+  const auto x = outputs(a), y = outputs(b);
+  std::vector<std::string> names_x, names_y;
+  for (const auto& [k, v] : x) names_x.push_back(k);
+  for (const auto& [k, v] : y) names_y.push_back(k);
+  ASSERT_EQ(names_x, names_y) << a << " vs " << b;
+  for (const auto& [k, v] : x) EXPECT_TRUE(v == y.at(k)) << k << " differs between " << a.filename() << " and " << b.filename();
+}
+
+// The larger identity check: real simulated trials of both simulator kinds (camera on, random
+// rooms and starts, traces, a variant with its own seed, planner episodes), run with --jobs 1,
+// --jobs 2, three shards merged, mpirun -np 2 and a resume after losing half the stored trials:
+// every results.json, trace, path and figure is byte-identical.
+TEST(LabLong, TheSimulatedPlanGivesTheSameBytesWhateverJobsShardsRanksOrResume) {
+  const auto dir = scratch("lablong_identity");
+  const fs::path file = officebot::test::source_dir() / "tests/data/lab/identity.yaml";
+  auto run = [&](const std::string& args, const fs::path& out) {
+    const auto r = officebot("run " + file.string() + " -q " + args + " --out " + out.string());
+    EXPECT_EQ(r.code, 0) << args << "\n" << r.output;
+  };
+  run("--jobs 1", dir / "jobs1");
+  const auto results = nlohmann::json::parse(read_file(dir / "jobs1/results.json"));
+  ASSERT_EQ(results.at("trials").size(), 38u);
+  // The trials differ from each other (they mostly run to their cap, so by the path they drove).
+  std::set<double> paths;
+  for (const auto& t : results.at("trials")) paths.insert(t.at("metrics").at("path_length").get<double>());
+  EXPECT_GE(paths.size(), 30u);
+
+  run("--jobs 2", dir / "jobs2");
+  expect_same_outputs(dir / "jobs1", dir / "jobs2");
+
+  for (int i = 0; i < 3; ++i) run("--jobs 2 --shard " + std::to_string(i) + "/3", dir / ("s" + std::to_string(i)));
+  const auto m = officebot("merge " + (dir / "merged").string() + " " + (dir / "s0").string() + " " + (dir / "s1").string() +
+                           " " + (dir / "s2").string());
+  ASSERT_EQ(m.code, 0) << m.output;
+  expect_same_outputs(dir / "jobs1", dir / "merged");
+
+  // Resume: half of the stored trials (every other run folder) are lost, then --resume.
+  fs::copy(dir / "jobs2", dir / "resumed", fs::copy_options::recursive);
+  fs::remove(dir / "resumed/results.json");
+  int lost = 0, k = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "resumed/runs")) {
+    if (e.path().filename() == "result.json" && k++ % 2 == 0) {
+      fs::remove(e.path());
+      ++lost;
+    }
+  }
+  ASSERT_EQ(lost, 19);
+  run("--jobs 2 --resume", dir / "resumed");
+  expect_same_outputs(dir / "jobs1", dir / "resumed");
+
+  const std::string mpiexec = OFFICEBOT_MPIEXEC;
+  if (mpiexec.empty() || !fs::exists(mpiexec)) GTEST_SKIP() << "mpirun is not installed";
+  const auto r = test::shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " +
+                             mpiexec + " --allow-run-as-root --oversubscribe -np 2 " + OFFICEBOT_BIN + " run " +
+                             file.string() + " -q --jobs 1 --out " + (dir / "mpi").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  expect_same_outputs(dir / "jobs1", dir / "mpi");
 }
 
 // report.html in Debian's headless Chromium: every image decodes, every table is there.
