@@ -32,7 +32,7 @@ TEST(LabCli, ValidateDescribesTheShippedExample) {
 TEST(LabCli, EveryCatalogueCaseIsRefused) {
   const fs::path bad = officebot::test::source_dir() / "tests/data/bad";
   const YAML::Node catalogue = YAML::LoadFile((bad / "catalogue.yaml").string());
-  ASSERT_GE(catalogue["cases"].size(), 16u);
+  ASSERT_GE(catalogue["cases"].size(), 21u);
   const auto out = scratch("labcli_catalogue") / "out";
   const auto expand = [&](std::string command, const fs::path& file) {
     for (const auto& [key, value] : {std::pair<std::string, std::string>{"{file}", file.string()}, {"{out}", out.string()}}) {

@@ -1,7 +1,7 @@
 # Malformed inputs a user can give (tests/lab/cli_lab_test.cpp, LabCli.EveryCatalogueCaseIsRefused):
 # each experiment file is refused by `officebot validate` and by `officebot run` with exit code 2,
 # the place (file:line:column) and the message below (and `then` later on the line, when given),
-# and `run` writes nothing. Files named by no case (include-cycle-b.yaml, bad-tasks.yaml) are
+# and `run` writes nothing. Files named by no case (include-cycle-b.yaml, bad-tasks.yaml, garbage.obj) are
 # parts of the cases that name them.
 cases:
   - {file: alias-bomb.yaml, at: "alias-bomb.yaml:10:24", message: "the document expands to more than 1000000 nodes (YAML aliases that repeat aliases?)"}
@@ -22,3 +22,8 @@ cases:
   - {file: library-cycle.yaml, command: "episode --library {file} --tasks ../../../experiments/paper/tasks/table1.yaml --out {out}", at: "library-cycle.yaml:15:9", message: "cycle in the library: deliver -> relay -> deliver"}
   - {file: tasks-unknown-event.yaml, command: "episode --tasks {file} --out {out}", at: "tasks-unknown-event.yaml:6:17", message: "unknown key 'earthquake' (expected step and one of: door, object_moved, command, feedback, release, teach)"}
   - {file: module-unknown-proposition.yaml, command: "episode --from 2 --to 1 --modules {file} --out {out}", at: "module-unknown-proposition.yaml:15:40", message: "unknown proposition 'door-telepathy' in 'preconditions' of 'hope'"}
+  - {file: office-unknown-node.yaml, command: "episode --from 2 --to 1 --office {file} --out {out}", at: "office-unknown-node.yaml:33:39", message: "unknown mesh node 'door9_panel' (not in the mesh file)"}
+  - {file: office-missing-mesh.yaml, command: "episode --from 2 --to 1 --office {file} --out {out}", at: "office-missing-mesh.yaml:7:9", message: "mesh file '", then: "no-such-mesh.obj' not found"}
+  - {file: office-garbage-mesh.yaml, command: "episode --from 2 --to 1 --office {file} --out {out}", at: "office-garbage-mesh.yaml:7:9", message: "", then: "garbage.obj: cannot load the mesh: OBJ: vertex index out of range"}
+  - {file: robot-negative-wheel.yaml, command: "episode --from 2 --to 1 --robot {file} --out {out}", at: "robot-negative-wheel.yaml:11:17", message: "'wheel_radius' = -0.0075 is out of range: expected a number in [0.001, 1]"}
+  - {file: robot-wrong-type.yaml, command: "episode --from 2 --to 1 --robot {file} --out {out}", at: "robot-wrong-type.yaml:32:10", message: "expected a number for noise"}
