@@ -86,19 +86,6 @@ double median_us(const std::function<void()>& f, int batches, int per_batch) {
   return t[t.size() / 2];
 }
 
-// A corridor view like the camera's in an episode: the west corridor looking east (doors in view).
-Eigen::Isometry3d corridor_camera() {
-  const double heading = 8.0 * M_PI / 180.0;
-  Eigen::Matrix3d r;
-  r.col(0) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
-  r.col(2) = Eigen::Vector3d::UnitZ();
-  r.col(1) = r.col(2).cross(r.col(0));
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = r;
-  pose.translation() = Eigen::Vector3d(0.35, 0.58, 0.03);
-  return pose;
-}
-
 robot::CameraIntrinsics sized(robot::CameraIntrinsics c, int width) {
   c.width = width;
   c.height = width * 3 / 4;
@@ -412,7 +399,7 @@ void run_bench(const BenchArgs& a) {
   auto camera = std::make_unique<render::OsmesaCamera>(loaded.office);
   world::World world(loaded.office);
   Image frame;
-  camera->capture_into(world.scene(), corridor_camera(), loaded.model.camera, frame);
+  camera->capture_into(world.scene(), render::benchmark_view(), loaded.model.camera, frame);
   const double context_ms = seconds_since(t0) * 1e3;
   add({"start-up", "load office, robot, module set, perception files", load_ms, "ms", "", 0, ""});
   add({"start-up", "OSMesa context, camera and its first frame", context_ms, "ms", "", 0, ""});
@@ -423,7 +410,7 @@ void run_bench(const BenchArgs& a) {
   std::array<double, 3> bare_gl{};
   const std::array<int, 3> widths{80, 160, 320};
   for (std::size_t k = 0; k < widths.size(); ++k) {
-    render::BareFrame bare(loaded.office, sized(loaded.model.camera, widths[k]), corridor_camera());
+    render::BareFrame bare(loaded.office, sized(loaded.model.camera, widths[k]), render::benchmark_view());
     for (int i = 0; i < 20; ++i) bare.frame();  // shader variants compile on first use
     bare_gl[k] = median_us([&] { bare.frame(); }, batches, 100);
   }
@@ -437,7 +424,7 @@ void run_bench(const BenchArgs& a) {
   for (std::size_t k = 0; k < widths.size(); ++k) {
     const robot::CameraIntrinsics in = sized(loaded.model.camera, widths[k]);
     Image f;
-    const double us = median_us([&] { camera->capture_into(world.scene(), corridor_camera(), in, f); }, batches, 100);
+    const double us = median_us([&] { camera->capture_into(world.scene(), render::benchmark_view(), in, f); }, batches, 100);
     add({"camera", "camera frame " + std::to_string(in.width) + "x" + std::to_string(in.height) + " (draw + read-back)", us,
          "us", "bare OSMesa clear+draw+read-back, same meshes", bare_gl[k], ""});
   }

@@ -1,5 +1,6 @@
 #include "officebot/render/bare_frame.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -91,5 +92,17 @@ void BareFrame::frame() {
 }
 
 const std::vector<std::uint8_t>& BareFrame::pixels() const { return impl_->pixels; }
+
+Eigen::Isometry3d benchmark_view() {
+  const double heading = 8.0 * M_PI / 180.0;
+  Eigen::Matrix3d r;
+  r.col(0) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
+  r.col(2) = Eigen::Vector3d::UnitZ();
+  r.col(1) = r.col(2).cross(r.col(0));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = r;
+  pose.translation() = Eigen::Vector3d(0.35, 0.58, 0.03);
+  return pose;
+}
 
 }  // namespace officebot::render

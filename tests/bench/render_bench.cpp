@@ -32,19 +32,6 @@ const world::OfficeModel& office() {
   return model;
 }
 
-// A typical camera view: the corridor from its west part looking east (doors 1, 2, 4 in view).
-Eigen::Isometry3d corridor_pose() {
-  const double heading = 8.0 * M_PI / 180.0;
-  Eigen::Matrix3d r;
-  r.col(0) = Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0);
-  r.col(2) = Eigen::Vector3d::UnitZ();
-  r.col(1) = r.col(2).cross(r.col(0));
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = r;
-  pose.translation() = Eigen::Vector3d(0.35, 0.58, 0.03);
-  return pose;
-}
-
 robot::CameraIntrinsics intrinsics(int width) {
   robot::CameraIntrinsics i;
   i.width = width;
@@ -55,7 +42,7 @@ robot::CameraIntrinsics intrinsics(int width) {
 // The bare baseline: render::BareFrame (raw OSMesa, one draw call of the same meshes).
 class BareOsmesa {
  public:
-  explicit BareOsmesa(int width) : frame_(office(), intrinsics(width), corridor_pose()) {}
+  explicit BareOsmesa(int width) : frame_(office(), intrinsics(width), render::benchmark_view()) {}
   void frame() { frame_.frame(); }
   [[nodiscard]] const std::vector<std::uint8_t>& pixels() const { return frame_.pixels(); }
 
@@ -79,7 +66,7 @@ void BM_Camera(benchmark::State& state) {
   const int width = static_cast<int>(state.range(0));
   static render::OsmesaCamera camera(office());
   const world::SceneState scene = camera.renderer().start_state();
-  const auto pose = corridor_pose();
+  const auto pose = render::benchmark_view();
   const auto in = intrinsics(width);
   Image image;
   for (int i = 0; i < 20; ++i) camera.capture_into(scene, pose, in, image);
@@ -96,7 +83,7 @@ void BM_CameraCapturePort(benchmark::State& state) {
   static render::OsmesaCamera camera(office());
   robot::CameraPort& port = camera;
   const world::SceneState scene = camera.renderer().start_state();
-  const auto pose = corridor_pose();
+  const auto pose = render::benchmark_view();
   const auto in = intrinsics(160);
   for (auto _ : state) {
     Image image = port.capture(scene, pose, in);

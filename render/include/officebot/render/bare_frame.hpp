@@ -14,6 +14,12 @@
 
 namespace officebot::render {
 
+/// The benchmarks' reference view of the built-in office: the camera in the corridor's west part,
+/// 3 cm above the floor, looking east 8 degrees to the left (doors 1, 2 and 4 in view). Both
+/// `officebot bench` and the Google Benchmark camera benchmarks measure from it.
+[[nodiscard]] Eigen::Isometry3d benchmark_view();
+
+/// A bare OSMesa frame of the office: the limit the real camera is measured against.
 class BareFrame {
  public:
   /// Makes its own OSMesa context (core 3.3) of the intrinsics' size, looking from `camera_to_world`.
