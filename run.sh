@@ -4,6 +4,7 @@
 #
 #   ./run.sh main [ARGS...]   the main job: the paper's experiments (report in out/paper/)
 #   ./run.sh test             builds the whole test suite and runs it with ctest
+#   ./run.sh asan             the whole suite under the address/undefined/leak sanitizers
 #   ./run.sh build PRESET     only configure and build (dev, release, asan, ci)
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -60,9 +61,16 @@ case "$job" in
     build ci
     exec ctest --preset ci -j "$(nproc)" "$@"
     ;;
+  asan)
+    # The whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (LeakSanitizer on,
+    # tests/sanitizers/lsan.supp), with the 100-episode leak check that only this preset has.
+    install_packages
+    build asan
+    exec ctest --preset asan -j "$(nproc)" "$@"
+    ;;
   build)
     install_packages
     build "${1:-release}"
     ;;
-  *) die "unknown job '$job' (expected main, test or build)" ;;
+  *) die "unknown job '$job' (expected main, test, asan or build)" ;;
 esac
