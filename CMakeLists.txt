@@ -9,6 +9,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(OFFICEBOT_WERROR "Treat warnings as errors" OFF)
 option(OFFICEBOT_BUILD_TESTS "Build the test suite" ON)
 option(OFFICEBOT_BUILD_BENCH "Build the benchmarks" ON)
+# libFuzzer targets over every loader (tests/fuzz, docs/reliability.md "Fuzzing"); clang only, the
+# `fuzz` preset sets it with the sanitizer flags.
+option(OFFICEBOT_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 # Warnings and reproducible floating point (no fused multiply-add contraction), for every target.
 add_library(officebot_options INTERFACE)
@@ -48,4 +51,7 @@ if(OFFICEBOT_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(OFFICEBOT_FUZZ AND NOT OFFICEBOT_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)   # with the tests, tests/CMakeLists.txt adds it
 endif()

@@ -5,6 +5,8 @@
 #   ./run.sh main [ARGS...]   the main job: the paper's experiments (report in out/paper/)
 #   ./run.sh test             builds the whole test suite and runs it with ctest
 #   ./run.sh build PRESET     only configure and build (dev, release, asan, ci)
+#   ./run.sh fuzz [SECONDS]   builds the fuzz preset (clang, libFuzzer) and fuzzes every loader for
+#                             SECONDS each (default 60); exits 1 when a target found a crash
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -35,8 +37,65 @@ build() {
   cmake --build --preset "$preset" -j "$(nproc)" "$@"
 }
 
+# The fuzz targets (tests/fuzz/inputs.hpp), in the order they run.
+fuzz_targets=(office mesh robot modules library tasks experiment)
+
+# The seeds of a fuzz target: the shipped files it reads, the bad-input catalogue's cases of its
+# loader and the cases fuzzing found before (tests/data/fuzz/TARGET/).
+fuzz_seeds() {
+  case "$1" in
+    office) ls assets/office/*.yaml ;;
+    mesh) ls assets/office/office.obj assets/office/office.gltf tests/fuzz/seeds/mesh/* ;;
+    robot) ls assets/robots/*.yaml ;;
+    modules) ls assets/networks/*.yaml tests/data/bad/module-unknown-proposition.yaml ;;
+    library) ls assets/library/*.yaml tests/data/bad/library-cycle.yaml ;;
+    tasks) find experiments -path '*/tasks/*' -name '*.yaml'; ls tests/data/bad/*tasks*.yaml ;;
+    experiment) find experiments -name '*.yaml' ! -path '*/tasks/*'; ls tests/data/bad/*.yaml ;;
+  esac
+  if [ -d "tests/data/fuzz/$1" ]; then find "tests/data/fuzz/$1" -type f; fi
+}
+
+# Fuzzes every target for $1 seconds, one after the other (docs/reliability.md, "Fuzzing"). The
+# corpus grows in build/fuzz/corpus/TARGET across runs; crashes, leaks and timeouts are written to
+# build/fuzz/findings/TARGET/, never into the source tree.
+fuzz() {
+  local seconds=$1 root=$PWD status=0 rows=()
+  export LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1"
+  for t in "${fuzz_targets[@]}"; do
+    local work=build/fuzz/work/$t seeds=build/fuzz/seeds/$t corpus=build/fuzz/corpus/$t findings=build/fuzz/findings/$t
+    rm -rf "$work" "$seeds"
+    mkdir -p "$work" "$seeds" "$corpus" "$findings"
+    local f
+    while read -r f; do cp "$f" "$seeds/${f//\//_}"; done < <(fuzz_seeds "$t")
+    local max_len=16384 dict=tests/fuzz/yaml.dict
+    if [ "$t" = mesh ]; then max_len=131072 dict=tests/fuzz/mesh.dict; fi
+    local before after
+    before=$(find "$findings" -type f | wc -l)
+    echo "run.sh: fuzzing $t for ${seconds} s" >&2
+    local start=$SECONDS
+    # -jobs=1: one job in a child process, its output in $work/fuzz-0.log.
+    (cd "$work" && "$root/build/fuzz/tests/fuzz/fuzz_$t" -jobs=1 -max_total_time="$seconds" -timeout=10 \
+      -max_len="$max_len" -dict="$root/$dict" -print_final_stats=1 -artifact_prefix="$root/$findings/" \
+      "$root/$corpus" "$root/$seeds" >parent.log 2>&1) || true
+    local log=$work/fuzz-0.log execs rate result=ok took=$((SECONDS - start))
+    [ -f "$log" ] || log=$work/parent.log   # the job never started: libFuzzer's own complaint
+    execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+    rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+    after=$(find "$findings" -type f | wc -l)
+    if [ "$after" -gt "$before" ] || grep -qE '^==[0-9]+==ERROR|deadly signal|runtime error:' "$log"; then
+      result="FOUND: $(grep -m1 -E '^==[0-9]+==ERROR|deadly signal|runtime error:|ALARM|out-of-memory' "$log" | cut -c1-120)"
+      grep -m1 'Test unit written to' "$log" >&2 || true
+      status=1
+    fi
+    rows+=("$(printf '%-11s %6s s %12s executions %8s exec/s   %s' "$t" "$took" "${execs:-?}" "${rate:-?}" "$result")")
+  done
+  printf '%s\n' "${rows[@]}"
+  return "$status"
+}
+
 job=${1:-}
-[ -n "$job" ] || die "usage: ./run.sh main|test|build PRESET"
+[ -n "$job" ] || die "usage: ./run.sh main|test|build PRESET|fuzz [SECONDS]"
 shift
 case "$job" in
   main)
@@ -64,5 +123,12 @@ case "$job" in
     install_packages
     build "${1:-release}"
     ;;
-  *) die "unknown job '$job' (expected main, test or build)" ;;
+  fuzz)
+    seconds=${1:-60}
+    [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || die "usage: ./run.sh fuzz [SECONDS] (seconds per target)"
+    install_packages
+    build fuzz
+    fuzz "$seconds"
+    ;;
+  *) die "unknown job '$job' (expected main, test, build or fuzz)" ;;
 esac

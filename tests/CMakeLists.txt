@@ -16,7 +16,7 @@ function(officebot_add_test name)
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "LP_NUM_THREADS=0" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area core world robot perception behaviour planner sim lab render app bench)
+foreach(area core world robot perception behaviour planner sim lab render app bench fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

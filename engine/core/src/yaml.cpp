@@ -31,9 +31,7 @@ YamlDoc YamlDoc::load(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path)) throw LoadError({path.string(), 0, 0}, "is a folder, expected a YAML file");
   std::stringstream text;
   text << in.rdbuf();
-  YamlDoc doc = parse(text.str(), path.string());
-  doc.folder_ = path.parent_path();
-  return doc;
+  return parse(text.str(), path.string(), path.parent_path());
 }
 
 namespace {
@@ -44,6 +42,16 @@ namespace {
 // levels: officebot's files have a few thousand.
 constexpr std::size_t kMaxNodes = 1'000'000;
 constexpr std::size_t kMaxDepth = 64;
+
+// Every key of officebot's files is a name: a list or a map as a key (`[a]: 1`, `? {a: 1}`) is
+// refused here, once, so that no loader reads one as a string (yaml-cpp would throw its own
+// exception, without the file).
+void check_key(const YAML::Node& key, const std::string& name) {
+  if (key.IsSequence() || key.IsMap()) {
+    throw LoadError(mark_of(name, key.Mark()),
+                    std::string("expected a name as the key, got a ") + (key.IsMap() ? "map" : "list"));
+  }
+}
 
 void check_size(const YAML::Node& root, const std::string& name) {
   std::vector<std::pair<YAML::Node, std::size_t>> stack{{root, 0}};
@@ -60,6 +68,7 @@ void check_size(const YAML::Node& root, const std::string& name) {
     }
     if (node.IsMap()) {
       for (const auto& kv : node) {
+        check_key(kv.first, name);
         stack.emplace_back(kv.first, depth + 1);
         stack.emplace_back(kv.second, depth + 1);
       }
@@ -71,14 +80,14 @@ void check_size(const YAML::Node& root, const std::string& name) {
 
 }  // namespace
 
-YamlDoc YamlDoc::parse(const std::string& text, std::string name) {
+YamlDoc YamlDoc::parse(const std::string& text, std::string name, std::filesystem::path folder) {
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) {
       throw LoadError(mark_of(name, root.Mark()), "expected a YAML map at the top of the file");
     }
     check_size(root, name);
-    return YamlDoc(root, std::move(name), {});
+    return YamlDoc(root, std::move(name), std::move(folder));
   } catch (const YAML::Exception& e) {
     throw LoadError(mark_of(name, e.mark), "malformed YAML: " + e.msg);
   }

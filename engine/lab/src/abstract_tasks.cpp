@@ -88,11 +88,11 @@ class AbstractTasks : public TrialKind {
       for (const auto& r : p["rooms"]) {
         const double v = doc.as_number(r, "a room id");
         if (v < 1 || v != std::floor(v)) doc.fail(r, "a room id is an integer >= 1 (0 is the corridor)");
-        n = std::max(n, static_cast<std::size_t>(v) + 1);
       }
-      n = std::max<std::size_t>(p["rooms"].size() + 1, 1);
+      n = p["rooms"].size() + 1;
+      // Compared as doubles: a room id of 1e300 is no size_t (converting it is undefined).
       for (const auto& r : p["rooms"]) {
-        if (static_cast<std::size_t>(r.as<double>()) >= n) doc.fail(r, "rooms must be 1..N (the travel table's rows)");
+        if (r.as<double>() >= static_cast<double>(n)) doc.fail(r, "rooms must be 1..N (the travel table's rows)");
       }
     }
     const YAML::Node travel = doc.child(p, "travel");

@@ -139,25 +139,46 @@ std::vector<std::string> BehaviourLibrary::types() const {
   return out;
 }
 
+namespace {
+
+// A command type expands to a handful of sub-tasks. `use` may repeat a type (deliver = fetch +
+// bring), so types that each use the next twice double at every level: thirty of them, a
+// kilobyte, would expand to 2^30 sub-tasks (and a walk of every path to as many steps).
+constexpr std::size_t kMaxSubTasks = 10'000;
+
+}  // namespace
+
 std::optional<std::pair<SourceMark, std::string>> BehaviourLibrary::check(const std::string& root) const {
-  // Depth-first along `use`, keeping the path so that a cycle can be named.
+  // Depth-first along `use`, keeping the path so that a cycle can be named, and each checked
+  // type's number of sub-tasks once expanded (a type used again is not walked again).
   std::vector<std::string> path;
+  std::map<std::string, std::size_t, std::less<>> sizes;
   std::optional<std::pair<SourceMark, std::string>> problem;
-  auto visit = [&](auto&& self, const std::string& type) -> void {
+  auto visit = [&](auto&& self, const std::string& type) -> std::size_t {
+    if (const auto it = sizes.find(type); it != sizes.end()) return it->second;
     path.push_back(type);
+    std::size_t n = 0;
     for (const auto& item : types_.find(type)->second.items) {
-      if (problem || item.use.empty()) continue;
-      if (!contains(item.use)) {
+      if (problem) break;
+      if (item.use.empty()) {
+        ++n;
+      } else if (!contains(item.use)) {
         problem = {item.mark, "command type '" + type + "' uses '" + item.use + "', which is not in the library"};
       } else if (std::find(path.begin(), path.end(), item.use) != path.end()) {
         std::string chain;
         for (auto it = std::find(path.begin(), path.end(), item.use); it != path.end(); ++it) chain += *it + " -> ";
         problem = {item.mark, "cycle in the library: " + chain + item.use};
       } else {
-        self(self, item.use);
+        n += self(self, item.use);
+      }
+      if (!problem && n > kMaxSubTasks) {
+        problem = {item.mark, "command type '" + type + "' expands to more than " + std::to_string(kMaxSubTasks) +
+                                  " sub-tasks (types that use others again and again?)"};
       }
     }
     path.pop_back();
+    sizes.emplace(type, n);
+    return n;
   };
   visit(visit, root);
   return problem;

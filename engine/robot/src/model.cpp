@@ -39,8 +39,9 @@ double lookup(const Table& table, double x) {
   return table.back().second;
 }
 
-RobotModel load_robot(const std::filesystem::path& yaml_file) {
-  const YamlDoc doc = YamlDoc::load(yaml_file);
+namespace {
+
+RobotModel robot_from(const YamlDoc& doc, const std::filesystem::path& yaml_file) {
   const YAML::Node& root = doc.root();
   doc.expect_map(root, {"format", "name", "body", "drive", "ir", "light", "gripper", "camera"});
   doc.expect_format("officebot-robot", 1);
@@ -100,6 +101,14 @@ RobotModel load_robot(const std::filesystem::path& yaml_file) {
   m.camera.height = static_cast<int>(doc.number_in(cam, "height", 8, 4096));
   m.camera.horizontal_fov = doc.number_in(cam, "horizontal_fov_deg", 1.0, 170.0) * kDeg;
   return m;
+}
+
+}  // namespace
+
+RobotModel load_robot(const std::filesystem::path& yaml_file) { return robot_from(YamlDoc::load(yaml_file), yaml_file); }
+
+RobotModel parse_robot(const std::string& text, const std::string& name) {
+  return robot_from(YamlDoc::parse(text, name), name);
 }
 
 }  // namespace officebot::robot

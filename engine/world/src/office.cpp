@@ -165,8 +165,9 @@ std::vector<MeshPart> load_mesh_parts(const std::filesystem::path& mesh_file, ch
   return parts;
 }
 
-OfficeModel load_office(const std::filesystem::path& yaml_file) {
-  const YamlDoc doc = YamlDoc::load(yaml_file);
+namespace {
+
+OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_file) {
   const YAML::Node& root = doc.root();
   doc.expect_map(root, {"format", "name", "mesh", "corridor", "rooms", "starts"});
   doc.expect_format("officebot-office", 1);
@@ -346,6 +347,14 @@ OfficeModel load_office(const std::filesystem::path& yaml_file) {
     }
   }
   return office;
+}
+
+}  // namespace
+
+OfficeModel load_office(const std::filesystem::path& yaml_file) { return office_from(YamlDoc::load(yaml_file), yaml_file); }
+
+OfficeModel parse_office(const std::string& text, const std::string& name, const std::filesystem::path& folder) {
+  return office_from(YamlDoc::parse(text, name, folder), folder / name);
 }
 
 }  // namespace officebot::world

@@ -19,8 +19,9 @@ class YamlDoc {
  public:
   /// Reads and parses a file; a missing or unreadable file or a syntax error throws LoadError.
   static YamlDoc load(const std::filesystem::path& path);
-  /// Parses text held in memory; `name` stands for the file in messages.
-  static YamlDoc parse(const std::string& text, std::string name);
+  /// Parses text held in memory; `name` stands for the file in messages, `folder` for its folder
+  /// (where relative paths inside it resolve; empty: the working directory).
+  static YamlDoc parse(const std::string& text, std::string name, std::filesystem::path folder = {});
 
   [[nodiscard]] const YAML::Node& root() const { return root_; }
   [[nodiscard]] const std::string& file() const { return file_; }

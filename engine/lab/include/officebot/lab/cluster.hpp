@@ -38,7 +38,8 @@ class Cluster {
  private:
   int rank_ = 0;
   int size_ = 1;
-  bool mpi_ = false;
+  // Read only in a build with MPI (clang's -Wunused-private-field sees the other builds).
+  [[maybe_unused]] bool mpi_ = false;
 };
 
 }  // namespace officebot::lab

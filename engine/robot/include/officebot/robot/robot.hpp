@@ -54,6 +54,8 @@ struct RobotModel {
 
 /// Loads a robot file; bad input throws LoadError with file, line and what was expected.
 RobotModel load_robot(const std::filesystem::path& yaml_file);
+/// The same from text held in memory; `name` stands for the file in messages.
+RobotModel parse_robot(const std::string& text, const std::string& name);
 
 struct GripperState {
   bool arm_down = false;

@@ -118,6 +118,9 @@ struct OfficeModel {
 /// Loads an office from its YAML (which names its mesh). Any problem throws LoadError with the
 /// file, line and what was expected; nothing is returned half-loaded.
 OfficeModel load_office(const std::filesystem::path& yaml_file);
+/// The same from text held in memory: `name` stands for the file in messages, the mesh is found
+/// against `folder` (the folder the file would be in).
+OfficeModel parse_office(const std::string& text, const std::string& name, const std::filesystem::path& folder);
 
 /// The mesh's nodes as loaded by assimp (office frame, metres): the loader's first half, public
 /// so that tests can compare the two formats of one office.
