@@ -1,7 +1,7 @@
 # The `officebot` command line: wires the libraries together, nothing else. The parts the lab's
 # tests drive without the binary (episode setup, the sim-backed trial kinds, the trajectory
 # figure, the registry) are a static library the executable links.
-add_library(officebot_app_lib STATIC cli_common.cpp episode_setup.cpp episode_video.cpp trial_kinds.cpp trajectory_figure.cpp
+add_library(officebot_app_lib STATIC cli_common.cpp episode_setup.cpp episode_video.cpp fault_params.cpp trial_kinds.cpp trajectory_figure.cpp
   lab_setup.cpp)
 add_library(officebot::app ALIAS officebot_app_lib)
 target_include_directories(officebot_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

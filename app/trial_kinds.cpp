@@ -3,6 +3,7 @@
 #include "trial_kinds.hpp"
 
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -13,6 +14,7 @@
 
 #include "episode_setup.hpp"
 #include "episode_video.hpp"
+#include "fault_params.hpp"
 #include "officebot/core/rng.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/planner/library.hpp"
@@ -21,6 +23,7 @@
 #include "officebot/planner/task_file.hpp"
 #include "officebot/render/camera.hpp"
 #include "officebot/sim/delivery.hpp"
+#include "officebot/sim/faults.hpp"
 #include "officebot/sim/planned.hpp"
 #include "officebot/sim/start_pose.hpp"
 
@@ -250,6 +253,33 @@ struct ParamCheck {
     if (v < 1 || v > 1000) doc.fail(p["camera_every"], "camera_every: expected an integer in 1..1000");
   }
 
+  // faults (fault_params.hpp), against the office and the start (a box must leave a fixed start free).
+  void faults(const ValidationCache::Entry& entry, FaultContext context) const {
+    if (!p["faults"]) return;
+    const world::OfficeModel& office = entry.loaded->office;
+    const YAML::Node s = p["start"];
+    if (s && s.IsSequence()) {
+      const auto v = doc.numbers(s, 3, "start: [x, y, heading_deg]");
+      context.start = Eigen::Vector2d(v[0], v[1]);
+    } else if (!s || s.Scalar() != "random") {
+      if (const auto* st = office.start(s ? s.Scalar() : "corridor")) context.start = st->pose.head<2>();
+    }
+    context.start_clearance = entry.loaded->model.radius + kStartMargin;
+    check_faults(doc, p["faults"], office, context);
+  }
+
+  // budgets: {go-to-room, find-objects}: steps before the fixed list gives up a sub-goal.
+  void budgets() const {
+    if (!p["budgets"]) return;
+    const YAML::Node b = p["budgets"];
+    doc.expect_map(b, {"go-to-room", "find-objects"});
+    for (const char* key : {"go-to-room", "find-objects"}) {
+      if (!b[key]) continue;
+      const long v = doc.integer(b, key);
+      if (v < 1 || v > 100000000) doc.fail(b[key], std::string("budgets: ") + key + ": expected an integer in 1..100000000");
+    }
+  }
+
   // start, start_area, start_jitter.
   void start(const ValidationCache::Entry& entry) const {
     const world::OfficeModel& office = entry.loaded->office;
@@ -378,6 +408,81 @@ std::optional<std::string> event_label(const std::string& text) {
   return "t" + task + " " + rest.substr(0, rest.find(' '));
 }
 
+// The timeline's label of a fault record ("fault: door 2 closes" -> "door 2 closes (fault)"), or
+// nullopt for any other record.
+std::optional<std::string> fault_label(const std::string& text) {
+  constexpr std::string_view kFault = "fault: ";
+  if (text.rfind(kFault, 0) != 0) return std::nullopt;
+  const std::string t = text.substr(kFault.size());
+  const auto has = [&](std::string_view part) { return t.find(part) != std::string::npos; };
+  if (t.rfind("door ", 0) == 0) return t + " (fault)";
+  if (t.rfind("light ", 0) == 0) return t;
+  if (has("blocks the corridor")) return std::string("corridor blocked");
+  if (has(" is taken out of room ")) return t.substr(0, t.find(' ')) + " removed";
+  if (t.rfind("the doors of rooms", 0) == 0) return std::string("doors at random");
+  if (has(" people walk") || has(" person walks")) return t.substr(0, t.find(" walk"));
+  return t;
+}
+
+// A failure's reason without its numbers, for counting across trials: "object not found in room 2
+// within 1500 steps (attempt 3 of 3)" -> "object not found".
+std::string reason_category(const std::string& why) {
+  if (why.find("object not found") != std::string::npos) return "object not found";
+  if (why.find("door of room") != std::string::npos && why.find("closed") != std::string::npos) return "door closed";
+  if (why.find("not reached") != std::string::npos) {
+    std::string module = why.substr(0, why.find(':'));
+    while (!module.empty() && (std::isdigit(static_cast<unsigned char>(module.back())) != 0 || module.back() == ' ')) module.pop_back();
+    return module + " not reached";
+  }
+  if (why.find("no sequence for command type") != std::string::npos) return "no sequence";
+  return why;
+}
+
+// "step cap in go-to-room" (the sub-goal the cap interrupted, without its room).
+std::string step_cap_reason(const sim::DeliveryResult& r) {
+  if (r.modules.empty()) return "step cap";
+  std::string label = r.modules.back().label;
+  while (!label.empty() && (std::isdigit(static_cast<unsigned char>(label.back())) != 0 || label.back() == ' ')) label.pop_back();
+  return "step cap in " + label;
+}
+
+// A trial's faults: the world's (sim::Faults, applied each step), the robot model's noise and
+// slip, and the camera's noise (a NoisyCamera over the worker's camera). Absent `faults`: nothing.
+class TrialFaults {
+ public:
+  TrialFaults(const json& p, const lab::Trial& t, const Loaded& l, world::World& world, const FaultContext& context,
+              long max_steps)
+      : model_(l.model) {
+    if (!p.contains("faults")) return;
+    const json& f = p.at("faults");
+    sim::FaultConfig config = fault_config(f, l.office, context);
+    config.apply_to(model_);
+    faults_.emplace(std::move(config), world, t.seed, max_steps);
+    if (f.contains("camera_noise")) effects_ = camera_noise(f.at("camera_noise"));
+    seed_ = t.seed;
+  }
+  /// The robot model with the faults' noise and slip (the loaded one without faults).
+  [[nodiscard]] const robot::RobotModel& model() const { return model_; }
+  /// The camera port to run with: `camera`, or the noisy one over it.
+  robot::CameraPort& camera(robot::CameraPort& camera) {
+    if (effects_.is_identity()) return camera;
+    noisy_.emplace(camera, effects_, seed_);
+    return *noisy_;
+  }
+  void configure(sim::DeliveryConfig& config) {
+    if (faults_) config.faults = &*faults_;
+  }
+  [[nodiscard]] bool on() const { return faults_.has_value(); }
+  [[nodiscard]] const sim::Faults* faults() const { return faults_ ? &*faults_ : nullptr; }
+
+ private:
+  robot::RobotModel model_;
+  std::optional<sim::Faults> faults_;
+  render::CameraEffects effects_;
+  std::optional<NoisyCamera> noisy_;
+  std::uint64_t seed_ = 0;
+};
+
 // Behaviours + links the networks stepped, per step, rounded (results.json stays short).
 double work_per_step(const sim::DeliveryResult& r) {
   if (r.steps <= 0) return 0;
@@ -458,7 +563,7 @@ class DeliveryKind final : public lab::TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"from", "to", "start", "start_area", "start_jitter", "max_steps", "trace", "video", "video_every",
-                       "camera_every", "modules", "perception", "activation", "network"});
+                       "camera_every", "modules", "perception", "activation", "network", "faults", "budgets"});
     const ParamCheck c{doc, p, e, "delivery"};
     const auto& entry = c.episode(cache_, *offices_);
     const world::OfficeModel& office = entry.loaded->office;
@@ -487,6 +592,11 @@ class DeliveryKind final : public lab::TrialKind {
     c.camera_every();
     (void)doc.boolean_or(p, "trace", false);
     c.video();
+    c.budgets();
+    FaultContext context;
+    context.from = from;
+    context.to = to;
+    c.faults(entry, context);
   }
 
   std::unique_ptr<lab::WorkerContext> make_worker_context(const lab::Experiment&) const override {
@@ -507,16 +617,28 @@ class DeliveryKind final : public lab::TrialKind {
     if (from == 0) from = pick(random_from(l.office, to), rooms);
     if (to == 0) to = pick(to_candidates(l.office, from), rooms);
 
+    const long max_steps = p.value("max_steps", 12000L);
     world::World world(l.office);
+    FaultContext fault_context;
+    fault_context.from = from;
+    fault_context.to = to;
+    // The faults first: a box in the corridor is in place when the start pose is checked.
+    TrialFaults faults(p, t, l, world, fault_context, max_steps);
     const robot::Pose2 start = start_pose(p, l, world, rng);
-    robot::Robot robot(l.model, world, start);
+    robot::Robot robot(faults.model(), world, start);
     perception::Perceiver& perceiver = l.fresh_perceiver();
     behaviour::ModuleSet modules = l.modules;  // this trial's own network states
-    sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(from, to);
+    sim::SubGoalBudgets budgets;
+    if (p.contains("budgets")) {
+      budgets.go_to_room = p.at("budgets").value("go-to-room", 0L);
+      budgets.find_objects = p.at("budgets").value("find-objects", 0L);
+    }
+    sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(from, to, budgets);
     sim::DeliveryConfig config;
-    config.max_steps = p.value("max_steps", 12000L);
+    config.max_steps = max_steps;
     config.seed = t.seed;
     config.camera_every = p.value("camera_every", 1);
+    faults.configure(config);
 
     lab::TrialResult out;
     TraceFile trace(t.run_dir / "trace.csv", p.value("trace", false));
@@ -526,8 +648,9 @@ class DeliveryKind final : public lab::TrialKind {
     std::vector<sim::DeliveryObserver*> observers{&log};
     trace.add_to(observers);
     video.add_to(observers);
-    const sim::DeliveryResult r = sim::run_delivery({world, robot, s.camera, s.detector, perceiver, modules, *l.primitives, goals},
-                                                    {from, to}, config, observers);
+    const sim::DeliveryResult r = sim::run_delivery(
+        {world, robot, faults.camera(s.camera), s.detector, perceiver, modules, *l.primitives, goals}, {from, to}, config,
+        observers);
     trace.close(out);
     video.close(out);
 
@@ -546,13 +669,35 @@ class DeliveryKind final : public lab::TrialKind {
     m["object_distance"] = r.object_distance;
     json segments = json::array();
     module_metrics(r, m, segments);
-    // Events: what the segments do not show (gripper, doors found closed).
+    // Events: what the segments do not show (gripper, doors found closed, faults, giving up).
     json events = json::array();
+    long fault_events = 0;
     for (const auto& [step, text] : log.events) {
       if (text.rfind("activate ", 0) == 0 || text.rfind("achieved ", 0) == 0) continue;
+      if (auto label = fault_label(text)) {
+        ++fault_events;
+        events.push_back({step, *label});
+        continue;
+      }
+      if (text.rfind("gave up: ", 0) == 0) {
+        events.push_back({step, "gave up"});
+        continue;
+      }
       events.push_back({step, text.rfind("gripped ", 0) == 0 ? std::string("gripped") : text});
     }
     m["timeline"] = {{"segments", segments}, {"events", events}};
+    // With faults (only then, so that results without them stay as they were): the outcome as
+    // done / timed out / failed, its reason without numbers, and the episode's sentence.
+    if (faults.on()) {
+      m["status"] = r.success ? "done" : !r.finished ? "timed out" : "failed";
+      m["failed_reason"] = r.success             ? std::string("none")
+                           : !r.failure.empty() ? reason_category(r.failure)
+                           : !r.finished        ? step_cap_reason(r)
+                           : world.object_carried(r.object) ? std::string("object still held")
+                                                            : std::string("released off the place");
+      m["summary"] = r.outcome;
+      m["fault_events"] = fault_events;
+    }
     write_path(t, r, l.office, *offices_, out);
     return out;
   }
@@ -598,7 +743,7 @@ class TasksKind final : public lab::TrialKind {
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"tasks", "adjustment", "switch_slack_steps", "deadline_unit_steps", "start", "start_area",
                        "start_jitter", "max_steps", "trace", "video", "video_every", "camera_every", "modules", "perception",
-                       "activation", "network"});
+                       "activation", "network", "faults"});
     const ParamCheck c{doc, p, e, "tasks"};
     c.need_asset("planner", "a planner settings file");
     c.need_asset("library", "a behaviour library file");
@@ -625,6 +770,10 @@ class TasksKind final : public lab::TrialKind {
     c.camera_every();
     (void)doc.boolean_or(p, "trace", false);
     c.video();
+    FaultContext fault_context;
+    fault_context.delivery = false;
+    fault_context.first_departure = tasks.tasks.empty() ? 0 : tasks.tasks.front().departure;
+    c.faults(entry, fault_context);
   }
 
   std::unique_ptr<lab::WorkerContext> make_worker_context(const lab::Experiment&) const override {
@@ -647,16 +796,26 @@ class TasksKind final : public lab::TrialKind {
     for (const auto& r : l.office.rooms) rooms.push_back(r.id);
     planner::Planner plan(settings, ctx.library(asset(t.experiment, "library")), rooms);
 
+    const long max_steps = p.value("max_steps", 30000L);
     world::World world(l.office);
+    FaultContext fault_context;
+    fault_context.delivery = false;
+    fault_context.first_departure = tasks.tasks.empty() ? 0 : tasks.tasks.front().departure;
+    TrialFaults faults(p, t, l, world, fault_context, max_steps);
     const robot::Pose2 start = start_pose(p, l, world, rng);
-    robot::Robot robot(l.model, world, start);
+    robot::Robot robot(faults.model(), world, start);
     perception::Perceiver& perceiver = l.fresh_perceiver();
     behaviour::ModuleSet modules = l.modules;
     sim::PlannerSubGoals goals(plan, tasks, world, robot);
+    // A removed object stays removed: the planner's parcels are never put out there.
+    if (faults.faults() != nullptr && faults.faults()->config().object_removed_room != 0) {
+      goals.withhold_parcels(faults.faults()->config().object_removed_room);
+    }
     sim::DeliveryConfig config;
-    config.max_steps = p.value("max_steps", 30000L);
+    config.max_steps = max_steps;
     config.seed = t.seed;
     config.camera_every = p.value("camera_every", 1);
+    faults.configure(config);
 
     lab::TrialResult out;
     const bool traced = p.value("trace", false);
@@ -668,8 +827,8 @@ class TasksKind final : public lab::TrialKind {
     std::vector<sim::DeliveryObserver*> observers{&log};
     trace.add_to(observers);
     video.add_to(observers);
-    const sim::TasksResult r = sim::run_tasks({world, robot, s.camera, s.detector, perceiver, modules, *l.primitives, goals},
-                                              goals, config, observers);
+    const sim::TasksResult r = sim::run_tasks(
+        {world, robot, faults.camera(s.camera), s.detector, perceiver, modules, *l.primitives, goals}, goals, config, observers);
     trace.close(out);
     video.close(out);
     if (traced) {
@@ -713,7 +872,7 @@ class TasksKind final : public lab::TrialKind {
     module_metrics(ep, m, segments);
     // Events: the planner's switches and exceptions, user feedback, doors opening and closing,
     // and each task's end.
-    long switches = 0, exceptions = 0, feedback = 0;
+    long switches = 0, exceptions = 0, feedback = 0, fault_events = 0;
     for (const auto& [step, text] : log.events) {
       if (text.rfind("switch: ", 0) == 0) ++switches, events.push_back({step, "switch"});
       if (text.rfind("exception: ", 0) == 0) ++exceptions, events.push_back({step, "exception"});
@@ -721,6 +880,7 @@ class TasksKind final : public lab::TrialKind {
         feedback += text.rfind("feedback: ", 0) == 0 ? 1 : 0;
         events.push_back({step, *label});
       }
+      if (auto label = fault_label(text)) ++fault_events, events.push_back({step, *label});
     }
     for (const auto& o : r.tasks) {
       if (o.finished > 0) events.push_back({o.finished, "t" + std::to_string(o.task) + " " + o.state});
@@ -728,6 +888,18 @@ class TasksKind final : public lab::TrialKind {
     m["switches"] = switches;
     m["exceptions"] = exceptions;
     m["feedback"] = feedback;
+    // With faults: the outcome's reason without numbers (the first failed or refused task's, else
+    // the cap's), beside `outcome`.
+    if (faults.on()) {
+      std::string reason = ep.success ? "none" : "";
+      for (const auto& o : r.tasks) {
+        if (reason.empty() && (o.state == "failed" || o.state == "refused")) reason = reason_category(o.reason);
+      }
+      if (reason.empty()) reason = !ep.finished ? step_cap_reason(ep) : "unfinished tasks";
+      m["status"] = m["outcome"];
+      m["failed_reason"] = reason;
+      m["fault_events"] = fault_events;
+    }
     m["timeline"] = {{"segments", segments}, {"events", events}};
     write_path(t, ep, l.office, *offices_, out);
     return out;

@@ -1,9 +1,11 @@
 #include "officebot/render/scene_renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,7 +24,7 @@ namespace {
 // GPU side is exactly a bare draw plus one colour attribute: one call, a two-line shader.
 
 // What a vertex belongs to: decides its colour and whether it is drawn.
-enum class Kind : std::uint8_t { Static, DoorFrame, DoorPanel, Lamp, Object };
+enum class Kind : std::uint8_t { Static, DoorFrame, DoorPanel, Lamp, Object, Obstacle };
 
 // 16 bytes per vertex on the GL side: final position and final colour.
 struct GpuVertex {
@@ -89,6 +91,45 @@ struct Range {
   std::vector<std::uint32_t> indices;  // into the shared vertex buffer
 };
 
+// Triangles of a body added at run time (world::SceneObstacle), counter-clockwise seen from
+// outside like the office's meshes: positions and normals in the office frame, three per triangle.
+void tessellate(const world::SceneObstacle& o, std::vector<Eigen::Vector3f>& p, std::vector<Eigen::Vector3f>& n) {
+  const Eigen::Matrix3d rot = o.pose.linear();
+  const Eigen::Vector3d c = o.pose.translation();
+  const Eigen::Vector3d& e = o.half_extents;
+  const auto put = [&](const Eigen::Vector3d& local, const Eigen::Vector3d& normal) {
+    p.emplace_back((rot * local + c).cast<float>());
+    n.emplace_back((rot * normal).cast<float>());
+  };
+  if (o.shape == world::SceneObstacle::Shape::Box) {
+    // Each face: outward normal and two tangents u, v with u x v = normal.
+    const Eigen::Vector3d x = Eigen::Vector3d::UnitX() * e.x(), y = Eigen::Vector3d::UnitY() * e.y(),
+                          z = Eigen::Vector3d::UnitZ() * e.z();
+    const std::array<std::array<Eigen::Vector3d, 3>, 6> faces{{{x, y, z}, {-x, z, y}, {y, z, x}, {-y, x, z}, {z, x, y}, {-z, y, x}}};
+    for (const auto& [f, u, v] : faces) {
+      const Eigen::Vector3d normal = f.normalized();
+      for (const Eigen::Vector3d& corner : {Eigen::Vector3d(f - u - v), Eigen::Vector3d(f + u - v), Eigen::Vector3d(f + u + v),
+                                            Eigen::Vector3d(f - u - v), Eigen::Vector3d(f + u + v), Eigen::Vector3d(f - u + v)}) {
+        put(corner, normal);
+      }
+    }
+    return;
+  }
+  // An upright cylinder: 24 side quads with radial normals, and the two caps.
+  constexpr int kSegments = 24;
+  const double r = e.x(), h = e.z();
+  for (int i = 0; i < kSegments; ++i) {
+    const double a0 = 2.0 * std::numbers::pi * i / kSegments, a1 = 2.0 * std::numbers::pi * (i + 1) / kSegments;
+    const Eigen::Vector3d d0(std::cos(a0), std::sin(a0), 0), d1(std::cos(a1), std::sin(a1), 0);
+    const Eigen::Vector3d b0 = r * d0 - Eigen::Vector3d(0, 0, h), b1 = r * d1 - Eigen::Vector3d(0, 0, h);
+    const Eigen::Vector3d t0 = r * d0 + Eigen::Vector3d(0, 0, h), t1 = r * d1 + Eigen::Vector3d(0, 0, h);
+    put(b0, d0), put(b1, d1), put(t1, d1);
+    put(b0, d0), put(t1, d1), put(t0, d0);
+    put(Eigen::Vector3d(0, 0, h), Eigen::Vector3d::UnitZ()), put(t0, Eigen::Vector3d::UnitZ()), put(t1, Eigen::Vector3d::UnitZ());
+    put(Eigen::Vector3d(0, 0, -h), -Eigen::Vector3d::UnitZ()), put(b1, -Eigen::Vector3d::UnitZ()), put(b0, -Eigen::Vector3d::UnitZ());
+  }
+}
+
 // The effective state of the scene as last drawn (SceneState with its gaps filled in).
 struct DrawnState {
   std::vector<char> door_open;
@@ -137,6 +178,14 @@ struct SceneRenderer::Impl {
   Buffer label_buffer, alone_index_buffer;
   std::vector<std::uint32_t> alone_indices;
 
+  // Bodies added at run time (SceneState::obstacles): tessellated and shaded at every draw that
+  // has any (a few hundred vertices), drawn by a second call from their own buffer, made at the
+  // first such draw. The label pass leaves them out.
+  VertexArray obstacle_vao;
+  Buffer obstacle_buffer;
+  std::vector<GpuVertex> obstacle_vertices;
+  std::vector<Eigen::Vector3f> obstacle_p, obstacle_n;
+
   Program program;
   GLint u_view_projection = -1;
   VertexArray vao;
@@ -171,6 +220,44 @@ struct SceneRenderer::Impl {
     world::Rgb c{albedo.r * gain, albedo.g * gain, albedo.b * gain};
     const float peak = std::max({c.r, c.g, c.b, 1.0f});
     return {c.r / peak, c.g / peak, c.b / peak};
+  }
+
+  // The obstacles' vertices, shaded like static geometry (after sync: the lights as drawn).
+  void build_obstacles(const std::vector<world::SceneObstacle>& obstacles) {
+    obstacle_vertices.clear();
+    for (const auto& o : obstacles) {
+      obstacle_p.clear();
+      obstacle_n.clear();
+      tessellate(o, obstacle_p, obstacle_n);
+      Range r;
+      r.kind = Kind::Obstacle;
+      r.albedo = o.colour;
+      for (std::size_t v = 0; v < obstacle_p.size(); ++v) {
+        const world::Rgb c = shade(r, obstacle_p[v], obstacle_n[v]);
+        GpuVertex g{};
+        for (int k = 0; k < 3; ++k) g.position[k] = obstacle_p[v][k];
+        g.colour[0] = to_byte(c.r);
+        g.colour[1] = to_byte(c.g);
+        g.colour[2] = to_byte(c.b);
+        g.colour[3] = 255;
+        obstacle_vertices.push_back(g);
+      }
+    }
+    if (!obstacle_vao) {
+      obstacle_vao = VertexArray::create();
+      obstacle_buffer = Buffer::create();
+      glBindVertexArray(obstacle_vao.id());
+      glBindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
+      const auto stride = static_cast<GLsizei>(sizeof(GpuVertex));
+      glEnableVertexAttribArray(0);
+      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, position)));
+      glEnableVertexAttribArray(1);
+      glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, colour)));
+      glBindVertexArray(0);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(obstacle_vertices.size() * sizeof(GpuVertex)),
+                 obstacle_vertices.data(), GL_STREAM_DRAW);
   }
 
   // Recomputes one range's GL vertices (position moved by `motion`, colour shaded).
@@ -455,6 +542,12 @@ void SceneRenderer::draw(const world::SceneState& scene, const Eigen::Matrix4f& 
   if (m.draw_count > 0) {
     glBindVertexArray(m.vao.id());
     glDrawElements(GL_TRIANGLES, m.draw_count, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+  }
+  if (!scene.obstacles.empty()) {
+    m.build_obstacles(scene.obstacles);
+    glBindVertexArray(m.obstacle_vao.id());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.obstacle_vertices.size()));
     glBindVertexArray(0);
   }
 }

@@ -22,6 +22,8 @@
 #include "support/paths.hpp"
 #include "support/process.hpp"
 #include "trajectory_figure.hpp"
+#include "fault_params.hpp"
+#include "officebot/sim/faults.hpp"
 
 namespace officebot::app {
 namespace {
@@ -282,6 +284,116 @@ TEST(DeliveryKindParams, ValidateExitsWithTwoAndFileLineColumn) {
       << output;
 }
 
+// --- faults --------------------------------------------------------------------------------------
+
+// tests/data/lab/faults.yaml: every fault of the delivery kind in short episodes, the same
+// results with one job and two, the reasons in the metrics and the faults on the timeline.
+TEST(DeliveryKindFaults, FaultsAreInTheMetricsTheTimelineAndTheSameForAnyJobCount) {
+  const auto dir = officebot::test::scratch("lab_kinds_faults_" + std::to_string(getpid()));
+  (void)run(data("faults.yaml"), dir / "one", 1);
+  (void)run(data("faults.yaml"), dir / "two", 2);
+  EXPECT_EQ(read_file(dir / "one/results.json"), read_file(dir / "two/results.json"));
+  const json results = json::parse(read_file(dir / "one/results.json"));
+  for (int i = 0; i < 2; ++i) {
+    const json& none = trial(results, "none", i).at("metrics");
+    const json& all = trial(results, "all", i).at("metrics");
+    // An empty faults map changes nothing but adds the fault metrics: no fault event.
+    EXPECT_EQ(none.at("fault_events"), 0);
+    EXPECT_EQ(none.at("summary"), none.at("outcome"));
+    // Room 2's parcel is gone: find-objects fetch 2 gives up after its 150 steps, before the cap.
+    EXPECT_EQ(all.at("status"), "failed") << all.at("summary");
+    EXPECT_EQ(all.at("failed_reason"), "object not found");
+    EXPECT_EQ(all.at("summary"), "gave up: object not found in room 2 within 150 steps");
+    EXPECT_FALSE(all.at("success").get<bool>());
+    EXPECT_LT(all.at("steps").get<long>(), 700);
+    const json& events = all.at("timeline").at("events");
+    const auto at = [&](const std::string& label) {
+      for (const auto& e : events) {
+        if (e.at(1) == label) return e.at(0).get<long>();
+      }
+      return -1L;
+    };
+    EXPECT_EQ(at("parcel2 removed"), 1) << events;
+    EXPECT_EQ(at("doors at random"), 1) << events;
+    EXPECT_EQ(at("1 person"), 1) << events;
+    EXPECT_EQ(at("IR noise 0.03"), 1) << events;
+    EXPECT_EQ(at("wheel slip 0.05"), 1) << events;
+    EXPECT_EQ(at("camera noise gaussian_sigma=4"), 1) << events;
+    EXPECT_EQ(at("light 1 fails"), 30) << events;
+    EXPECT_EQ(at("gave up"), all.at("steps").get<long>()) << events;
+    // The first door change is the one drawn from the trial's seed (stream "faults-doors"),
+    // since the robot is in room 2 then, away from every doorway.
+    const auto schedule = sim::door_schedule({100, 50, {}}, office(), trial(results, "all", i).at("seed").get<std::uint64_t>(), 700);
+    ASSERT_FALSE(schedule.empty());
+    const std::string first = "door " + std::to_string(office().doors[schedule[0].door].room) + " closes (fault)";
+    EXPECT_EQ(at(first), schedule[0].step) << events;
+    EXPECT_GE(all.at("fault_events").get<long>(), 8);
+  }
+  // The reasons table counts the reason of each trial per variant.
+  const std::string md = read_file(dir / "one/report.md");
+  EXPECT_NE(md.find("object not found"), std::string::npos);
+}
+
+// The camera noise: the same seed and frame give the same noise, another frame another; its
+// spread is the read noise's sigma (768 values of a flat grey frame: sd within 1 level of 8).
+TEST(NoisyCamera, AddsSeededReadNoiseToEveryFrame) {
+  class Grey final : public robot::CameraPort {
+   public:
+    Image capture(const world::SceneState&, const Eigen::Isometry3d&, const robot::CameraIntrinsics& in) override {
+      Image image;
+      image.width = in.width;
+      image.height = in.height;
+      image.rgb.assign(static_cast<std::size_t>(in.width * in.height * 3), 128);
+      return image;
+    }
+  } grey;
+  render::CameraEffects e;
+  e.gaussian_sigma = 8;
+  NoisyCamera a(grey, e, 5), b(grey, e, 5), c(grey, e, 6);
+  const robot::CameraIntrinsics in{16, 16};
+  const Image a0 = a.capture({}, Eigen::Isometry3d::Identity(), in), a1 = a.capture({}, Eigen::Isometry3d::Identity(), in);
+  EXPECT_EQ(a0.rgb, b.capture({}, Eigen::Isometry3d::Identity(), in).rgb);
+  EXPECT_NE(a0.rgb, a1.rgb);
+  EXPECT_NE(a0.rgb, c.capture({}, Eigen::Isometry3d::Identity(), in).rgb);
+  double sum = 0, sq = 0;
+  for (std::uint8_t v : a0.rgb) {
+    sum += v - 128.0;
+    sq += (v - 128.0) * (v - 128.0);
+  }
+  const double n = static_cast<double>(a0.rgb.size());
+  EXPECT_NEAR(std::sqrt(sq / n - (sum / n) * (sum / n)), 8.0, 1.0);
+}
+
+// Lines: 7 "params:", 8 "from: 2", 9 "to: 1", 10 the first line under test.
+TEST(DeliveryKindParams, BadFaultsAreRefusedAtTheirLine) {
+  const std::string head = "  from: 2\n  to: 1\n";
+  expect_refused(head + "  faults: {teleport: 1}\n", 10, "unknown key 'teleport'");
+  expect_refused(head + "  faults: [doors]\n", 10, "faults: expected a map");
+  expect_refused(head + "  faults:\n    doors:\n      mean_open_steps: 0\n      mean_closed_steps: 5\n", 12,
+                 "expected a number in [1, 1e+09]");
+  expect_refused(head + "  faults:\n    doors: {mean_open_steps: 100}\n", 11, "mean_closed_steps");
+  expect_refused(head + "  faults:\n    doors: {mean_open_steps: 100, mean_closed_steps: 50, rooms: [2, 9]}\n", 11,
+                 "doors: rooms: expected a room of built-in office (1, 2, 3, 4), got '9'");
+  expect_refused(head + "  faults: {blocked_corridor: maybe}\n", 10, "blocked_corridor: expected true, false or");
+  expect_refused(head + "  faults:\n    blocked_corridor: {size: [0.04, 5]}\n", 11, "size: expected two numbers in [0.005, 2]");
+  expect_refused(head + "  faults:\n    blocked_corridor: {position: [4, 0.6]}\n", 11, "the position lies outside the office");
+  expect_refused(head + "  start: corridor-centre\n  faults:\n    blocked_corridor: true\n", 12,
+                 "would overlap the robot at its start (0.80, 0.60)");
+  expect_refused(head + "  faults: {people: -1}\n", 10, "people: expected a count in 0..20");
+  expect_refused(head + "  faults:\n    people: {speed: 0.1}\n", 11, "people: needs 'count'");
+  expect_refused(head + "  faults:\n    people: {count: 2, speed: 3}\n", 11, "expected a number in [0, 0.5]");
+  expect_refused(head + "  faults: {object_removed: 9}\n", 10, "object_removed (true, false or a room id): expected a room");
+  expect_refused(head + "  faults: {ir_noise: 2}\n", 10, "expected a number in [0, 1]");
+  expect_refused(head + "  faults: {wheel_slip: 1.5}\n", 10, "expected a number in [0, 0.9]");
+  expect_refused(head + "  faults: {camera_noise: 100}\n", 10, "camera_noise: expected a read-noise sigma in [0, 64]");
+  expect_refused(head + "  faults: {camera_noise: 'fog=3'}\n", 10, "camera_noise:");
+  expect_refused(head + "  faults:\n    light_fails: {light: 7}\n", 11, "light_fails: light (a room id, from or to)");
+  expect_refused(head + "  faults:\n    light_fails: {light: to, at_step: 0}\n", 11, "at_step: expected an integer in 1..1000000000");
+  expect_refused(head + "  faults:\n    light_fails: {at_step: 5}\n", 11, "light_fails: needs 'light'");
+  expect_refused(head + "  budgets: {find-objects: 0}\n", 10, "budgets: find-objects: expected an integer in 1..100000000");
+  expect_refused(head + "  budgets: {search: 10}\n", 10, "unknown key 'search'");
+}
+
 // --- tasks -------------------------------------------------------------------------------------
 
 TEST(TasksKind, APlannerEpisodeReportsEachTaskAndItsPath) {
@@ -369,6 +481,18 @@ TEST(TasksKindParams, ATaskFileNamingAMissingRoomIsRefused) {
   } catch (const LoadError& e) {
     EXPECT_EQ(e.mark().line, 10) << e.what();
     EXPECT_NE(e.message().find("task 1 of tasks.yaml names room 8, which built-in office lacks"), std::string::npos) << e.what();
+  }
+  // The tasks kind has no single from / to: a light is named by its room.
+  (void)officebot::test::write_file(dir / "ok.yaml", "format: officebot-tasks/1\nname: ok\ntasks:\n"
+                                    "  - {id: 1, user: user, type: deliver, deadline: 1, departure: 2, destination: 1}\n");
+  const auto from_light = officebot::test::write_file(
+      dir / "bad3.yaml", head + planner + "kind: tasks\nparams:\n  tasks: ok.yaml\n  faults:\n    light_fails: {light: from}\n");
+  try {
+    (void)lab::load_plan(from_light, registry);
+    ADD_FAILURE() << "accepted light: from in the tasks kind";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.mark().line, 12) << e.what();
+    EXPECT_NE(e.message().find("light: from and to are for the delivery kind"), std::string::npos) << e.what();
   }
   const auto no_planner = officebot::test::write_file(dir / "bad2.yaml", head + "kind: tasks\nparams:\n  tasks: tasks.yaml\n");
   try {

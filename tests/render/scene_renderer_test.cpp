@@ -191,5 +191,41 @@ TEST(SceneRenderer, StateChangesAreExactlyUndone) {
   EXPECT_EQ(c1.rgb, c2.rgb);
 }
 
+
+// Bodies added at run time (SceneState::obstacles) are drawn where their pose puts them, in
+// their colour (flat lighting: exactly), a box and an upright cylinder; the floor around them
+// and the frame without them are untouched.
+TEST(SceneRenderer, ObstaclesAreDrawnAtTheirPoses) {
+  OsmesaCamera camera(tiny_office(), Lighting::flat());
+  world::SceneState scene;
+  scene.door_open = {true};
+  const Image bare = camera.capture(scene, kAbove, kIntrinsics);
+  constexpr Rgb kBox{0.8f, 0.78f, 0.74f}, kPerson{0.93f, 0.91f, 0.87f};
+  world::SceneObstacle box;
+  box.shape = world::SceneObstacle::Shape::Box;
+  box.pose = Eigen::Translation3d(0.6, 0.3, 0.03);
+  box.half_extents = {0.02, 0.10, 0.03};
+  box.colour = kBox;
+  world::SceneObstacle person;
+  person.shape = world::SceneObstacle::Shape::Cylinder;
+  person.pose = Eigen::Translation3d(0.3, 0.8, 0.06);
+  person.half_extents = {0.02, 0.02, 0.06};
+  person.colour = kPerson;
+  scene.obstacles = {box, person};
+  const Image with = camera.capture(scene, kAbove, kIntrinsics);
+  EXPECT_LE(test::channel_error(seen(with, {0.6, 0.38, 0.06}), kBox), 1);    // the box's top, near its north end
+  EXPECT_LE(test::channel_error(seen(with, {0.3, 0.8, 0.12}), kPerson), 1);  // the cylinder's top
+  EXPECT_LE(test::channel_error(seen(with, {0.6, 0.45, 0}), kFloor), 1);     // 5 cm past the box's end: floor
+  EXPECT_LE(test::channel_error(seen(with, {0.35, 0.8, 0}), kFloor), 1);     // 3 cm beside the cylinder's rim
+  // Moved by its pose: the cylinder 0.1 m east.
+  scene.obstacles[1].pose = Eigen::Translation3d(0.4, 0.8, 0.06);
+  const Image moved = camera.capture(scene, kAbove, kIntrinsics);
+  EXPECT_LE(test::channel_error(seen(moved, {0.4, 0.8, 0.12}), kPerson), 1);
+  EXPECT_LE(test::channel_error(seen(moved, {0.3, 0.8, 0}), kFloor), 1);
+  // Without obstacles the frame is the bare one, byte for byte.
+  scene.obstacles.clear();
+  EXPECT_EQ(camera.capture(scene, kAbove, kIntrinsics).rgb, bare.rgb);
+}
+
 }  // namespace
 }  // namespace officebot::render

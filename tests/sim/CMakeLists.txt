@@ -29,3 +29,10 @@ officebot_add_test(officebot_table1_episode_test
   LIBS officebot::sim officebot::render officebot::planner
   LABELS long)
 target_include_directories(officebot_table1_episode_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# Faults in the world (engine/sim/src/faults.cpp): doors, the corridor box, people, light, slip,
+# and short real episodes with a removed object.
+officebot_add_test(officebot_faults_test
+  SOURCES faults_test.cpp
+  LIBS officebot::sim officebot::render officebot::lab)
+target_include_directories(officebot_faults_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

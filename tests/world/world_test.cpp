@@ -52,5 +52,54 @@ TEST(World, RaysSeeObjectsButNotCarriedOnes) {
   EXPECT_TRUE(!hit || hit->group != kGroupObject);
 }
 
+
+// A body added at run time is a sensed collider (kGroupObstacle, in kSensedGroups) and a part of
+// the scene; moving it moves what rays hit at once, and a kinematic one pushes an object it
+// walks into during World::step.
+TEST(World, ObstaclesAreSeenByRaysAndFollowTheirPoses) {
+  World world(office());
+  const Eigen::Vector3d from(0.40, 0.60, 0.015), to(0.90, 0.60, 0.015);
+  const auto before = world.ray(from, to);
+  EXPECT_FALSE(before && before->distance < 0.45);  // the corridor is clear along y = 0.60
+  ObstacleSpec box;
+  box.half_extents = {0.02, 0.15, 0.03};
+  box.pose = Eigen::Translation3d(0.80, 0.60, 0.03);
+  EXPECT_EQ(world.add_obstacle(box), 0);
+  auto hit = world.ray(from, to);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->group, kGroupObstacle);
+  EXPECT_NEAR(hit->point.x(), 0.78, 1e-4);  // the box's west face
+  ObstacleSpec person;
+  person.shape = SceneObstacle::Shape::Cylinder;
+  person.half_extents = {0.02, 0.02, 0.06};
+  person.pose = Eigen::Translation3d(0.60, 0.60, 0.06);
+  person.kinematic = true;
+  EXPECT_EQ(world.add_obstacle(person), 1);
+  hit = world.ray(from, to);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->point.x(), 0.58, 1e-3);  // the cylinder's rim
+  world.set_obstacle_pose(1, Eigen::Isometry3d(Eigen::Translation3d(0.70, 0.60, 0.06)));
+  hit = world.ray(from, to);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->point.x(), 0.68, 1e-3);
+  EXPECT_NEAR(world.obstacle_pose(1).translation().x(), 0.70, 1e-9);
+  const SceneState scene = world.scene();
+  ASSERT_EQ(scene.obstacles.size(), 2u);
+  EXPECT_EQ(scene.obstacles[1].shape, SceneObstacle::Shape::Cylinder);
+  EXPECT_NEAR(scene.obstacles[1].pose.translation().x(), 0.70, 1e-6);
+  EXPECT_NEAR(scene.obstacles[0].half_extents.y(), 0.15, 1e-12);
+
+  // The person walks into parcel1 (radius 8 mm at its place): the parcel is pushed along.
+  const Eigen::Vector3d parcel = office().objects[0].position;
+  world.set_obstacle_pose(1, Eigen::Isometry3d(Eigen::Translation3d(parcel.x() - 0.04, parcel.y(), 0.06)));
+  for (int k = 1; k <= 40; ++k) {
+    world.set_obstacle_pose(1, Eigen::Isometry3d(Eigen::Translation3d(parcel.x() - 0.04 + 0.002 * k, parcel.y(), 0.06)));
+    world.step();
+  }
+  // The cylinder (0.08 m in 40 steps) ends 0.04 m east of the parcel's old centre: the parcel
+  // (8 mm, resting before) was pushed at least 2 cm east.
+  EXPECT_GT(world.object_pose(0).translation().x() - parcel.x(), 0.02);
+}
+
 }  // namespace
 }  // namespace officebot::world

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "officebot/core/rng.hpp"
+#include "officebot/sim/faults.hpp"
 
 namespace officebot::sim {
 
@@ -39,29 +40,40 @@ std::string SubGoal::label() const {
   return s;
 }
 
-FixedSubGoals::FixedSubGoals(std::vector<SubGoal> goals) : goals_(std::move(goals)) {}
+FixedSubGoals::FixedSubGoals(std::vector<SubGoal> goals, SubGoalBudgets budgets)
+    : goals_(std::move(goals)), budgets_(budgets) {}
 
-FixedSubGoals FixedSubGoals::delivery(int from, int to) {
+FixedSubGoals FixedSubGoals::delivery(int from, int to, SubGoalBudgets budgets) {
   return FixedSubGoals({{"go-to-room", from, ""},
                         {"find-objects", from, "fetch"},
                         {"go-to-room", to, ""},
-                        {"find-objects", to, "deliver"}});
+                        {"find-objects", to, "deliver"}},
+                       budgets);
 }
 
 SubGoalUpdate FixedSubGoals::check(const SubGoalCheck& in) {
   SubGoalUpdate out;
+  if (!failure_.empty()) {
+    out.finished = true;
+    out.failure = failure_;
+    return out;
+  }
   if (!started_) {
     started_ = true;
     next_ = 0;
+    since_ = in.step;
     out.changed = true;
     if (!goals_.empty()) out.records.push_back("activate " + goals_[0].label());
   }
+  bool achieved = false;
   for (const SubGoalEvent& e : in.events) {
     if (next_ >= goals_.size()) break;
     switch (e.kind) {
       case SubGoalEvent::Kind::Achieved:
         out.records.push_back("achieved " + goals_[next_].label());
         ++next_;
+        since_ = in.step;
+        achieved = true;
         out.changed = true;
         if (next_ < goals_.size()) out.records.push_back("activate " + goals_[next_].label());
         break;
@@ -69,6 +81,21 @@ SubGoalUpdate FixedSubGoals::check(const SubGoalCheck& in) {
         // A fixed list cannot replan; the planner will.
         out.records.push_back("door of room " + std::to_string(e.room) + " found closed (fixed list: carry on)");
         break;
+    }
+  }
+  // The budget of the active goal (docs/planner.md §6's wording): over it, the list gives up.
+  if (!achieved && next_ < goals_.size()) {
+    const SubGoal& g = goals_[next_];
+    const long budget = g.module == "go-to-room" ? budgets_.go_to_room : budgets_.find_objects;
+    if (budget > 0 && in.step - since_ >= budget) {
+      const std::string room = std::to_string(g.room);
+      failure_ = g.module == "find-objects" && g.mode == "fetch"
+                     ? "object not found in room " + room + " within " + std::to_string(budget) + " steps"
+                     : g.label() + ": sub-goal not reached within " + std::to_string(budget) + " steps";
+      out.records.push_back("gave up: " + failure_);
+      out.failure = failure_;
+      out.finished = true;
+      return out;
     }
   }
   if (next_ < goals_.size()) out.active = goals_[next_];
@@ -140,6 +167,8 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
     rec.step = step;
     perception::SensorInput in;
     const bool framed = (step - 1) % config.camera_every == 0;
+    // The world's faults for this step (doors, light, people) before anything senses it.
+    if (config.faults != nullptr) config.faults->before_step(step, parts.robot, rec.events);
     // Sense.
     {
       in.ir = parts.robot.read_ir(ir_noise);
@@ -188,6 +217,7 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
       SubGoalUpdate update = parts.goals.check(check);
       for (auto& r : update.records) rec.events.push_back(std::move(r));
       finished = update.finished;
+      if (!update.failure.empty()) result.failure = update.failure;
       if (update.changed) {
         active = update.active;
         door_closed_reported = false;
@@ -271,9 +301,10 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
   }
 
   if (!judged) {
-    result.success = result.finished;
-    result.outcome = result.finished ? "the sub-goal source has nothing left to do"
-                                     : "step cap " + std::to_string(config.max_steps) + " reached";
+    result.success = result.finished && result.failure.empty();
+    result.outcome = !result.failure.empty() ? "gave up: " + result.failure
+                     : result.finished      ? "the sub-goal source has nothing left to do"
+                                            : "step cap " + std::to_string(config.max_steps) + " reached";
     return result;
   }
   // Judge from the world: the departure room's object, released, within the place's radius.
@@ -281,12 +312,14 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
   result.object_position = obj.translation().head<2>();
   result.object_distance = (result.object_position - place_at).norm();
   const bool carried = parts.world.object_carried(result.object);
-  result.success = result.finished && !carried && result.object_distance <= result.place_radius;
+  result.success = result.finished && result.failure.empty() && !carried && result.object_distance <= result.place_radius;
   char text[200];
   if (result.success) {
     std::snprintf(text, sizeof text, "delivered: %s released %.3f m from %s (radius %.3f m)",
                   office.objects[result.object].id.c_str(), result.object_distance, office.places[place].id.c_str(),
                   result.place_radius);
+  } else if (!result.failure.empty()) {
+    std::snprintf(text, sizeof text, "gave up: %s", result.failure.c_str());
   } else if (!result.finished) {
     std::snprintf(text, sizeof text, "step cap %ld reached during %s", config.max_steps,
                   result.modules.empty() ? "nothing" : result.modules.back().label.c_str());

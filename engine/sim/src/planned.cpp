@@ -61,7 +61,7 @@ void PlannerSubGoals::apply_world_event(const planner::ScriptEvent& e) {
 void PlannerSubGoals::ensure_object_at(int room) {
   const auto& office = world_->office();
   const int place = place_of_room(office, room);
-  if (place < 0) return;
+  if (place < 0 || std::find(withheld_.begin(), withheld_.end(), room) != withheld_.end()) return;
   const auto& pl = office.places[place];
   const auto free_at = [&](int o, const world::Place& p) {
     if (world_->object_carried(o)) return false;

@@ -59,6 +59,14 @@ struct World::Bullet {
   };
   std::vector<ObjectBody> objects;
 
+  struct ObstacleBody {
+    ObstacleSpec spec;
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btDefaultMotionState> motion;
+    std::unique_ptr<btRigidBody> body;
+  };
+  std::vector<ObstacleBody> obstacles;
+
   std::function<void(double)> pre_substep;
 
   static void tick(btDynamicsWorld* w, btScalar dt) {
@@ -225,6 +233,48 @@ void World::set_object_carried(int object, bool carried) {
 
 bool World::object_carried(int object) const { return bullet_->objects.at(object).carried; }
 
+int World::add_obstacle(const ObstacleSpec& spec) {
+  if (!(spec.half_extents.minCoeff() > 0) || !spec.half_extents.allFinite()) {
+    throw std::invalid_argument("World::add_obstacle: half extents must be positive and finite");
+  }
+  auto& b = *bullet_;
+  Bullet::ObstacleBody o;
+  o.spec = spec;
+  if (spec.shape == SceneObstacle::Shape::Box) {
+    o.shape = std::make_unique<btBoxShape>(to_bt(spec.half_extents));
+  } else {
+    o.shape = std::make_unique<btCylinderShapeZ>(to_bt(spec.half_extents));
+  }
+  o.shape->setMargin(btScalar(0.001 * S));
+  o.motion = std::make_unique<btDefaultMotionState>(to_bt(spec.pose));
+  btRigidBody::btRigidBodyConstructionInfo info(0, o.motion.get(), o.shape.get());
+  info.m_friction = 0.5;
+  o.body = std::make_unique<btRigidBody>(info);
+  if (spec.kinematic) {
+    // Bullet reads a kinematic body's pose from its motion state at every step and derives the
+    // velocity of the move, so what it walks into is pushed.
+    o.body->setCollisionFlags(o.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    o.body->setActivationState(DISABLE_DEACTIVATION);
+  }
+  b.dynamics.addRigidBody(o.body.get(), kGroupObstacle, -1);
+  b.obstacles.push_back(std::move(o));
+  return static_cast<int>(b.obstacles.size()) - 1;
+}
+
+int World::obstacle_count() const { return static_cast<int>(bullet_->obstacles.size()); }
+
+Eigen::Isometry3d World::obstacle_pose(int obstacle) const {
+  return from_bt(bullet_->obstacles.at(obstacle).body->getWorldTransform());
+}
+
+void World::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& pose) {
+  auto& o = bullet_->obstacles.at(obstacle);
+  const btTransform t = to_bt(pose);
+  o.motion->setWorldTransform(t);
+  o.body->setWorldTransform(t);
+  bullet_->dynamics.updateSingleAabb(o.body.get());
+}
+
 std::optional<RayHit> World::ray(const Eigen::Vector3d& from, const Eigen::Vector3d& to, int groups) const {
   const btVector3 a = to_bt(from), b = to_bt(to);
   btCollisionWorld::ClosestRayResultCallback cb(a, b);
@@ -254,6 +304,10 @@ SceneState World::scene() const {
     s.object_motion.push_back(object_pose(static_cast<int>(o)) * original.inverse());
   }
   s.light_on = light_on_;
+  s.obstacles.reserve(bullet_->obstacles.size());
+  for (const auto& o : bullet_->obstacles) {
+    s.obstacles.push_back({o.spec.shape, from_bt(o.body->getWorldTransform()), o.spec.half_extents, o.spec.colour});
+  }
   return s;
 }
 

@@ -47,8 +47,11 @@ struct Lighting {
 ///  - a door's frame in its colour while the door is open, black while it is closed;
 ///  - a door's panel (black) only while the door is closed;
 ///  - lamps emissive while their light is on;
-///  - objects moved by SceneState::object_motion.
-/// One draw call per frame. Needs a current GL context at construction, for every call and at
+///  - objects moved by SceneState::object_motion;
+///  - bodies added at run time (SceneState::obstacles: boxes, upright cylinders), shaded like
+///    static geometry (never recoloured by Lighting::raised_height), by a second draw call made
+///    only when there are any. The label pass (draw_labels) leaves them out.
+/// One draw call per frame (two with obstacles). Needs a current GL context at construction, for every call and at
 /// destruction: the owner keeps both together.
 class SceneRenderer {
  public:

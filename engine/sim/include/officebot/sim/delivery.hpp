@@ -72,6 +72,8 @@ struct SubGoalUpdate {
   bool changed = false;                ///< (re)started this step: reset its network and perception's target
   bool finished = false;               ///< nothing is left to do: the episode ends after this step
   std::vector<std::string> records;    ///< single-line sentences for the trace's events column
+  /// Why the source gave up (finished is then true): "object not found in room 2 within 1500 steps".
+  std::string failure;
 };
 
 /// Who sequences the task modules. The fixed list of a delivery implements it now; the
@@ -83,20 +85,34 @@ class SubGoalSource {
   virtual SubGoalUpdate check(const SubGoalCheck& in) = 0;
 };
 
+/// Steps a sub-goal of a fixed list may run before the list gives up (0: no limit). The same
+/// keys and meaning as the planner's `budgets` (docs/planner.md §6); a fixed list cannot retry.
+struct SubGoalBudgets {
+  long go_to_room = 0;                 ///< go-to-room: "go-to-room 2: sub-goal not reached within N steps"
+  long find_objects = 0;               ///< fetch: "object not found in room 2 within N steps"; deliver: not reached
+};
+
 /// A fixed sequence of sub-goals: each one is replaced by the next when it is achieved.
 class FixedSubGoals final : public SubGoalSource {
  public:
-  explicit FixedSubGoals(std::vector<SubGoal> goals);
+  explicit FixedSubGoals(std::vector<SubGoal> goals, SubGoalBudgets budgets = {});
   /// go-to-room(from), find-objects(fetch, from), go-to-room(to), find-objects(deliver, to).
-  [[nodiscard]] static FixedSubGoals delivery(int from, int to);
+  [[nodiscard]] static FixedSubGoals delivery(int from, int to, SubGoalBudgets budgets = {});
+  /// With budgets, a sub-goal still not achieved after its budget's steps ends the list: the
+  /// update is finished with the reason in `failure` (and a "gave up: ..." record).
   SubGoalUpdate check(const SubGoalCheck& in) override;
   [[nodiscard]] const std::vector<SubGoal>& goals() const { return goals_; }
 
  private:
   std::vector<SubGoal> goals_;
+  SubGoalBudgets budgets_;
   std::size_t next_ = 0;               ///< index of the active goal once started
   bool started_ = false;
+  long since_ = 0;                     ///< step the active goal started
+  std::string failure_;
 };
+
+class Faults;
 
 /// The delivery whose outcome run_delivery judges from the world. Both rooms 0: no single task
 /// (the sub-goal source keeps its own outcomes, as the planner's adapter does).
@@ -134,6 +150,9 @@ struct DeliveryConfig {
   /// perception reads the last frame's findings. 1 (every step) is the paper's setting.
   int camera_every = 1;
   StepProfile* profile = nullptr;      ///< when set, the phases' times are added to it
+  /// When set, the world's faults (sim/faults.hpp) are applied at the start of every step and
+  /// their records join the step's events; nullptr: the world changes only as the episode does.
+  Faults* faults = nullptr;
 };
 
 /// Everything known about one step, for observers; valid during on_step only.
@@ -189,6 +208,7 @@ struct DeliveryResult {
   bool finished = false;               ///< the sub-goal source ran out of sub-goals
   bool success = false;                ///< finished, and the departure room's object stands released within the destination's place radius
   std::string outcome;                 ///< one sentence: why it succeeded or failed
+  std::string failure;                 ///< the sub-goal source's reason when it gave up ("" otherwise)
   std::vector<ModuleStart> modules;    ///< the module sequence
   std::vector<Eigen::Vector2d> path;   ///< true positions: the start, then one per step
   std::vector<int> path_module;        ///< per step: index into `modules` of the sub-goal active then (-1: none)

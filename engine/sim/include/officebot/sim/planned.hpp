@@ -35,6 +35,8 @@ class PlannerSubGoals final : public SubGoalSource {
   PlannerSubGoals(planner::Planner& planner, const planner::TaskFile& tasks, world::World& world,
                   robot::Robot& robot);
   SubGoalUpdate check(const SubGoalCheck& in) override;
+  /// No parcel is ever put out in `room` (the fault "object removed": its fetch must fail).
+  void withhold_parcels(int room) { withheld_.push_back(room); }
 
   [[nodiscard]] const planner::Planner& planner() const { return *planner_; }
   /// Per task, in the task file's order (commands arriving later are appended).
@@ -57,6 +59,7 @@ class PlannerSubGoals final : public SubGoalSource {
   std::vector<TaskOutcome> outcomes_;
   std::vector<long> delivered_at_;     ///< per object: step of its last delivery (-1: never)
   std::vector<std::string> log_;
+  std::vector<int> withheld_;          ///< rooms that get no parcel
   std::optional<planner::TaskId> active_;
   std::optional<SubGoal> running_;     ///< the task module running now
 };

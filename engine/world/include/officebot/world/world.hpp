@@ -29,14 +29,26 @@ enum CollisionGroup : int {
   kGroupObject = 1 << 2,
   kGroupRobot = 1 << 3,
   kGroupCarried = 1 << 4,
+  kGroupObstacle = 1 << 5,     ///< bodies added at run time (World::add_obstacle)
 };
-inline constexpr int kSensedGroups = kGroupStatic | kGroupDoor | kGroupObject;
+inline constexpr int kSensedGroups = kGroupStatic | kGroupDoor | kGroupObject | kGroupObstacle;
 
 struct PhysicsConfig {
   double step = 0.032;          ///< control step, seconds (Webots' default basic time step)
   int substeps = 4;             ///< Bullet steps per control step (8 ms each by default)
   double gravity = 9.81;        ///< m/s², along -z
   double wall_margin = 0.001;   ///< collision margin of the static meshes, metres
+};
+
+/// A body added at run time: static (a box in the corridor) or kinematic (moved by
+/// set_obstacle_pose, e.g. a person). It collides with the robot and objects, IR rays see it
+/// (kGroupObstacle is in kSensedGroups), World::scene() hands it to the renderer.
+struct ObstacleSpec {
+  SceneObstacle::Shape shape = SceneObstacle::Shape::Box;
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Constant(0.02);  ///< as SceneObstacle's, metres
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();          ///< its centre
+  Rgb colour{0.8f, 0.8f, 0.8f};
+  bool kinematic = false;       ///< moved each step by set_obstacle_pose (pushes what it meets)
 };
 
 struct RayHit {
@@ -80,6 +92,15 @@ class World {
   /// Carried objects follow the robot kinematically and are invisible to sensor rays.
   void set_object_carried(int object, bool carried);
   [[nodiscard]] bool object_carried(int object) const;
+
+  /// Adds a body (ObstacleSpec); returns its index. Obstacles stay until the world is destroyed.
+  int add_obstacle(const ObstacleSpec& spec);
+  [[nodiscard]] int obstacle_count() const;
+  /// Where an obstacle's centre is now.
+  [[nodiscard]] Eigen::Isometry3d obstacle_pose(int obstacle) const;
+  /// Moves an obstacle (its centre) at once: rays see it there from now on; a kinematic one gets
+  /// the velocity of the move for the next World::step's contacts.
+  void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& pose);
 
   /// Closest hit along the segment, among the given collision groups.
   [[nodiscard]] std::optional<RayHit> ray(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
