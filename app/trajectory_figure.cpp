@@ -2,6 +2,9 @@
 // trajectory.png (segments coloured by the sub-goal active then, a legend entry per sub-goal).
 #include "trajectory_figure.hpp"
 
+#include "fault_params.hpp"
+#include "officebot/sim/faults.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -190,8 +193,19 @@ class TrajectoryFigure final : public lab::FigureMaker {
       }
     }
     for (auto& l : legend) drawn.push_back(std::move(l));
+    // The office as the runs had it: with the box of a blocked_corridor fault (the first run's).
+    world::SceneState scene;
+    const json& params = runs.front().first->value("params", json::object());
+    if (params.contains("faults") && params.at("faults").contains("blocked_corridor")) {
+      FaultContext context;
+      const sim::FaultConfig faults = fault_config(json{{"blocked_corridor", params.at("faults").at("blocked_corridor")}}, office, context);
+      if (faults.block) {
+        const world::ObstacleSpec box = sim::box_spec(*faults.block, office);
+        scene.obstacles.push_back({box.shape, box.pose, box.half_extents, box.colour});
+      }
+    }
     render::TopDownFigure figure(office, trajectory_figure_options());
-    render::write_png(figure.render(drawn, in.spec.title), png);
+    render::write_png(scene.obstacles.empty() ? figure.render(drawn, in.spec.title) : figure.render(drawn, scene, in.spec.title), png);
   }
 
  private:

@@ -52,11 +52,18 @@ std::vector<std::string> csv_fields(const std::string& line) {
   return out;
 }
 
-std::vector<charts::Event> timeline_events(const json& trial) {
+// The trial's timeline events; with `only` (the figure's `events`), those whose label contains
+// one of its texts.
+std::vector<charts::Event> timeline_events(const json& trial, const json& only = json()) {
   std::vector<charts::Event> out;
   const json* t = metric_at(trial.at("metrics"), "timeline.events");
   if (t == nullptr || !t->is_array()) return out;
-  for (const auto& e : *t) out.push_back({e.at(0).get<double>(), label_of(e.at(1))});
+  for (const auto& e : *t) {
+    const std::string label = label_of(e.at(1));
+    bool keep = !only.is_array();
+    for (const auto& o : only.is_array() ? only : json::array()) keep = keep || label.find(o.get<std::string>()) != std::string::npos;
+    if (keep) out.push_back({e.at(0).get<double>(), label});
+  }
   return out;
 }
 
@@ -172,7 +179,8 @@ void draw_figure(const FigureSpec& f, const FigureInput& input, const Registry& 
     const auto segments = timeline_segments(*trial);
     if (f.type == "timeline") {
       if (segments.empty()) throw std::runtime_error("the trial's metrics hold no timeline.segments");
-      charts::timeline_chart(png, f.title + " - " + run_label(*trial), "step", segments, timeline_events(*trial));
+      charts::timeline_chart(png, f.title + " - " + run_label(*trial), "step", segments,
+                             timeline_events(*trial, f.options.value("events", json())));
       return;
     }
     // trace: columns of the run's trace.csv against its x column, module changes as markers.

@@ -434,7 +434,11 @@ struct Loader {
       }
     } else {  // timeline, trace: one representative run
       if (s.type == "timeline") {
-        doc.expect_map(f, {"id", "type", "title", "variant", "run", "metric"});
+        doc.expect_map(f, {"id", "type", "title", "variant", "run", "metric", "events"});
+        if (f["events"]) {
+          doc.expect_sequence(f["events"], "events: a list of texts an event's label must contain to be marked");
+          for (const auto& item : f["events"]) (void)doc.as_string(item, "events");
+        }
       } else {
         doc.expect_map(f, {"id", "type", "title", "variant", "run", "metric", "columns", "x", "ylabel"});
         doc.expect_sequence(doc.child(f, "columns"), "columns: a list of trace.csv column names");

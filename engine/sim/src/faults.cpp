@@ -102,20 +102,20 @@ BoxObstacle corridor_block(const world::OfficeModel& office, std::optional<doubl
   return box;
 }
 
+world::ObstacleSpec box_spec(const BoxObstacle& b, const world::OfficeModel& office) {
+  world::ObstacleSpec spec;
+  spec.shape = world::SceneObstacle::Shape::Box;
+  spec.half_extents = Eigen::Vector3d(0.5 * b.size.x(), 0.5 * b.size.y(), 0.5 * b.height);
+  spec.pose = Eigen::Translation3d(b.centre.x(), b.centre.y(), floor_height(office) + 0.5 * b.height);
+  spec.colour = kBoxColour;
+  return spec;
+}
+
 Faults::Faults(FaultConfig config, world::World& world, std::uint64_t seed, long horizon)
     : config_(std::move(config)), world_(&world), people_rng_(Rng(seed).derive("faults-people")) {
   const world::OfficeModel& office = world.office();
   if (config_.doors) schedule_ = door_schedule(*config_.doors, office, seed, horizon);
-  const double floor = floor_height(office);
-  if (config_.block) {
-    const BoxObstacle& b = *config_.block;
-    world::ObstacleSpec spec;
-    spec.shape = world::SceneObstacle::Shape::Box;
-    spec.half_extents = Eigen::Vector3d(0.5 * b.size.x(), 0.5 * b.size.y(), 0.5 * b.height);
-    spec.pose = Eigen::Translation3d(b.centre.x(), b.centre.y(), floor + 0.5 * b.height);
-    spec.colour = kBoxColour;
-    block_ = world.add_obstacle(spec);
-  }
+  if (config_.block) block_ = world.add_obstacle(box_spec(*config_.block, office));
   if (config_.object_removed_room != 0) {
     removed_ = object_of_room(office, config_.object_removed_room);
     if (removed_ < 0) {

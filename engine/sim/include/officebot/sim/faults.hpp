@@ -83,6 +83,9 @@ struct DoorToggle {
 /// filling its floor's clear width: the corridor's floor nodes' bounds.
 [[nodiscard]] BoxObstacle corridor_block(const world::OfficeModel& office, std::optional<double> along = std::nullopt);
 
+/// The box as the world's body: a static box standing on the office's floor, in the faults' box colour.
+[[nodiscard]] world::ObstacleSpec box_spec(const BoxObstacle& box, const world::OfficeModel& office);
+
 /// The faults of one episode, applied to its world. Construct it after the World and before the
 /// robot is placed (the box and the removal are in place for the start pose's checks); then
 /// call before_step at the start of every step.
