@@ -63,7 +63,7 @@ figures:
     events: [exception, switch, t1, t2]
   - id: robustness-tasks-missing-timeline
     type: timeline
-    title: "Task 1's parcel missing: find-objects gives up three times, task 1 fails"
+    title: "Task 1's parcel missing: each attempt ends in an exception, the third fails the task"
     variant: object-removed
     run: 0
     events: [exception, switch, t1, t2, removed]
@@ -73,8 +73,8 @@ discussion: |
     its third exception, with that exception's reason ("door closed", or the go-to-room budget).
     The exceptions table and the timeline show the handling; every door change is in the trial's
     timeline events (and in trace.csv with `trace: true`).
-  - **A missing parcel.** Every episode fails task 1 with "object not found" after three
-    find-objects budgets (two exceptions, then the failure) and still does task 2: the planner
-    gives up one task, not the episode.
+  - **A missing parcel.** Every episode fails task 1 at its third exception with "object not
+    found" (the earlier ones are fetch budgets, or a go-to-room budget on the way) and still does
+    task 2: the planner gives up one task, not the episode.
   - Episodes with faults take longer: deferred tasks are retried after the other one, and the
     budgets spent on a missing parcel or a shut door count.
