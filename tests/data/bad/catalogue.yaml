@@ -6,6 +6,7 @@
 cases:
   - {file: alias-bomb.yaml, at: "alias-bomb.yaml:10:24", message: "the document expands to more than 1000000 nodes (YAML aliases that repeat aliases?)"}
   - {file: bad-task-file.yaml, at: "bad-tasks.yaml:4:56", message: "unknown key 'colour' (expected one of: id, user, type, deadline, departure, destination)"}
+  - {file: bad-faults.yaml, at: "bad-faults.yaml:13:26", message: "light_fails: light (a room id, from or to): expected a room of built-in office (1, 2, 3, 4), got '7'"}
   - {file: deep-nesting.yaml, at: "deep-nesting.yaml:10:73", message: "nested more than 64 levels deep"}
   - {file: escaping-name.yaml, at: "escaping-name.yaml:11:12", message: "variant name '../../evil': names are 1-100 characters"}
   - {file: huge-number.yaml, at: "huge-number.yaml:10:14", message: "'repetitions' = 1e+300 is out of range: expected a number in [1, 1e+06]"}
