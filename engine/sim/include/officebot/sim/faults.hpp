@@ -3,7 +3,8 @@
 /// open at random times, a box blocking the corridor, people walking between the rooms, a
 /// departure room without its object, a light that fails. Every random draw comes from the
 /// episode's seed through streams named "faults-doors" and "faults-people", so the same seed gives
-/// the same faults whatever the thread count.
+/// the same faults whatever the thread count. A World without faults is never touched by them:
+/// with DeliveryConfig::faults unset an episode is exactly what it was (the golden hashes).
 ///
 /// The sensor and drive faults (IR, light and camera noise, wheel slip) are the robot model's and
 /// the camera port's settings: the caller applies them (apply_to(RobotModel&); the camera noise
@@ -105,7 +106,7 @@ class Faults {
   /// Person i's position on the floor now (metres) and the distance it has walked.
   [[nodiscard]] Eigen::Vector2d person_position(int i) const { return people_.at(i).at; }
   [[nodiscard]] double person_walked(int i) const { return people_.at(i).walked; }
-  /// World obstacle index of person i (and of the box: -1 without one).
+  /// The world's obstacle index of person i, and of the box (-1 without one).
   [[nodiscard]] int person_obstacle(int i) const { return people_.at(i).obstacle; }
   [[nodiscard]] int block_obstacle() const { return block_; }
   /// The removed object (index into OfficeModel::objects), or -1.
