@@ -23,6 +23,11 @@ using officebot::test::read_file;
 using officebot::test::scratch;
 using test::officebot;
 
+// Under the asan preset, OpenMPI 4.1's own allocations outlive MPI_Finalize (in its dlclosed
+// components, so LeakSanitizer cannot name them): the ranks run without leak detection, address
+// and undefined-behaviour checks stay on. Other builds ignore the variable.
+constexpr const char* kMpiEnv = "ASAN_OPTIONS=detect_leaks=0 ";
+
 std::size_t count_results(const fs::path& dir) {
   std::size_t n = 0;
   std::error_code ec;
@@ -133,7 +138,7 @@ TEST(LabLong, MpirunWithTwoRanksEqualsALocalRun) {
   const auto dir = scratch("lablong_mpi");
   const auto file = test::table1_experiment(dir, 9);
   ASSERT_EQ(officebot("run " + file.string() + " -q --jobs 1 --out " + (dir / "local").string()).code, 0);
-  const auto r = test::shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " +
+  const auto r = test::shell(std::string(kMpiEnv) + "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " +
                              mpiexec + " --allow-run-as-root --oversubscribe -np 2 " + OFFICEBOT_BIN + " run " +
                              file.string() + " --jobs 1 --out " + (dir / "mpi").string());
   ASSERT_EQ(r.code, 0) << r.output;
@@ -211,7 +216,7 @@ TEST(LabLong, TheSimulatedPlanGivesTheSameBytesWhateverJobsShardsRanksOrResume) 
 
   const std::string mpiexec = OFFICEBOT_MPIEXEC;
   if (mpiexec.empty() || !fs::exists(mpiexec)) GTEST_SKIP() << "mpirun is not installed";
-  const auto r = test::shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " +
+  const auto r = test::shell(std::string(kMpiEnv) + "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " +
                              mpiexec + " --allow-run-as-root --oversubscribe -np 2 " + OFFICEBOT_BIN + " run " +
                              file.string() + " -q --jobs 1 --out " + (dir / "mpi").string());
   ASSERT_EQ(r.code, 0) << r.output;
