@@ -33,6 +33,16 @@ struct GpuVertex {
 };
 static_assert(sizeof(GpuVertex) == 16);
 
+// Attributes 0 (position) and 1 (normalised RGBA colour) of GpuVertex, read from the array buffer
+// bound now, into the vertex array bound now: the office mesh and the run-time obstacles alike.
+void point_attributes_at_gpu_vertices() {
+  const auto stride = static_cast<GLsizei>(sizeof(GpuVertex));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, colour)));
+}
+
 constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec4 a_colour;
@@ -248,11 +258,7 @@ struct SceneRenderer::Impl {
       obstacle_buffer = Buffer::create();
       glBindVertexArray(obstacle_vao.id());
       glBindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
-      const auto stride = static_cast<GLsizei>(sizeof(GpuVertex));
-      glEnableVertexAttribArray(0);
-      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, position)));
-      glEnableVertexAttribArray(1);
-      glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, colour)));
+      point_attributes_at_gpu_vertices();
       glBindVertexArray(0);
     }
     glBindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
@@ -422,11 +428,7 @@ SceneRenderer::SceneRenderer(const world::OfficeModel& office, const Lighting& l
   std::copy(m.indices.begin(), m.indices.end(), room.begin());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(room.size() * sizeof(std::uint32_t)), room.data(),
                GL_DYNAMIC_DRAW);
-  const auto stride = static_cast<GLsizei>(sizeof(GpuVertex));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, position)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, colour)));
+  point_attributes_at_gpu_vertices();
   glBindVertexArray(0);
   set_lighting(lighting);
 }
