@@ -200,6 +200,87 @@ TEST(Perceiver, TheWantedDoorIsTriangulatedAndApproachedFromInFront) {
   EXPECT_FALSE(r.is(p, "door-near"));
 }
 
+// The camera every 4th step (DeliveryConfig::camera_every): between frames the perceiver reads the
+// last frame's findings, taken at an earlier odometry pose. Weaving east past door 2 (heading
+// swinging ±0.3 rad), the door is still triangulated within 3 cm, and on a step without a frame
+// the robot steers by the bearing from where it is now, not from where the frame was taken.
+// (Before, an earlier frame was taken in again at the current pose: its rays and floor points
+// landed where the robot had moved to, and 16 of 20 deliveries failed at this rate.)
+TEST(Perceiver, BetweenFramesTheLastFrameIsTurnedByTheOdometryNotTakenInAgain) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  const Eigen::Vector2d door = r.office.doors[1].centre;
+  Findings f;
+  robot::Pose2 framed;
+  robot::Pose2 pose;
+  for (int i = 0; i <= 110; ++i) {
+    pose = {0.40 + 0.005 * i, 0.60, 0.3 * std::sin(0.25 * i)};
+    SensorInput in = quiet();
+    in.odometry = pose;
+    in.fresh_frame = i % 4 == 0;
+    if (in.fresh_frame) {
+      f = r.look(pose);
+      framed = pose;
+    }
+    in.findings = &f;
+    in.frame_odometry = framed;
+    p.update(in);
+    EXPECT_TRUE(r.is(p, "in-corridor")) << i;
+  }
+  ASSERT_NE(pose.x, framed.x);  // the last update had no frame of its own
+  ASSERT_TRUE(p.percept().door_at);
+  EXPECT_NEAR(p.percept().door_at->x(), door.x(), 0.03);
+  EXPECT_NEAR(p.percept().door_at->y(), door.y(), 0.03);
+  ASSERT_TRUE(p.percept().door_waypoint);
+  ASSERT_TRUE(p.percept().door);
+  const Eigen::Vector2d to = *p.percept().door_waypoint - Eigen::Vector2d(pose.x, pose.y);
+  EXPECT_NEAR(*p.percept().door, std::remainder(std::atan2(to.y(), to.x()) - pose.theta, 2 * kPi), 0.01);
+}
+
+// An earlier frame's floor is stored once, where that frame saw it: a robot turning on the spot
+// after a frame that saw room 1's floor ahead, then driving to where it now faces, is not in room 1.
+TEST(Perceiver, AnEarlierFramesFloorIsNotStoredWhereTheRobotLooksNow) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  Findings corridor;
+  corridor.floor_room = 0;
+  Findings room1;
+  room1.floor_room = 1;
+  SensorInput in = quiet();
+  in.findings = &corridor;
+  in.odometry = {0, 0, 0};
+  p.update(in);  // corridor floor ahead (east)
+  in.findings = &room1;
+  in.odometry = {0, 0, kPi / 2};
+  p.update(in);  // room 1's floor ahead (north), from a frame taken now
+  // Turning to face west with no new frame: the last one (north) is read, not stored again.
+  in.fresh_frame = false;
+  in.frame_odometry = {0, 0, kPi / 2};
+  for (int k = 1; k <= 10; ++k) {
+    in.odometry = {0, 0, kPi / 2 + k * kPi / 20};
+    p.update(in);
+  }
+  // Drive west to where the robot looked last (no frames now).
+  in.findings = nullptr;
+  for (double x = 0; x >= -0.13; x -= 0.005) {
+    in.odometry = {x, 0, kPi};
+    p.update(in);
+  }
+  EXPECT_EQ(p.percept().room, 0);
+  // ... while driving north, where the frame did look, finds room 1.
+  for (double y = 0; y <= 0.13; y += 0.005) {
+    in.odometry = {-0.13, y, kPi / 2};
+    p.update(in);
+  }
+  for (double x = -0.13; x <= 0; x += 0.005) {
+    in.odometry = {x, 0.11, 0};
+    p.update(in);
+  }
+  EXPECT_EQ(p.percept().room, 1);
+}
+
 // Facing door 2 and driving through it: door-near latches the passage, the floor seen ahead
 // makes the belief "room 2" once the robot stands there (y ≈ 0.75), and at-goal-room follows
 // 0.10 m further.

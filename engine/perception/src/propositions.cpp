@@ -179,8 +179,12 @@ std::optional<Eigen::Vector2d> Perceiver::floor_point(double u, double v) const 
 }
 
 Eigen::Vector2d Perceiver::to_odometry(const Eigen::Vector2d& p) const {
-  const double c = std::cos(odo_.theta), s = std::sin(odo_.theta);
-  return {odo_.x + c * p.x() - s * p.y(), odo_.y + s * p.x() + c * p.y()};
+  const double c = std::cos(frame_odo_.theta), s = std::sin(frame_odo_.theta);
+  return {frame_odo_.x + c * p.x() - s * p.y(), frame_odo_.y + s * p.x() + c * p.y()};
+}
+
+double Perceiver::now_bearing(double frame_bearing) const {
+  return fresh_ ? frame_bearing : wrap(frame_bearing - wrap(odo_.theta - frame_odo_.theta));
 }
 
 std::pair<double, double> Perceiver::bearing_range(const Eigen::Vector2d& q) const {
@@ -193,10 +197,10 @@ void Perceiver::update_place(const SensorInput& in) {
   const Eigen::Vector2d here(odo_.x, odo_.y);
   if (in.findings != nullptr && in.findings->floor_room >= 0) {
     const int seen = in.findings->floor_room;
-    // The floor strip's class, stored at the odometry point it was seen at.
+    // The floor strip's class, stored at the odometry point it was seen at (once per frame).
     const Eigen::Vector2d q = to_odometry(look_ahead_);
     const bool changed = !floor_.empty() && floor_[(floor_next_ + floor_.size() - 1) % floor_.size()].room != seen;
-    if (!last_sample_ || (q - *last_sample_).norm() >= t.floor_sample_spacing || changed) {
+    if (fresh_ && (!last_sample_ || (q - *last_sample_).norm() >= t.floor_sample_spacing || changed)) {
       if (floor_.size() < static_cast<std::size_t>(t.floor_memory)) {
         floor_.push_back({q, seen});
         floor_next_ = floor_.size() % static_cast<std::size_t>(t.floor_memory);
@@ -274,14 +278,19 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   std::optional<double> whole;  // bearing of the frame's centre, when all of it is in view
   if (s != nullptr) {
     const double c = 0.5 * (s->left + s->right);
-    const double bc = std::atan((0.5 - c) * w / focal_);
+    const double bc = now_bearing(std::atan((0.5 - c) * w / focal_));
     m.side = bc >= 0 ? 1 : -1;
-    m.seen_at = travelled_;
-    const auto ground = m.fixed_normal ? std::nullopt : floor_point(c, std::min(s->bottom, 1.0));
     const double aspect = (s->width * w) / std::max(1e-9, s->height * robot_.camera.height);
     if (s->left > t.door_edge_margin && s->right < 1.0 - t.door_edge_margin && aspect >= t.door_min_aspect) {
       whole = bc;
     }
+  }
+  // What the frame says of where the door is: once per frame (an earlier frame's sighting
+  // between frames only steers, its bearing turned by the odometry since).
+  if (s != nullptr && fresh_) {
+    const double c = 0.5 * (s->left + s->right);
+    m.seen_at = travelled_;
+    const auto ground = m.fixed_normal ? std::nullopt : floor_point(c, std::min(s->bottom, 1.0));
     if (whole && m.fixed_normal) {
       // Position from odometry memory; the wall's direction from the floor under the posts.
       const auto gl = floor_point(s->left, std::min(s->bottom_left, 1.0));
@@ -295,7 +304,7 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       const Eigen::Vector2d o = to_odometry(robot_.camera_mount.translation().head<2>());
       const double edge[2] = {s->left, s->right};
       for (std::size_t k = 0; k < 2; ++k) {
-        const double phi = odo_.theta + std::atan((0.5 - edge[k]) * w / focal_);
+        const double phi = frame_odo_.theta + std::atan((0.5 - edge[k]) * w / focal_);
         const Eigen::Vector2d n(-std::sin(phi), std::cos(phi));
         // A ray far from this edge's estimate saw something else (a post alone, another blob).
         if (m.edge[k] && m.spread_hi[k] - m.spread_lo[k] >= 2.5 * t.door_spread &&
@@ -379,7 +388,7 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
     } else if (predicted) {
       out.steer = predicted->first;
     } else if (s != nullptr) {
-      out.steer = s->bearing;
+      out.steer = now_bearing(s->bearing);
     }
     out.centred = (s != nullptr || m.fixed_normal) && out.steer && std::abs(*out.steer) <= t.door_centred;
     bool near = out.centred && ((s != nullptr && s->width >= t.door_near_width) || (predicted && predicted->second <= t.door_near_range));
@@ -460,7 +469,7 @@ void Perceiver::update_doors(const SensorInput& in) {
   if (in.findings != nullptr && !in.findings->closed.empty() && s == nullptr && target_.kind == Target::Kind::GoToRoom &&
       place_ == 0 && searched >= t.door_closed_search) {
     const ClosedDoorSighting& c = in.findings->closed.front();
-    closed = c.width >= t.door_closed_width && std::abs(c.bearing) <= t.door_closed_bearing;
+    closed = c.width >= t.door_closed_width && std::abs(now_bearing(c.bearing)) <= t.door_closed_bearing;
   }
   set(Id::DoorClosed, closed);
 }
@@ -520,6 +529,8 @@ void Perceiver::update_stuck(const SensorInput& in) {
 const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   const PropositionThresholds& t = config_.thresholds;
   odo_ = in.odometry;
+  fresh_ = in.fresh_frame;
+  frame_odo_ = fresh_ ? in.odometry : in.frame_odometry;
   const Eigen::Vector2d here(odo_.x, odo_.y);
   if (last_odo_) travelled_ += (here - *last_odo_).norm();
   last_odo_ = here;

@@ -151,6 +151,7 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
 
   if (config.camera_every < 1) throw std::invalid_argument("camera_every must be at least 1");
   perception::Findings findings;
+  robot::Pose2 frame_odometry;  // the odometry when `findings`' frame was taken
   // Phase times (config.profile): lap(p) adds the time since the last lap to phase p.
   using Clock = std::chrono::steady_clock;
   Clock::time_point lap_start;
@@ -187,9 +188,14 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
     }
     // Perceive.
     {
-      if (framed) findings = parts.detector.detect(frame);
+      if (framed) {
+        findings = parts.detector.detect(frame);
+        frame_odometry = in.odometry;
+      }
       lap(StepProfile::Detect);
       in.findings = &findings;
+      in.fresh_frame = framed;
+      in.frame_odometry = frame_odometry;
       parts.perceiver.update(in);
       lap(StepProfile::Perceive);
     }

@@ -94,7 +94,12 @@ struct Target {
 
 /// One step's sensor data, as the robot has it (no true pose).
 struct SensorInput {
-  const Findings* findings = nullptr;  ///< this step's camera findings (null: no frame)
+  const Findings* findings = nullptr;  ///< the last camera frame's findings (null: no frame)
+  /// The findings come from a frame taken this step. False: from an earlier frame (the camera
+  /// looks every k steps), taken at frame_odometry; its bearings are then turned by the odometry
+  /// since, and what it says of where things are was already taken in.
+  bool fresh_frame = true;
+  robot::Pose2 frame_odometry;         ///< the odometry when that earlier frame was taken
   robot::SensorReadings ir{};
   robot::SensorReadings light{};
   bool arm_down = false;               ///< the arm's state (commanded, known to the robot)
@@ -153,7 +158,10 @@ class Perceiver {
   void update_doors(const SensorInput& in);
   /// The floor point (robot frame) seen at image coordinates (fractions of width and height).
   [[nodiscard]] std::optional<Eigen::Vector2d> floor_point(double u, double v) const;
+  /// A robot-frame point seen in the frame into the odometry frame (by the pose of the frame).
   [[nodiscard]] Eigen::Vector2d to_odometry(const Eigen::Vector2d& robot_frame) const;
+  /// A bearing measured in the frame, from where the robot heads now.
+  [[nodiscard]] double now_bearing(double frame_bearing) const;
   /// Bearing (rad, positive left) and range of an odometry-frame point from the robot.
   [[nodiscard]] std::pair<double, double> bearing_range(const Eigen::Vector2d& odometry_point) const;
 
@@ -209,6 +217,8 @@ class Perceiver {
   Percept percept_;
   Target target_;
   robot::Pose2 odo_;
+  bool fresh_ = true;                  ///< this step's findings come from a frame taken now
+  robot::Pose2 frame_odo_;             ///< the odometry when the findings' frame was taken
 
   // Memory across steps (kept over target changes).
   std::vector<FloorSample> floor_;     ///< ring buffer
