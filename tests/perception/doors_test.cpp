@@ -166,5 +166,66 @@ TEST(Doors, EveryColourIsClassifiedExactlyAsInRangeSaysForEachClass) {
   EXPECT_THROW((void)d.mask(img, DoorDetector::PixelClass::Door, 9), std::invalid_argument);
 }
 
+// An office of nine rooms: ten frame classes (nine door bands and black) and ten floor classes,
+// so two tables each and four colour planes. The ninth room's door band is still exactly what
+// cv::inRange says over all 2^24 colours, and a frame painted with its colour shows its door.
+TEST(Doors, AnOfficeOfNineRoomsIsClassifiedOverTwoTables) {
+  world::OfficeModel office = rig().office;
+  office.rooms.clear();
+  for (int k = 0; k < 9; ++k) {
+    world::Room room;
+    room.id = k + 1;
+    double r = 0, g = 0, b = 0;
+    cv::Mat px(1, 1, CV_8UC3, cv::Scalar(k * 20, 230, 230)), rgb;  // hue 40 k degrees
+    cv::cvtColor(px, rgb, cv::COLOR_HSV2RGB);
+    r = rgb.at<cv::Vec3b>(0, 0)[0] / 255.0, g = rgb.at<cv::Vec3b>(0, 0)[1] / 255.0, b = rgb.at<cv::Vec3b>(0, 0)[2] / 255.0;
+    room.colour = {static_cast<float>(r), static_cast<float>(g), static_cast<float>(b)};
+    office.rooms.push_back(room);
+  }
+  const DoorDetector d(office, rig().khepera.camera);
+  ASSERT_EQ(d.room_hues().size(), 9u);
+  EXPECT_NEAR(d.room_hues()[8], 320.0, 1.0);
+  const DetectorConfig& c = d.config();
+  const Image img = all_colours();
+  const cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<std::uint8_t*>(img.rgb.data()));
+  cv::Mat hsv;
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  std::vector<std::uint8_t> mask = d.mask(img, DoorDetector::PixelClass::Door, 9);
+  const cv::Mat got(img.height, img.width, CV_8UC1, mask.data());
+  const cv::Mat want = reference_band(hsv, d.room_hues()[8], c.hue_tolerance, c.door_saturation, 1.0, c.door_value, 1.0);
+  cv::Mat diff;
+  cv::compare(got, want, diff, cv::CMP_NE);
+  EXPECT_EQ(cv::countNonZero(diff), 0);
+  EXPECT_GT(cv::countNonZero(want), 10000);
+  std::vector<std::uint8_t> floor9 = d.mask(img, DoorDetector::PixelClass::RoomFloor, 9);
+  const cv::Mat floor_got(img.height, img.width, CV_8UC1, floor9.data());
+  const cv::Mat floor_want =
+      reference_band(hsv, d.room_hues()[8], c.hue_tolerance, c.floor_saturation_min, c.floor_saturation_max, 0.3, 1.0);
+  cv::compare(floor_got, floor_want, diff, cv::CMP_NE);
+  EXPECT_EQ(cv::countNonZero(diff), 0);
+
+  // A grey 160 x 120 frame with room 9's colour in columns 100..119, rows 20..79: its door, centred
+  // at column 109.5 (bearing atan((0.5 - 110 / 160) / f) with f = 0.5 / tan(fov / 2)).
+  Image frame(160, 120);
+  const cv::Vec3b colour = [&] {
+    cv::Mat px(1, 1, CV_8UC3, cv::Scalar(160, 230, 230)), out;
+    cv::cvtColor(px, out, cv::COLOR_HSV2RGB);
+    return out.at<cv::Vec3b>(0, 0);
+  }();
+  for (int y = 0; y < 120; ++y) {
+    for (int x = 0; x < 160; ++x) {
+      const bool door = x >= 100 && x < 120 && y >= 20 && y < 80;
+      for (int k = 0; k < 3; ++k) frame.rgb[3 * (y * 160 + x) + k] = door ? colour[k] : 110;
+    }
+  }
+  const Findings f = d.detect(frame);
+  ASSERT_EQ(f.doors.size(), 1u);
+  EXPECT_EQ(f.doors[0].room, 9);
+  EXPECT_EQ(f.doors[0].area, 20 * 60);
+  const double focal = 0.5 / std::tan(0.5 * rig().khepera.camera.horizontal_fov);
+  EXPECT_NEAR(f.doors[0].bearing, std::atan2(0.5 - 110.0 / 160.0, focal), 1e-9);
+  EXPECT_EQ(f.floor_room, 0);  // grey 110: the corridor
+}
+
 }  // namespace
 }  // namespace officebot::perception

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <list>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -124,13 +126,94 @@ DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::Camera
   }
   frame_tables_ = make_tables(frame);
   floor_tables_ = make_tables(floor);
+  planes_ = std::make_shared<LazyPlanes>();
+}
+
+struct DoorDetector::ColourPlanes {
+  std::vector<std::vector<std::uint8_t>> plane;  ///< 2^24 entries each
+};
+
+struct DoorDetector::LazyPlanes {
+  std::once_flag once;
+  std::shared_ptr<const ColourPlanes> planes;
+};
+
+namespace {
+
+constexpr std::size_t kColours = std::size_t{1} << 24;
+
+// The bits of `table`'s classes for each pixel of `hsv` (8-bit HSV, 3 channels) into `bits`.
+void hsv_class_bits(const cv::Mat& hsv, const std::array<std::uint8_t, 256 * 3>& table, cv::Mat& looked_up,
+                    cv::Mat (&channels)[3], cv::Mat& bits) {
+  const cv::Mat lut(1, 256, CV_8UC3, const_cast<std::uint8_t*>(table.data()));
+  cv::LUT(hsv, lut, looked_up);
+  cv::split(looked_up, channels);
+  cv::bitwise_and(channels[0], channels[1], bits);
+  cv::bitwise_and(bits, channels[2], bits);
+}
+
+}  // namespace
+
+// Every colour through cv::cvtColor and each table, 2^20 colours at a time.
+std::shared_ptr<const DoorDetector::ColourPlanes> DoorDetector::build_planes(
+    const std::vector<const std::array<std::uint8_t, 256 * 3>*>& tables) {
+  auto out = std::make_shared<ColourPlanes>();
+  out->plane.assign(tables.size(), std::vector<std::uint8_t>(kColours));
+  constexpr int kRows = 256, kWidth = 4096;
+  cv::Mat rgb(kRows, kWidth, CV_8UC3), hsv, looked_up, channels[3], bits;
+  for (std::size_t first = 0; first < kColours; first += std::size_t{kRows} * kWidth) {
+    std::uint8_t* p = rgb.ptr<std::uint8_t>();
+    for (std::size_t i = 0; i < std::size_t{kRows} * kWidth; ++i) {
+      const std::size_t c = first + i;
+      p[3 * i] = static_cast<std::uint8_t>(c >> 16);
+      p[3 * i + 1] = static_cast<std::uint8_t>(c >> 8);
+      p[3 * i + 2] = static_cast<std::uint8_t>(c);
+    }
+    cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+    for (std::size_t t = 0; t < tables.size(); ++t) {
+      hsv_class_bits(hsv, *tables[t], looked_up, channels, bits);
+      std::copy(bits.ptr<std::uint8_t>(), bits.ptr<std::uint8_t>() + bits.total(), out->plane[t].begin() + first);
+    }
+  }
+  return out;
+}
+
+const DoorDetector::ColourPlanes& DoorDetector::planes() const {
+  std::call_once(planes_->once, [&] {
+    std::vector<const std::array<std::uint8_t, 256 * 3>*> tables;
+    std::vector<std::uint8_t> key;
+    for (const auto* set : {&frame_tables_, &floor_tables_}) {
+      for (const ClassTable& t : *set) {
+        tables.push_back(&t.lut);
+        key.insert(key.end(), t.lut.begin(), t.lut.end());
+      }
+      key.push_back(0xff);  // between the frame and the floor tables
+    }
+    // The process keeps the planes of the last few table sets (a lab worker makes a detector per
+    // trial, mostly with the same perception file): 16 MB a plane, built in about 0.2 s.
+    constexpr std::size_t kKept = 4;
+    static std::mutex mutex;
+    static std::list<std::pair<std::vector<std::uint8_t>, std::shared_ptr<const ColourPlanes>>> kept;
+    const std::lock_guard lock(mutex);
+    for (auto it = kept.begin(); it != kept.end(); ++it) {
+      if (it->first == key) {
+        kept.splice(kept.begin(), kept, it);
+        planes_->planes = it->second;
+        return;
+      }
+    }
+    planes_->planes = build_planes(tables);
+    kept.emplace_front(std::move(key), planes_->planes);
+    if (kept.size() > kKept) kept.pop_back();
+  });
+  return *planes_->planes;
 }
 
 namespace {
 
 // Per-thread buffers of one frame's classification (sized once, reused).
 struct Scratch {
-  cv::Mat hsv, looked_up, channels[3], bits, mask, labels, stats, centroids, hist;
+  cv::Mat bits, mask, labels, stats, centroids, hist;
 };
 
 Scratch& scratch() {
@@ -138,14 +221,19 @@ Scratch& scratch() {
   return s;
 }
 
-// Classifies `hsv` by `table` into s.bits (bit c: class c) and counts each class's pixels.
-void classify(const cv::Mat& hsv, const std::array<std::uint8_t, 256 * 3>& table, int classes, Scratch& s,
+// Classifies `rgb` by `plane` (one class table's bits of every colour) into s.bits (bit c:
+// class c) and counts each class's pixels.
+void classify(const cv::Mat& rgb, const std::vector<std::uint8_t>& plane, int classes, Scratch& s,
               std::array<int, 8>& count) {
-  const cv::Mat lut(1, 256, CV_8UC3, const_cast<std::uint8_t*>(table.data()));
-  cv::LUT(hsv, lut, s.looked_up);
-  cv::split(s.looked_up, s.channels);
-  cv::bitwise_and(s.channels[0], s.channels[1], s.bits);
-  cv::bitwise_and(s.bits, s.channels[2], s.bits);
+  s.bits.create(rgb.rows, rgb.cols, CV_8UC1);
+  const std::uint8_t* bits_of = plane.data();
+  for (int y = 0; y < rgb.rows; ++y) {
+    const std::uint8_t* p = rgb.ptr<std::uint8_t>(y);
+    std::uint8_t* b = s.bits.ptr<std::uint8_t>(y);
+    for (int x = 0; x < rgb.cols; ++x, p += 3) {
+      b[x] = bits_of[(std::size_t{p[0]} << 16) | (std::size_t{p[1]} << 8) | p[2]];
+    }
+  }
   const int size = 256;
   const float range[] = {0, 256};
   const float* ranges[] = {range};
@@ -217,7 +305,7 @@ Findings DoorDetector::detect(const Image& frame) const {
   if (frame.empty()) return out;
   Scratch& s = scratch();
   const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-  cv::cvtColor(rgb, s.hsv, cv::COLOR_RGB2HSV);
+  const ColourPlanes& colours = planes();
   const double w = frame.width, h = frame.height;
   const int min_area = std::max(1, static_cast<int>(config_.min_area * w * h));
   // Bearing of a column: positive to the left of the optical axis.
@@ -229,7 +317,7 @@ Findings DoorDetector::detect(const Image& frame) const {
   std::array<int, 8> count{};
   for (std::size_t t = 0; t < frame_tables_.size(); ++t) {
     const ClassTable& table = frame_tables_[t];
-    classify(s.hsv, table.lut, table.classes, s, count);
+    classify(rgb, colours.plane[t], table.classes, s, count);
     for (int c = 0; c < table.classes; ++c) {
       const std::size_t k = t * 8 + static_cast<std::size_t>(c);
       if (count[static_cast<std::size_t>(c)] < min_area) continue;
@@ -247,13 +335,13 @@ Findings DoorDetector::detect(const Image& frame) const {
   // The floor just ahead: the bottom strip's majority class (grey corridor first, then rooms).
   {
     const int rows = std::max(1, static_cast<int>(config_.floor_strip * h));
-    const cv::Mat strip = s.hsv.rowRange(frame.height - rows, frame.height);
+    const cv::Mat strip = rgb.rowRange(frame.height - rows, frame.height);
     const double total = static_cast<double>(strip.total());
     int best_room = -1;
     double best_share = config_.floor_majority;
     for (std::size_t t = 0; t < floor_tables_.size(); ++t) {
       const ClassTable& table = floor_tables_[t];
-      classify(strip, table.lut, table.classes, s, count);
+      classify(strip, colours.plane[frame_tables_.size() + t], table.classes, s, count);
       for (int c = 0; c < table.classes; ++c) {
         const std::size_t k = t * 8 + static_cast<std::size_t>(c);
         const double share = count[static_cast<std::size_t>(c)] / total;
@@ -279,12 +367,12 @@ std::vector<std::uint8_t> DoorDetector::mask(const Image& frame, PixelClass what
     k = rooms;
   }
   const bool floor = what == PixelClass::CorridorFloor || what == PixelClass::RoomFloor;
+  const std::size_t t = (floor ? frame_tables_.size() : 0) + k / 8;
   const ClassTable& table = (floor ? floor_tables_ : frame_tables_)[k / 8];
   Scratch s;
   const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-  cv::cvtColor(rgb, s.hsv, cv::COLOR_RGB2HSV);
   std::array<int, 8> count{};
-  classify(s.hsv, table.lut, table.classes, s, count);
+  classify(rgb, planes().plane[t], table.classes, s, count);
   std::vector<std::uint8_t> out(static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
   cv::Mat m(frame.height, frame.width, CV_8UC1, out.data());
   cv::bitwise_and(s.bits, cv::Scalar(1 << (k % 8)), s.mask);

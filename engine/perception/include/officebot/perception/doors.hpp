@@ -3,6 +3,7 @@
 /// the office file, never from code: each room's colour gives a hue band.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "officebot/core/image.hpp"
@@ -66,8 +67,11 @@ struct ClassBand;  // doors.cpp: a class of pixels as bands on the HSV channels
 /// Each pixel's classes (a room's door band, black, the corridor's grey, a room's floor band) come
 /// from look-up tables on its 8-bit HSV channels, built at construction with cv::inRange on a
 /// 0..255 ramp, so a pixel's class is exactly what cv::inRange with the same bounds says
-/// (tests/perception/doors_test.cpp checks all 2^24 colours); the largest blob is sought only for
-/// classes with enough pixels. Scratch buffers are per thread: nothing is allocated per frame.
+/// (tests/perception/doors_test.cpp checks all 2^24 colours). Frames are classified by their RGB
+/// colour directly: the class bits of all 2^24 colours (16 MB per eight classes), worked out once
+/// through cv::cvtColor and those tables at the first frame and shared by every detector of the
+/// process with the same tables. The largest blob is sought only for classes with enough pixels.
+/// Scratch buffers are per thread: nothing is allocated per frame.
 class DoorDetector {
  public:
   DoorDetector(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics, DetectorConfig config = {});
@@ -91,6 +95,13 @@ class DoorDetector {
     int classes = 0;
   };
   static std::vector<ClassTable> make_tables(const std::vector<ClassBand>& classes);
+  /// The class bits of every colour (index r << 16 | g << 8 | b), one plane per table: the frame
+  /// tables', then the floor tables'.
+  struct ColourPlanes;
+  [[nodiscard]] const ColourPlanes& planes() const;
+  static std::shared_ptr<const ColourPlanes> build_planes(const std::vector<const std::array<std::uint8_t, 256 * 3>*>& tables);
+  struct LazyPlanes;
+  std::shared_ptr<LazyPlanes> planes_;  ///< made at the first frame (copies share it)
   std::vector<int> room_ids_;
   std::vector<double> hues_;
   std::vector<ClassTable> frame_tables_;  ///< classes: each room's door band, then black
