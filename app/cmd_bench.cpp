@@ -429,6 +429,10 @@ void run_bench(const BenchArgs& a) {
          "us", "bare OSMesa clear+draw+read-back, same meshes", bare_gl[k], ""});
   }
   const perception::DoorDetector detector(loaded.office, loaded.model.camera, loaded.perception_config.detector);
+  t0 = Clock::now();
+  detector.prepare();  // every colour's classes now; later detectors with the same tables share them
+  add({"start-up", "door detector: classes of all 2^24 colours (256 slabs; else as frames show them)",
+       seconds_since(t0) * 1e3, "ms", "", 0, ""});
   const double detect_us = median_us([&] { (void)detector.detect(frame); }, batches, 200);
   add({"perception", "DoorDetector::detect, 160x120 corridor frame", detect_us, "us",
        "bare OpenCV: HSV + look-up table + histogram", bare_cv_table, ""});
@@ -458,6 +462,21 @@ void run_bench(const BenchArgs& a) {
   add({step_section, "whole step (wall / steps)", per_step, "us", "sum of bare Bullet + OSMesa + OpenCV", bare_sum,
        "phases add up to " + number(phases_sum) + " us"});
   add({step_section, "control steps/s (one core)", 1e6 / per_step, "steps/s", "", 0, ""});
+
+  // The same delivery with the camera every 4th step, as the paper's experiments run it: phases
+  // per step (camera and detect are a frame's cost over four steps).
+  {
+    const EpisodeFigures e4 = run_episode(loaded, 160, 4, a.quick ? 2000 : 12000);
+    const std::string section = "control step (delivery 2 -> 1, 160x120 every 4th step, " + std::to_string(e4.steps) + " steps)";
+    for (std::size_t p = 0; p < sim::StepProfile::kPhases; ++p) {
+      add({section, std::string("phase ") + sim::StepProfile::kNames[p] + ", camera every 4th step",
+           e4.profile.seconds[p] / static_cast<double>(e4.steps) * 1e6, "us", "", 0, ""});
+    }
+    const double us = e4.wall / static_cast<double>(e4.steps) * 1e6;
+    add({section, "whole step, camera every 4th step (wall / steps)", us, "us", "the same with the camera every step",
+         per_step, ""});
+    add({section, "control steps/s, camera every 4th step (one core)", 1e6 / us, "steps/s", "", 0, ""});
+  }
 
   // Steps per second by camera size and rate (the first 2,000 steps of the same delivery).
   const long n = a.quick ? 1000 : 2000;
@@ -502,7 +521,8 @@ void run_bench(const BenchArgs& a) {
   // Experiment throughput: trials/s of a plan of short deliveries.
   const fs::path scratch = fs::temp_directory_path() / ("officebot-bench-" + std::to_string(::getpid()));
   if (!a.no_throughput) {
-    const int trials = a.quick ? 4 : 8;
+    // Enough trials that the run's own fixed costs (a context per worker, the report) stay small.
+    const int trials = a.quick ? 8 : 16;
     const fs::path plan = throughput_plan(scratch, a, trials);
     const double one = run_plan_seconds(plan, scratch / "jobs1", 1);
     const double two = run_plan_seconds(plan, scratch / "jobs2", 2);

@@ -34,6 +34,7 @@ struct EpisodeArgs {
   bool no_adjustment = false;
   int from = 0, to = 0;
   long max_steps = 12000;
+  int camera_every = 1;
   std::uint64_t seed = 1;
   std::string video;
   int video_every = 4;
@@ -100,6 +101,7 @@ void run_episode_command(const EpisodeArgs& a) {
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps;
   config.seed = a.seed;
+  config.camera_every = a.camera_every;
   const sim::DeliveryResult result = sim::run_delivery(
       {world, robot, camera, detector, *perceiver, modules, *primitives, goals}, {a.from, a.to}, config, observers);
   write_atomically(out / "trace.csv", trace_text.str());
@@ -134,6 +136,7 @@ void run_episode_command(const EpisodeArgs& a) {
   summary["start"] = {start.x, start.y, start.theta};
   summary["steps"] = result.steps;
   summary["max_steps"] = a.max_steps;
+  summary["camera_every"] = a.camera_every;
   summary["success"] = result.success;
   summary["finished"] = result.finished;
   summary["outcome"] = result.outcome;
@@ -188,6 +191,7 @@ void run_tasks_command(const EpisodeArgs& a) {
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps;
   config.seed = a.seed;
+  config.camera_every = a.camera_every;
   const sim::TasksResult result =
       sim::run_tasks({world, robot, camera, detector, *perceiver, modules, *primitives, goals}, goals, config, observers);
   write_atomically(out / "trace.csv", trace_text.str());
@@ -217,6 +221,7 @@ void run_tasks_command(const EpisodeArgs& a) {
   summary["start"] = {start.x, start.y, start.theta};
   summary["steps"] = result.episode.steps;
   summary["max_steps"] = a.max_steps;
+  summary["camera_every"] = a.camera_every;
   summary["success"] = result.episode.success;
   summary["finished"] = result.episode.finished;
   summary["outcome"] = result.episode.outcome;
@@ -263,6 +268,11 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Seed of every random stream (sensor noise)")->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
   cmd->add_option("--max-steps", args->max_steps, "Step cap (32 ms each)")->check(CLI::Range(1L, 100000000L))->capture_default_str();
+  cmd->add_option("--camera-every", args->camera_every,
+                  "A camera frame (and door detection) every K-th step; between frames perception reads the last frame's "
+                  "findings (the paper's experiments use 4: docs/performance.md, \"The camera rate\")")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->capture_default_str();
   cmd->add_option("--robot", args->robot, "Robot YAML file")->check(CLI::ExistingFile)->capture_default_str();
   cmd->add_option("--modules", args->modules, "Module-set file (behaviour networks)")->check(CLI::ExistingFile)->capture_default_str();

@@ -16,6 +16,7 @@ seed: 2012
 repetitions: 1
 params:
   perception: ../../assets/networks/perception.yaml
+  camera_every: 4          # a frame every 4th step (7.8 Hz): docs/performance.md, "The camera rate"
   start: corridor
   max_steps: 12000
   trace: true

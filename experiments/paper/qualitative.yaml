@@ -20,6 +20,7 @@ repetitions: 1
 params:
   tasks: tasks/qualitative/door-closes.yaml
   perception: ../../assets/networks/perception.yaml
+  camera_every: 4          # a frame every 4th step (7.8 Hz): docs/performance.md, "The camera rate"
   start: corridor
   adjustment: true
   max_steps: 30000

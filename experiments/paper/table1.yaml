@@ -20,6 +20,7 @@ repetitions: 30
 params:
   tasks: tasks/table1.yaml
   perception: ../../assets/networks/perception.yaml
+  camera_every: 4          # a frame every 4th step (7.8 Hz): docs/performance.md, "The camera rate"
   start: corridor
   start_jitter: {xy: 0.02, heading: 10}
   max_steps: 60000

@@ -19,6 +19,7 @@ seed: 2012
 repetitions: 30
 params:
   perception: ../../assets/networks/perception.yaml
+  camera_every: 4          # a frame every 4th step (7.8 Hz): docs/performance.md, "The camera rate"
   from: random
   to: random
   start: random

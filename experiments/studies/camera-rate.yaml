@@ -29,6 +29,8 @@ variants:
     params: {camera_every: 2}
   - name: every-4th
     params: {camera_every: 4}
+  - name: every-8th
+    params: {camera_every: 8}
 tables:
   - id: camera-rate-steps-2
     title: "Steps per delivery: camera every 2nd step vs every step"
@@ -42,6 +44,12 @@ tables:
     metric: steps
     baseline: every-step
     treatment: every-4th
+  - id: camera-rate-steps-8
+    title: "Steps per delivery: camera every 8th step vs every step"
+    type: compare
+    metric: steps
+    baseline: every-step
+    treatment: every-8th
   - id: camera-rate-success
     title: "Deliveries that succeeded within 12,000 steps"
     type: outcomes

@@ -34,8 +34,18 @@ TEST(Cli, BenchMeasuresEveryPhaseBesideItsBareLimit) {
     ASSERT_NE(it, rows.end()) << phase;
     EXPECT_GT(it->second.at("value").get<double>(), 0.0) << phase;
   }
+  // The same phases with the camera every 4th step (the paper's experiments' rate): a frame's
+  // camera and detect cost spread over four steps, so the whole step is cheaper than every step.
+  for (const char* phase : {"sensors", "camera", "detect", "perceive", "check", "networks", "act", "physics", "record"}) {
+    const auto it = rows.find(std::string("phase ") + phase + ", camera every 4th step");
+    ASSERT_NE(it, rows.end()) << phase;
+    EXPECT_GT(it->second.at("value").get<double>(), 0.0) << phase;
+  }
+  EXPECT_LT(rows.at("whole step, camera every 4th step (wall / steps)").at("ratio").get<double>(), 1.0);
+  EXPECT_LT(rows.at("phase camera, camera every 4th step").at("value").get<double>(),
+            rows.at("phase camera").at("value").get<double>());
   for (const char* limited : {"phase camera", "phase detect", "sensors + physics (Bullet: 16 rays, 4 sub-steps)",
-                              "whole step (wall / steps)"}) {
+                              "whole step (wall / steps)", "whole step, camera every 4th step (wall / steps)"}) {
     EXPECT_GT(rows.at(limited).at("limit_value").get<double>(), 0.0) << limited;
     EXPECT_NEAR(rows.at(limited).at("ratio").get<double>(),
                 rows.at(limited).at("value").get<double>() / rows.at(limited).at("limit_value").get<double>(), 1e-9);
@@ -96,6 +106,29 @@ TEST(Cli, BadPoseAndUnknownOptionExitTwo) {
   r = officebot("render --help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("--top-down"), std::string::npos);
+}
+
+// --camera-every K: a frame every K-th step, as the paper's experiments take them (K = 4). The
+// run is reproducible, differs from one with a frame every step, says its rate in summary.json,
+// and K outside 1..1000 is refused with exit 2.
+TEST(Cli, EpisodeCameraEveryTakesAFrameEveryKthStep) {
+  const auto dir = test::scratch("episode_camera_every");
+  const auto run = [&](const std::string& name, int every) {
+    const Outcome r = officebot("episode --from 2 --to 1 --max-steps 400 --camera-every " + std::to_string(every) +
+                                " --out " + (dir / name).string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    return test::read_file(dir / name / "trace.csv");
+  };
+  const std::string a = run("a", 4), b = run("b", 4), every = run("every", 1);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, every);
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 401);
+  const nlohmann::json summary = nlohmann::json::parse(test::read_file(dir / "a/summary.json"));
+  EXPECT_EQ(summary.at("camera_every").get<int>(), 4);
+  const Outcome bad = officebot("episode --from 2 --to 1 --camera-every 0 --out " + (dir / "bad").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("--camera-every"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
 }
 
 TEST(Cli, RenderWritesAFrameOfTheAskedSize) {

@@ -59,7 +59,7 @@ struct Run {
 
 /// One delivery from `start` (a start pose name of the office) with its own world and camera.
 inline Run deliver(int from, int to, std::uint64_t seed, long max_steps, const std::string& start = "corridor",
-                   StepProfile* profile = nullptr) {
+                   StepProfile* profile = nullptr, int camera_every = 1) {
   Rig rig(start);
   FixedSubGoals goals = FixedSubGoals::delivery(from, to);
   std::ostringstream text;
@@ -68,6 +68,7 @@ inline Run deliver(int from, int to, std::uint64_t seed, long max_steps, const s
   config.seed = seed;
   config.max_steps = max_steps;
   config.profile = profile;
+  config.camera_every = camera_every;
   Run run;
   run.result = run_delivery(rig.parts(goals), {from, to}, config, {&trace});
   run.trace = text.str();

@@ -83,6 +83,23 @@ TEST(Delivery, TwoToOneFromTheCorridorSucceeds) {
   EXPECT_NE(run.trace.find("achieved find-objects deliver 1"), std::string::npos);
 }
 
+// The paper's experiments take a frame every 4th step (docs/performance.md, "The camera rate"):
+// Fig. 4's two deliveries from the corridor still succeed, through the same four sub-goals, in
+// fewer than twice the steps of those with a frame every step (a single run may take another
+// way: experiments/studies/camera-rate.yaml compares the rates over many). Between frames the
+// perceiver reads the last frame from the pose it was taken at (before it did, both ran to the cap).
+TEST(Delivery, WithTheCameraEveryFourthStepFigureFoursDeliveriesStillSucceed) {
+  for (const auto& [from, to] : {std::pair{2, 1}, std::pair{4, 3}}) {
+    SCOPED_TRACE(std::to_string(from) + " -> " + std::to_string(to));
+    const DeliveryResult every = test::deliver(from, to, 1, kCap).result;
+    const DeliveryResult fourth = test::deliver(from, to, 1, kCap, "corridor", nullptr, 4).result;
+    ASSERT_TRUE(every.success) << every.outcome;
+    EXPECT_TRUE(fourth.success) << fourth.outcome;
+    EXPECT_EQ(labels(fourth), labels(every));
+    EXPECT_LT(fourth.steps, 2 * every.steps);
+  }
+}
+
 // Determinism: the same seed gives a byte-identical trace; another seed changes the noise.
 TEST(Delivery, TheSameSeedGivesAByteIdenticalTrace) {
   const test::Run a = test::deliver(4, 3, 7, 1500);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <atomic>
 #include <list>
 #include <mutex>
 #include <stdexcept>
@@ -126,21 +127,10 @@ DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::Camera
   }
   frame_tables_ = make_tables(frame);
   floor_tables_ = make_tables(floor);
-  planes_ = std::make_shared<LazyPlanes>();
+  planes_ = colour_planes(frame_tables_, floor_tables_);
 }
 
-struct DoorDetector::ColourPlanes {
-  std::vector<std::vector<std::uint8_t>> plane;  ///< 2^24 entries each
-};
-
-struct DoorDetector::LazyPlanes {
-  std::once_flag once;
-  std::shared_ptr<const ColourPlanes> planes;
-};
-
 namespace {
-
-constexpr std::size_t kColours = std::size_t{1} << 24;
 
 // The bits of `table`'s classes for each pixel of `hsv` (8-bit HSV, 3 channels) into `bits`.
 void hsv_class_bits(const cv::Mat& hsv, const std::array<std::uint8_t, 256 * 3>& table, cv::Mat& looked_up,
@@ -154,59 +144,80 @@ void hsv_class_bits(const cv::Mat& hsv, const std::array<std::uint8_t, 256 * 3>&
 
 }  // namespace
 
-// Every colour through cv::cvtColor and each table, 2^20 colours at a time.
-std::shared_ptr<const DoorDetector::ColourPlanes> DoorDetector::build_planes(
-    const std::vector<const std::array<std::uint8_t, 256 * 3>*>& tables) {
-  auto out = std::make_shared<ColourPlanes>();
-  out->plane.assign(tables.size(), std::vector<std::uint8_t>(kColours));
-  constexpr int kRows = 256, kWidth = 4096;
-  cv::Mat rgb(kRows, kWidth, CV_8UC3), hsv, looked_up, channels[3], bits;
-  for (std::size_t first = 0; first < kColours; first += std::size_t{kRows} * kWidth) {
-    std::uint8_t* p = rgb.ptr<std::uint8_t>();
-    for (std::size_t i = 0; i < std::size_t{kRows} * kWidth; ++i) {
-      const std::size_t c = first + i;
-      p[3 * i] = static_cast<std::uint8_t>(c >> 16);
-      p[3 * i + 1] = static_cast<std::uint8_t>(c >> 8);
-      p[3 * i + 2] = static_cast<std::uint8_t>(c);
-    }
-    cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
-    for (std::size_t t = 0; t < tables.size(); ++t) {
-      hsv_class_bits(hsv, *tables[t], looked_up, channels, bits);
-      std::copy(bits.ptr<std::uint8_t>(), bits.ptr<std::uint8_t>() + bits.total(), out->plane[t].begin() + first);
+// One plane per class table (the frame tables', then the floor tables'), 2^24 entries each
+// (index r << 16 | g << 8 | b), filled a slab of one red value (65,536 colours) at a time, the
+// first time a frame shows that red value (a slab takes about a millisecond; a short run needs a
+// fraction of them). Each slab is written once (its once_flag: threads fill different slabs at the
+// same time) and published by its flag (release); a reader sees the flag (acquire) before it reads
+// the slab.
+class DoorDetector::ColourPlanes {
+ public:
+  explicit ColourPlanes(std::vector<std::array<std::uint8_t, 256 * 3>> tables) : tables_(std::move(tables)) {
+    for (std::size_t t = 0; t < tables_.size(); ++t) {
+      plane_.emplace_back(new std::uint8_t[std::size_t{1} << 24]);  // untouched until a slab is filled
     }
   }
-  return out;
-}
+  [[nodiscard]] const std::uint8_t* plane(std::size_t t) const { return plane_[t].get(); }
 
-const DoorDetector::ColourPlanes& DoorDetector::planes() const {
-  std::call_once(planes_->once, [&] {
-    std::vector<const std::array<std::uint8_t, 256 * 3>*> tables;
-    std::vector<std::uint8_t> key;
-    for (const auto* set : {&frame_tables_, &floor_tables_}) {
-      for (const ClassTable& t : *set) {
-        tables.push_back(&t.lut);
-        key.insert(key.end(), t.lut.begin(), t.lut.end());
-      }
-      key.push_back(0xff);  // between the frame and the floor tables
-    }
-    // The process keeps the planes of the last few table sets (a lab worker makes a detector per
-    // trial, mostly with the same perception file): 16 MB a plane, built in about 0.2 s.
-    constexpr std::size_t kKept = 4;
-    static std::mutex mutex;
-    static std::list<std::pair<std::vector<std::uint8_t>, std::shared_ptr<const ColourPlanes>>> kept;
-    const std::lock_guard lock(mutex);
-    for (auto it = kept.begin(); it != kept.end(); ++it) {
-      if (it->first == key) {
-        kept.splice(kept.begin(), kept, it);
-        planes_->planes = it->second;
-        return;
+  // Whether the slab of red value r is filled; fill(r) fills it (once, whoever asks first).
+  [[nodiscard]] bool ready(std::uint8_t r) const { return filled_[r].load(std::memory_order_acquire); }
+  void fill(std::uint8_t r) {
+    std::call_once(once_[r], [&] {
+      fill_slab(r);
+      filled_[r].store(true, std::memory_order_release);
+    });
+  }
+
+ private:
+  // The slab of red value r through cv::cvtColor and each table.
+  void fill_slab(int r) {
+    cv::Mat rgb(256, 256, CV_8UC3), hsv, looked_up, channels[3], bits;
+    for (int g = 0; g < 256; ++g) {
+      std::uint8_t* p = rgb.ptr<std::uint8_t>(g);
+      for (int b = 0; b < 256; ++b) {
+        p[3 * b] = static_cast<std::uint8_t>(r);
+        p[3 * b + 1] = static_cast<std::uint8_t>(g);
+        p[3 * b + 2] = static_cast<std::uint8_t>(b);
       }
     }
-    planes_->planes = build_planes(tables);
-    kept.emplace_front(std::move(key), planes_->planes);
-    if (kept.size() > kKept) kept.pop_back();
-  });
-  return *planes_->planes;
+    cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+    for (std::size_t t = 0; t < tables_.size(); ++t) {
+      hsv_class_bits(hsv, tables_[t], looked_up, channels, bits);
+      std::copy(bits.ptr<std::uint8_t>(), bits.ptr<std::uint8_t>() + bits.total(), plane_[t].get() + (std::size_t(r) << 16));
+    }
+  }
+
+  std::vector<std::array<std::uint8_t, 256 * 3>> tables_;
+  std::vector<std::unique_ptr<std::uint8_t[]>> plane_;
+  std::array<std::atomic<bool>, 256> filled_{};
+  std::array<std::once_flag, 256> once_;
+};
+
+std::shared_ptr<DoorDetector::ColourPlanes> DoorDetector::colour_planes(const std::vector<ClassTable>& frame,
+                                                                        const std::vector<ClassTable>& floor) {
+  std::vector<std::array<std::uint8_t, 256 * 3>> tables;
+  for (const auto* set : {&frame, &floor}) {
+    for (const ClassTable& t : *set) tables.push_back(t.lut);
+  }
+  const std::size_t frame_count = frame.size();
+  // The process keeps the planes of the last few table sets (a lab worker makes a detector per
+  // trial, mostly with the same perception file; 16 MB of address space a plane, resident only
+  // where slabs were filled).
+  constexpr std::size_t kKept = 4;
+  static std::mutex mutex;
+  static std::list<std::pair<std::pair<std::size_t, std::vector<std::array<std::uint8_t, 256 * 3>>>,
+                             std::shared_ptr<ColourPlanes>>> kept;
+  const std::lock_guard lock(mutex);
+  for (auto it = kept.begin(); it != kept.end(); ++it) {
+    if (it->first.first == frame_count && it->first.second == tables) {
+      kept.splice(kept.begin(), kept, it);
+      return it->second;
+    }
+  }
+  auto planes = std::make_shared<ColourPlanes>(tables);
+  kept.emplace_front(std::pair{frame_count, std::move(tables)}, planes);
+  if (kept.size() > kKept) kept.pop_back();
+  return planes;
 }
 
 namespace {
@@ -221,16 +232,18 @@ Scratch& scratch() {
   return s;
 }
 
-// Classifies `rgb` by `plane` (one class table's bits of every colour) into s.bits (bit c:
-// class c) and counts each class's pixels.
-void classify(const cv::Mat& rgb, const std::vector<std::uint8_t>& plane, int classes, Scratch& s,
-              std::array<int, 8>& count) {
+// Classifies `rgb` by plane t (one class table's bits of every colour) into s.bits (bit c: class
+// c) and counts each class's pixels. With `fill`, the slabs of the red values it meets are filled
+// first where they are not yet.
+void classify(const cv::Mat& rgb, DoorDetector::ColourPlanes& planes, std::size_t t, bool fill, int classes,
+              Scratch& s, std::array<int, 8>& count) {
   s.bits.create(rgb.rows, rgb.cols, CV_8UC1);
-  const std::uint8_t* bits_of = plane.data();
+  const std::uint8_t* bits_of = planes.plane(t);
   for (int y = 0; y < rgb.rows; ++y) {
     const std::uint8_t* p = rgb.ptr<std::uint8_t>(y);
     std::uint8_t* b = s.bits.ptr<std::uint8_t>(y);
     for (int x = 0; x < rgb.cols; ++x, p += 3) {
+      if (fill && !planes.ready(p[0])) planes.fill(p[0]);
       b[x] = bits_of[(std::size_t{p[0]} << 16) | (std::size_t{p[1]} << 8) | p[2]];
     }
   }
@@ -300,12 +313,16 @@ Blob largest_blob(Scratch& s, int bit) {
 
 }  // namespace
 
+void DoorDetector::prepare() const {
+  for (int r = 0; r < 256; ++r) planes_->fill(static_cast<std::uint8_t>(r));
+}
+
 Findings DoorDetector::detect(const Image& frame) const {
   Findings out;
   if (frame.empty()) return out;
   Scratch& s = scratch();
   const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-  const ColourPlanes& colours = planes();
+
   const double w = frame.width, h = frame.height;
   const int min_area = std::max(1, static_cast<int>(config_.min_area * w * h));
   // Bearing of a column: positive to the left of the optical axis.
@@ -317,7 +334,7 @@ Findings DoorDetector::detect(const Image& frame) const {
   std::array<int, 8> count{};
   for (std::size_t t = 0; t < frame_tables_.size(); ++t) {
     const ClassTable& table = frame_tables_[t];
-    classify(rgb, colours.plane[t], table.classes, s, count);
+    classify(rgb, *planes_, t, t == 0, table.classes, s, count);  // the first fills what the frame needs
     for (int c = 0; c < table.classes; ++c) {
       const std::size_t k = t * 8 + static_cast<std::size_t>(c);
       if (count[static_cast<std::size_t>(c)] < min_area) continue;
@@ -341,7 +358,7 @@ Findings DoorDetector::detect(const Image& frame) const {
     double best_share = config_.floor_majority;
     for (std::size_t t = 0; t < floor_tables_.size(); ++t) {
       const ClassTable& table = floor_tables_[t];
-      classify(strip, colours.plane[frame_tables_.size() + t], table.classes, s, count);
+      classify(strip, *planes_, frame_tables_.size() + t, false, table.classes, s, count);
       for (int c = 0; c < table.classes; ++c) {
         const std::size_t k = t * 8 + static_cast<std::size_t>(c);
         const double share = count[static_cast<std::size_t>(c)] / total;
@@ -372,7 +389,7 @@ std::vector<std::uint8_t> DoorDetector::mask(const Image& frame, PixelClass what
   Scratch s;
   const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
   std::array<int, 8> count{};
-  classify(rgb, planes().plane[t], table.classes, s, count);
+  classify(rgb, *planes_, t, true, table.classes, s, count);
   std::vector<std::uint8_t> out(static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
   cv::Mat m(frame.height, frame.width, CV_8UC1, out.data());
   cv::bitwise_and(s.bits, cv::Scalar(1 << (k % 8)), s.mask);

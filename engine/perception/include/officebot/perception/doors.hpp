@@ -68,14 +68,17 @@ struct ClassBand;  // doors.cpp: a class of pixels as bands on the HSV channels
 /// from look-up tables on its 8-bit HSV channels, built at construction with cv::inRange on a
 /// 0..255 ramp, so a pixel's class is exactly what cv::inRange with the same bounds says
 /// (tests/perception/doors_test.cpp checks all 2^24 colours). Frames are classified by their RGB
-/// colour directly: the class bits of all 2^24 colours (16 MB per eight classes), worked out once
-/// through cv::cvtColor and those tables at the first frame and shared by every detector of the
-/// process with the same tables. The largest blob is sought only for classes with enough pixels.
+/// colour directly: the class bits of every 24-bit colour (16 MB per eight classes), worked out
+/// through cv::cvtColor and those tables once per red value the first time a frame shows it, and
+/// shared by every detector of the process with the same tables. The largest blob is sought only for classes with enough pixels.
 /// Scratch buffers are per thread: nothing is allocated per frame.
 class DoorDetector {
  public:
   DoorDetector(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics, DetectorConfig config = {});
   [[nodiscard]] Findings detect(const Image& frame) const;
+  /// Works out the classes of every colour now (all 256 slabs of the colour planes) rather than
+  /// as frames show them: for benchmarks, which then time frames alone.
+  void prepare() const;
 
   /// The pixel classes detect() reads.
   enum class PixelClass { Door, Closed, CorridorFloor, RoomFloor };
@@ -86,6 +89,9 @@ class DoorDetector {
   [[nodiscard]] const DetectorConfig& config() const { return config_; }
   /// Hue of each room's colour, degrees, in room order.
   [[nodiscard]] const std::vector<double>& room_hues() const { return hues_; }
+  /// The class bits of every colour (index r << 16 | g << 8 | b), one plane per table: the frame
+  /// tables', then the floor tables'; filled as frames show their colours (thread-safe; doors.cpp).
+  class ColourPlanes;
 
  private:
   /// Up to eight classes per table: bit c of channel k's entry v says whether value v of HSV
@@ -95,13 +101,9 @@ class DoorDetector {
     int classes = 0;
   };
   static std::vector<ClassTable> make_tables(const std::vector<ClassBand>& classes);
-  /// The class bits of every colour (index r << 16 | g << 8 | b), one plane per table: the frame
-  /// tables', then the floor tables'.
-  struct ColourPlanes;
-  [[nodiscard]] const ColourPlanes& planes() const;
-  static std::shared_ptr<const ColourPlanes> build_planes(const std::vector<const std::array<std::uint8_t, 256 * 3>*>& tables);
-  struct LazyPlanes;
-  std::shared_ptr<LazyPlanes> planes_;  ///< made at the first frame (copies share it)
+  /// The process's planes for these tables (shared by every detector with the same tables).
+  static std::shared_ptr<ColourPlanes> colour_planes(const std::vector<ClassTable>& frame, const std::vector<ClassTable>& floor);
+  std::shared_ptr<ColourPlanes> planes_;
   std::vector<int> room_ids_;
   std::vector<double> hues_;
   std::vector<ClassTable> frame_tables_;  ///< classes: each room's door band, then black
