@@ -2,7 +2,8 @@
 # in one episode, sequenced by the deliberative planner, without and with sequence adjustment
 # (Eq. (4)-(5)); 30 seeds, trial i of both variants sharing its seed (start jitter, sensor noise),
 # so the comparison is paired. The paper: 3,956 steps without adjustment, 3,264 with (17.5 % fewer).
-# The slowest study of the paper (up to 2 x 30 x 30,000 steps); spread it over cores or shards:
+# The slowest study of the paper (2 x 30 episodes of 21,000-60,000 steps, about 70 s on two
+# cores); spread it over more cores or shards:
 #   officebot run experiments/paper/table1.yaml --out out/table1 --jobs 8
 format: officebot-experiment/1
 name: table1

@@ -4,7 +4,7 @@
 # maximum (a) and the minimum (b) run. Each trial's seed draws its rooms (stream "rooms"), its start
 # (stream "start") and the sensor noise. The set of 30 is then drawn again under four more
 # experiment seeds (the variants' own `seed`), and the spread of min / mean / max over the five
-# sets is reported. About a minute per 10 trials on one core:
+# sets is reported. The 150 trials take about 45 s on two cores:
 #   officebot run experiments/paper/table2.yaml --out out/table2
 format: officebot-experiment/1
 name: table2

@@ -1,13 +1,14 @@
 # How often the camera must look (trial kind delivery, param camera_every): the same 20 random
-# deliveries from random corridor starts with a frame every step (the paper's setting, 31 Hz at
-# 32 ms steps), every 2nd and every 4th step; between frames perception reads the last frame's
-# findings (the IR and light sensors are read every step). Success and steps per rate, paired by
-# seed. Decides whether a cheaper camera rate changes the robot's results (docs/performance.md).
+# deliveries from random corridor starts with a frame every step (31 Hz at 32 ms steps), every
+# 2nd, every 4th (the paper's experiments' rate) and every 8th step; between frames perception
+# reads the last frame's findings from the pose it was taken at (the IR and light sensors are
+# read every step). Success and steps per rate, paired by seed (docs/performance.md, "The camera
+# rate"). About 30 s on two cores:
 #   officebot run experiments/studies/camera-rate.yaml --out out/camera-rate
 format: officebot-experiment/1
 name: camera-rate
 description: >-
-  The camera every step, every 2nd and every 4th step: success rate and steps of the same 20 random
+  The camera every step, every 2nd, 4th and 8th step: success rate and steps of the same 20 random
   corridor deliveries.
 office: ../../assets/office/office.yaml
 robot: ../../assets/robots/khepera2.yaml
