@@ -147,7 +147,8 @@ struct DeliveryConfig {
   long max_steps = 12000;              ///< step cap (32 ms each: 6.4 simulated minutes)
   std::uint64_t seed = 1;              ///< every random stream derives from it ("ir", "light")
   /// A camera frame (and door detection) every this many steps, from the first; between frames
-  /// perception reads the last frame's findings. 1 (every step) is the paper's setting.
+  /// perception reads the last frame's findings from the pose it was taken at. Default every
+  /// step; the paper's experiments take 4 (docs/performance.md, "The camera rate").
   int camera_every = 1;
   StepProfile* profile = nullptr;      ///< when set, the phases' times are added to it
   /// When set, the world's faults (sim/faults.hpp) are applied at the start of every step and
