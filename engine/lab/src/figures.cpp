@@ -60,8 +60,9 @@ std::vector<charts::Event> timeline_events(const json& trial, const json& only =
   if (t == nullptr || !t->is_array()) return out;
   for (const auto& e : *t) {
     const std::string label = label_of(e.at(1));
-    bool keep = !only.is_array();
-    for (const auto& o : only.is_array() ? only : json::array()) keep = keep || label.find(o.get<std::string>()) != std::string::npos;
+    const bool keep = !only.is_array() || std::any_of(only.begin(), only.end(), [&](const json& o) {
+                        return label.find(o.get<std::string>()) != std::string::npos;
+                      });
     if (keep) out.push_back({e.at(0).get<double>(), label});
   }
   return out;

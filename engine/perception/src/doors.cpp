@@ -158,6 +158,7 @@ class DoorDetector::ColourPlanes {
     }
   }
   [[nodiscard]] const std::uint8_t* plane(std::size_t t) const { return plane_[t].get(); }
+  [[nodiscard]] const std::vector<std::array<std::uint8_t, 256 * 3>>& tables() const { return tables_; }
 
   // Whether the slab of red value r is filled; fill(r) fills it (once, whoever asks first).
   [[nodiscard]] bool ready(std::uint8_t r) const { return filled_[r].load(std::memory_order_acquire); }
@@ -199,25 +200,22 @@ std::shared_ptr<DoorDetector::ColourPlanes> DoorDetector::colour_planes(const st
   for (const auto* set : {&frame, &floor}) {
     for (const ClassTable& t : *set) tables.push_back(t.lut);
   }
-  const std::size_t frame_count = frame.size();
   // The process keeps the planes of the last few table sets (a lab worker makes a detector per
   // trial, mostly with the same perception file; 16 MB of address space a plane, resident only
   // where slabs were filled).
   constexpr std::size_t kKept = 4;
   static std::mutex mutex;
-  static std::list<std::pair<std::pair<std::size_t, std::vector<std::array<std::uint8_t, 256 * 3>>>,
-                             std::shared_ptr<ColourPlanes>>> kept;
+  static std::list<std::shared_ptr<ColourPlanes>> kept;
   const std::lock_guard lock(mutex);
   for (auto it = kept.begin(); it != kept.end(); ++it) {
-    if (it->first.first == frame_count && it->first.second == tables) {
+    if ((*it)->tables() == tables) {
       kept.splice(kept.begin(), kept, it);
-      return it->second;
+      return kept.front();
     }
   }
-  auto planes = std::make_shared<ColourPlanes>(tables);
-  kept.emplace_front(std::pair{frame_count, std::move(tables)}, planes);
+  kept.push_front(std::make_shared<ColourPlanes>(std::move(tables)));
   if (kept.size() > kKept) kept.pop_back();
-  return planes;
+  return kept.front();
 }
 
 namespace {
@@ -322,7 +320,6 @@ Findings DoorDetector::detect(const Image& frame) const {
   if (frame.empty()) return out;
   Scratch& s = scratch();
   const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-
   const double w = frame.width, h = frame.height;
   const int min_area = std::max(1, static_cast<int>(config_.min_area * w * h));
   // Bearing of a column: positive to the left of the optical axis.

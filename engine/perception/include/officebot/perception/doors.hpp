@@ -70,8 +70,8 @@ struct ClassBand;  // doors.cpp: a class of pixels as bands on the HSV channels
 /// (tests/perception/doors_test.cpp checks all 2^24 colours). Frames are classified by their RGB
 /// colour directly: the class bits of every 24-bit colour (16 MB per eight classes), worked out
 /// through cv::cvtColor and those tables once per red value the first time a frame shows it, and
-/// shared by every detector of the process with the same tables. The largest blob is sought only for classes with enough pixels.
-/// Scratch buffers are per thread: nothing is allocated per frame.
+/// shared by every detector of the process with the same tables. The largest blob is sought only
+/// for classes with enough pixels. Scratch buffers are per thread: nothing is allocated per frame.
 class DoorDetector {
  public:
   DoorDetector(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics, DetectorConfig config = {});
