@@ -1,7 +1,7 @@
 # The `officebot` command line: wires the libraries together, nothing else. The parts the lab's
 # tests drive without the binary (episode setup, the sim-backed trial kinds, the trajectory
 # figure, the registry) are a static library the executable links.
-add_library(officebot_app_lib STATIC cli_common.cpp episode_setup.cpp episode_video.cpp fault_params.cpp trial_kinds.cpp trajectory_figure.cpp
+add_library(officebot_app_lib STATIC cli_common.cpp episode_setup.cpp episode_video.cpp fault_params.cpp office_param.cpp trial_kinds.cpp trajectory_figure.cpp
   lab_setup.cpp)
 add_library(officebot::app ALIAS officebot_app_lib)
 target_include_directories(officebot_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -14,7 +14,7 @@ target_link_libraries(officebot_app_lib PUBLIC officebot::lab officebot::sim off
 target_compile_definitions(officebot_app_lib PRIVATE OFFICEBOT_DEFAULT_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 
 add_executable(officebot main.cpp cmd_render.cpp cmd_drive.cpp cmd_episode.cpp cmd_lab.cpp cmd_frames.cpp cmd_perceive.cpp
-  cmd_bench.cpp)
+  cmd_bench.cpp cmd_office.cpp)
 target_link_libraries(officebot PRIVATE officebot_app_lib officebot::lab officebot::perception_eval officebot::sim officebot::perception officebot::behaviour officebot::render officebot::robot officebot::world
   CLI11::CLI11 nlohmann_json::nlohmann_json officebot_options)
 target_compile_definitions(officebot PRIVATE OFFICEBOT_VERSION="${PROJECT_VERSION}")

@@ -30,5 +30,7 @@ void add_lab_commands(CLI::App& app);
 void add_frames_command(CLI::App& app);
 void add_perceive_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+/// office generate (cmd_office.cpp).
+void add_office_command(CLI::App& app);
 
 }  // namespace officebot::app

@@ -5,13 +5,18 @@
 #include "fault_params.hpp"
 #include "officebot/sim/faults.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <random>
+#include <sstream>
 #include <stdexcept>
 
 #include "cli_common.hpp"
 #include "officebot/lab/files.hpp"
 #include "officebot/render/png.hpp"
+#include "office_param.hpp"
 #include "officebot/world/office.hpp"
 
 namespace officebot::app {
@@ -148,6 +153,9 @@ class TrajectoryFigure final : public lab::FigureMaker {
     for (const auto& p : paths) {
       if (p.office_sha256 != first.office_sha256) throw std::runtime_error("the runs were made in different offices");
     }
+    // A generated office is made again from the run's params (`officebot report` and `merge`
+    // run where the process that ran the trials kept it is gone).
+    if (const auto spec = office_param(runs.front().first->value("params", json::object()))) (void)offices_->generated(*spec);
     const auto office_file = offices_->find(first.office_sha256);
     if (!office_file) {
       throw std::runtime_error("the office '" + first.office + "' of these runs (SHA-256 " + first.office_sha256.substr(0, 12) +
@@ -259,6 +267,28 @@ std::string OfficeCatalogue::sha256(const fs::path& yaml) {
   std::lock_guard lock(mutex_);
   sha_of_.emplace(key, sha);
   return sha;
+}
+
+OfficeCatalogue::~OfficeCatalogue() {
+  std::error_code ec;
+  if (!generated_root_.empty()) fs::remove_all(generated_root_, ec);
+}
+
+fs::path OfficeCatalogue::generated(const world::OfficeSpec& spec) {
+  fs::path yaml;
+  {
+    std::lock_guard lock(generate_mutex_);
+    if (generated_root_.empty()) {
+      // One folder per catalogue (so per process): never a stale office of an older generator.
+      std::random_device device;
+      std::ostringstream name;
+      name << "officebot-offices-" << ::getpid() << "-" << std::hex << device();
+      generated_root_ = fs::temp_directory_path() / name.str();
+    }
+    yaml = world::cached_office(spec, generated_root_);
+  }
+  add(yaml);
+  return yaml;
 }
 
 std::string OfficeCatalogue::add(const fs::path& yaml) {

@@ -15,6 +15,7 @@
 
 #include "officebot/lab/kind.hpp"
 #include "officebot/render/top_down.hpp"
+#include "officebot/world/generate.hpp"
 
 namespace officebot::app {
 
@@ -39,6 +40,16 @@ struct RunPath {
 /// (assets_dir()/office/*.yaml), which is what `officebot report` and `merge` rely on. Thread-safe.
 class OfficeCatalogue {
  public:
+  OfficeCatalogue() = default;
+  OfficeCatalogue(const OfficeCatalogue&) = delete;
+  OfficeCatalogue& operator=(const OfficeCatalogue&) = delete;
+  /// Removes the folder of the offices generated() made.
+  ~OfficeCatalogue();
+  /// The office.yaml of a generated office (an experiment's `office: {corridor, rooms, seed}`),
+  /// added to the catalogue. Made once per spec for the whole process (all threads share it) in a
+  /// folder of this catalogue's own under the system's temporary folder, removed with the
+  /// catalogue; other processes (MPI ranks, shards) make their own byte-identical copies.
+  std::filesystem::path generated(const world::OfficeSpec& spec);
   /// Remembers the file; returns its SHA-256.
   std::string add(const std::filesystem::path& yaml);
   /// The SHA-256 of a file already added (computed once).
@@ -47,6 +58,8 @@ class OfficeCatalogue {
 
  private:
   std::mutex mutex_;
+  std::mutex generate_mutex_;               ///< held while an office is generated (not while hashing)
+  std::filesystem::path generated_root_;    ///< empty until the first generated office
   std::map<std::string, std::filesystem::path> by_sha_;
   std::map<std::filesystem::path, std::string> sha_of_;
 };

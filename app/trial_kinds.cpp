@@ -15,6 +15,7 @@
 #include "episode_setup.hpp"
 #include "episode_video.hpp"
 #include "fault_params.hpp"
+#include "office_param.hpp"
 #include "officebot/core/rng.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/planner/library.hpp"
@@ -55,8 +56,10 @@ EpisodeFiles files_of(const lab::Experiment& e, const std::string& modules, cons
   return f;
 }
 
-EpisodeFiles files_of(const lab::Experiment& e, const json& p) {
+EpisodeFiles files_of(const lab::Experiment& e, const json& p, OfficeCatalogue& offices) {
   EpisodeFiles f = files_of(e, p.value("modules", std::string()), p.value("perception", std::string()));
+  // `office: {corridor, rooms, seed}`: a generated office, made once per process (office_param.hpp).
+  if (const auto spec = office_param(p)) f.office = offices.generated(*spec);
   // `activation: paper | maes` switches every module's activation form (the ablation of Eq. (1)-(2));
   // `network: {goal: 1.5, threshold: 0.5, ...}` sets every module's weights (the sensitivity study).
   if (p.contains("activation")) {
@@ -193,12 +196,14 @@ struct ParamCheck {
 
   // The episode's files, loaded and checked to fit together.
   const ValidationCache::Entry& episode(ValidationCache& cache, OfficeCatalogue& offices) const {
-    need_asset("office", "an office file");
+    const auto generated = office_param(doc, p);
+    if (!generated) need_asset("office", "an office file, or params: office: {corridor: L, rooms: 5, seed: 3}");
     need_asset("robot", "a robot file");
     need_asset("modules", "a module-set file, e.g. ../../assets/networks/paper.yaml");
     const std::string modules = file_param("modules", "module-set file");
     const std::string perception = file_param("perception", "perception file");
-    const EpisodeFiles files = files_of(e, modules, perception);
+    EpisodeFiles files = files_of(e, modules, perception);
+    if (generated) files.office = offices.generated(*generated);
     if (p["activation"]) {
       const std::string a = doc.string(p, "activation");
       if (a != "paper" && a != "maes") doc.fail(p["activation"], "activation: expected paper or maes, not '" + a + "'");
@@ -563,7 +568,7 @@ class DeliveryKind final : public lab::TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"from", "to", "start", "start_area", "start_jitter", "max_steps", "trace", "video", "video_every",
-                       "camera_every", "modules", "perception", "activation", "network", "faults", "budgets"});
+                       "camera_every", "modules", "perception", "activation", "network", "faults", "budgets", "office"});
     const ParamCheck c{doc, p, e, "delivery"};
     const auto& entry = c.episode(cache_, *offices_);
     const world::OfficeModel& office = entry.loaded->office;
@@ -606,7 +611,7 @@ class DeliveryKind final : public lab::TrialKind {
   lab::TrialResult run(const lab::Trial& t, lab::WorkerContext* context) const override {
     auto& ctx = dynamic_cast<SimContext&>(*context);
     const json& p = t.params;
-    SimContext::Setup& s = ctx.setup(files_of(t.experiment, p));
+    SimContext::Setup& s = ctx.setup(files_of(t.experiment, p, *offices_));
     Loaded& l = s.loaded;
     const Rng rng(t.seed);
 
@@ -743,7 +748,7 @@ class TasksKind final : public lab::TrialKind {
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"tasks", "adjustment", "switch_slack_steps", "deadline_unit_steps", "start", "start_area",
                        "start_jitter", "max_steps", "trace", "video", "video_every", "camera_every", "modules", "perception",
-                       "activation", "network", "faults"});
+                       "activation", "network", "faults", "office"});
     const ParamCheck c{doc, p, e, "tasks"};
     c.need_asset("planner", "a planner settings file");
     c.need_asset("library", "a behaviour library file");
@@ -783,7 +788,7 @@ class TasksKind final : public lab::TrialKind {
   lab::TrialResult run(const lab::Trial& t, lab::WorkerContext* context) const override {
     auto& ctx = dynamic_cast<SimContext&>(*context);
     const json& p = t.params;
-    SimContext::Setup& s = ctx.setup(files_of(t.experiment, p));
+    SimContext::Setup& s = ctx.setup(files_of(t.experiment, p, *offices_));
     Loaded& l = s.loaded;
     const Rng rng(t.seed);
 

@@ -40,19 +40,20 @@ std::vector<Eigen::AlignedBox2d> area_rectangles(const world::OfficeModel& offic
     out.push_back(office.rooms[r].region);
     return out;
   }
-  // The corridor's rectangle: the bounds of its floor nodes.
-  Eigen::AlignedBox2d corridor;
-  corridor.setEmpty();
-  for (const auto& part : office.parts) {
-    for (const auto& node : office.corridor_floor_nodes) {
+  // The corridor's rectangles: one per floor node (an L, T or U corridor is several legs, and the
+  // bounds of them all would take in the rooms between the legs).
+  for (const auto& node : office.corridor_floor_nodes) {
+    Eigen::AlignedBox2d leg;
+    leg.setEmpty();
+    for (const auto& part : office.parts) {
       if (part.node == node && !part.bounds.isEmpty()) {
-        corridor.extend(part.bounds.min().head<2>().cast<double>());
-        corridor.extend(part.bounds.max().head<2>().cast<double>());
+        leg.extend(part.bounds.min().head<2>().cast<double>());
+        leg.extend(part.bounds.max().head<2>().cast<double>());
       }
     }
+    if (!leg.isEmpty()) out.push_back(leg);
   }
-  if (corridor.isEmpty()) throw std::invalid_argument("start area: the office names no corridor floor node with geometry");
-  out.push_back(corridor);
+  if (out.empty()) throw std::invalid_argument("start area: the office names no corridor floor node with geometry");
   if (area.kind == StartArea::Kind::Anywhere) {
     for (const auto& room : office.rooms) out.push_back(room.region);
   }

@@ -42,8 +42,8 @@ struct FreePoseOptions {
   int max_draws = 10000;               ///< candidates drawn before giving up
 };
 
-/// The floor rectangles of an area (office frame, metres): a room's region, the bounds of the
-/// corridor's floor nodes, or all of them. Throws std::invalid_argument for a room the office does
+/// The floor rectangles of an area (office frame, metres): a room's region, the bounds of each of
+/// the corridor's floor nodes (one per leg of an L, T or U corridor), or all of them. Throws std::invalid_argument for a room the office does
 /// not have, or when it has no corridor floor.
 [[nodiscard]] std::vector<Eigen::AlignedBox2d> area_rectangles(const world::OfficeModel& office, const StartArea& area);
 
