@@ -192,13 +192,14 @@ Canonical canonical(CorridorShape shape, const std::vector<double>& t, const Off
     }
     case CorridorShape::T: {
       // Junction [0, c]^2; a west and an east arm (the bar), a stem south. Slots: bar north west
-      // of x = c, east arm south (from a room depth east of the stem), stem west, bar north east
-      // of x = c, west arm south (a room depth west of the stem), stem east.
+      // of x = c, east arm south (from a room depth east of the stem), stem west, stem east (the
+      // first four face four ways), west arm south (a room depth west of the stem), bar north
+      // east of x = c.
       const double xw = -std::max({t[0] - c, dp + t[4], leg});
-      const double xe = c + std::max({t[3], dp + t[1], leg});
-      const double ys = -std::max({t[2], t[5], leg});
+      const double xe = c + std::max({t[5], dp + t[1], leg});
+      const double ys = -std::max({t[2], t[3], leg});
       k.slots = {{{c, c}, -ex, ey},       {{c + dp, 0}, ex, -ey}, {{0, 0}, -ey, -ex},
-                 {{c, c}, ex, ey},        {{-dp, 0}, -ex, -ey},   {{c, 0}, -ey, ex}};
+                 {{c, 0}, -ey, ex},       {{-dp, 0}, -ex, -ey},   {{c, c}, ex, ey}};
       k.corridor = {box(xw, 0, xe, c), box(0, ys, c, 0)};
       k.starts = {start("corridor", xw + in, c / 2, 0), start("corridor-end-2", xe - in, c / 2, pi),
                   start("corridor-end-3", c / 2, ys + in, pi / 2), start("corridor-junction", c / 2, c / 2, 0)};
