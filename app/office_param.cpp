@@ -12,7 +12,14 @@ std::optional<world::OfficeSpec> office_param(const YamlDoc& doc, const YAML::No
     doc.fail(o, "office: expected a generated office's parameters, e.g. {corridor: L, rooms: 5, seed: 3} (an office "
                 "file is named by the experiment's top-level 'office')");
   }
-  doc.expect_map(o, {"corridor", "rooms", "seed"});
+  // Keys checked here rather than by expect_map: a map merged from params and a variant carries no
+  // line of its own, its values do.
+  for (const auto& kv : o) {
+    const std::string key = kv.first.Scalar();
+    if (key != "corridor" && key != "rooms" && key != "seed") {
+      doc.fail(kv.second, "office: unknown key '" + key + "' (expected corridor, rooms, seed)");
+    }
+  }
   world::OfficeSpec spec;
   if (!o["corridor"]) doc.fail(o, "office: expected 'corridor' (straight, L, T or U)");
   const std::string shape = doc.string(o, "corridor");

@@ -41,3 +41,10 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
     PASS_REGULAR_EXPRESSION "100 of 100 trial\\(s\\) run"
     FAIL_REGULAR_EXPRESSION "ERROR: LeakSanitizer;ERROR: AddressSanitizer;runtime error:")
 endif()
+# officebot office generate and generated offices in experiments, run as a user would.
+officebot_add_test(officebot_office_cli_test
+  SOURCES office_cli_test.cpp
+  LIBS officebot::world officebot::lab officebot::perception officebot::render nlohmann_json::nlohmann_json)
+target_include_directories(officebot_office_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(officebot_office_cli_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
+add_dependencies(officebot_office_cli_test officebot)
