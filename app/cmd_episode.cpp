@@ -21,9 +21,11 @@
 #include "officebot/render/top_down.hpp"
 #include "officebot/planner/library.hpp"
 #include "officebot/planner/settings.hpp"
+#include "officebot/planner/step_cap.hpp"
 #include "officebot/sim/delivery.hpp"
 #include "officebot/sim/planned.hpp"
 #include "officebot/sim/primitives.hpp"
+#include "officebot/sim/step_cap.hpp"
 
 namespace officebot::app {
 namespace {
@@ -33,7 +35,7 @@ struct EpisodeArgs {
   std::string tasks, planner, library;
   bool no_adjustment = false;
   int from = 0, to = 0;
-  long max_steps = 12000;
+  long max_steps = 0;  // 0: derived (delivery: from the office's size; --tasks: from the tasks' budgets)
   int camera_every = 1;
   std::uint64_t seed = 1;
   std::string video;
@@ -99,7 +101,7 @@ void run_episode_command(const EpisodeArgs& a) {
   std::vector<sim::DeliveryObserver*> observers{&trace};
   if (video) observers.push_back(&*video);
   sim::DeliveryConfig config;
-  config.max_steps = a.max_steps;
+  config.max_steps = a.max_steps > 0 ? a.max_steps : sim::delivery_step_cap(office, model, world.config().step);
   config.seed = a.seed;
   config.camera_every = a.camera_every;
   const sim::DeliveryResult result = sim::run_delivery(
@@ -135,7 +137,8 @@ void run_episode_command(const EpisodeArgs& a) {
   summary["to"] = a.to;
   summary["start"] = {start.x, start.y, start.theta};
   summary["steps"] = result.steps;
-  summary["max_steps"] = a.max_steps;
+  summary["max_steps"] = config.max_steps;
+  summary["max_steps_derived"] = a.max_steps == 0;
   summary["camera_every"] = a.camera_every;
   summary["success"] = result.success;
   summary["finished"] = result.finished;
@@ -189,7 +192,7 @@ void run_tasks_command(const EpisodeArgs& a) {
   std::vector<sim::DeliveryObserver*> observers{&trace};
   if (video) observers.push_back(&*video);
   sim::DeliveryConfig config;
-  config.max_steps = a.max_steps;
+  config.max_steps = a.max_steps > 0 ? a.max_steps : planner::task_file_step_cap(tasks, library, settings);
   config.seed = a.seed;
   config.camera_every = a.camera_every;
   const sim::TasksResult result =
@@ -220,7 +223,8 @@ void run_tasks_command(const EpisodeArgs& a) {
   summary["seed"] = a.seed;
   summary["start"] = {start.x, start.y, start.theta};
   summary["steps"] = result.episode.steps;
-  summary["max_steps"] = a.max_steps;
+  summary["max_steps"] = config.max_steps;
+  summary["max_steps_derived"] = a.max_steps == 0;
   summary["camera_every"] = a.camera_every;
   summary["success"] = result.episode.success;
   summary["finished"] = result.episode.finished;
@@ -267,7 +271,11 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--start", args->start, "Start pose: x,y,heading (m, m, degrees) or a start pose name (corridor, room-k, ...)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of every random stream (sensor noise)")->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
-  cmd->add_option("--max-steps", args->max_steps, "Step cap (32 ms each)")->check(CLI::Range(1L, 100000000L))->capture_default_str();
+  cmd->add_option("--max-steps", args->max_steps,
+                  "Step cap (32 ms each). Default: derived. One delivery: 5 crossings of the office's floor (its width + "
+                  "height) at cruise speed, a quarter of the robot's top speed (11,500 for the built-in office); --tasks: "
+                  "the planner's sub-goal budgets summed over the sub-goals of every task (docs/episode.md, \"The step cap\")")
+      ->check(CLI::Range(1L, 100000000L));
   cmd->add_option("--camera-every", args->camera_every,
                   "A camera frame (and door detection) every K-th step; between frames perception reads the last frame's "
                   "findings (the paper's experiments use 4: docs/performance.md, \"The camera rate\")")

@@ -12,6 +12,18 @@ Loaded::Loaded(const EpisodeFiles& files)
   if (!modules.find("go-to-room") || !modules.find("find-objects")) {
     throw SetupError(files.modules.string() + " lacks the task modules go-to-room and find-objects");
   }
+  // The office's room ids are go-to-room's targets: parameters of domain "rooms" take exactly
+  // them, and a module that caps its room parameter below the office's rooms is refused here,
+  // before any episode runs (not mid-run, when the planner first sends the robot to room 5).
+  std::vector<std::string> rooms;
+  for (const auto& r : office.rooms) rooms.push_back(std::to_string(r.id));
+  modules.set_domain("rooms", rooms);
+  for (const auto& room : rooms) {
+    if (auto why = modules.refusal("go-to-room", {{"room", room}})) {
+      throw SetupError(files.modules.string() + ": go-to-room cannot go to room " + room + " of " + office.name + ": " + *why +
+                       " (declare the parameter {name: room, domain: rooms} to take the office's rooms)");
+    }
+  }
   // Vocabulary mismatches (a proposition perception does not compute, an unknown primitive).
   try {
     perceiver.emplace(modules.vocabulary(), model, perception_config);

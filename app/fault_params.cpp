@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "officebot/sim/delivery.hpp"
+#include "officebot/world/floor.hpp"
 
 namespace officebot::app {
 namespace {
@@ -111,8 +112,10 @@ void check_faults(const YamlDoc& doc, const YAML::Node& f, const world::OfficeMo
       doc.expect_map(b, {"position", "size", "height"});
       if (b["position"]) {
         const auto v = doc.numbers(b, "position", 2);
-        const Eigen::AlignedBox2d bounds(office.bounds.min().head<2>().cast<double>(), office.bounds.max().head<2>().cast<double>());
-        if (!bounds.contains(Eigen::Vector2d(v[0], v[1]))) doc.fail(b["position"], "blocked_corridor: the position lies outside the office");
+        // On the floor's triangles, not in its bounding box (an L-shaped office's box holds the outside).
+        if (!world::FloorArea::whole(office).contains(Eigen::Vector2d(v[0], v[1]))) {
+          doc.fail(b["position"], "blocked_corridor: the position lies outside the office (off its floor)");
+        }
       }
       if (b["size"]) {
         for (double s : doc.numbers(b, "size", 2)) {
@@ -123,13 +126,14 @@ void check_faults(const YamlDoc& doc, const YAML::Node& f, const world::OfficeMo
     }
     sim::BoxObstacle box;
     try {
-      box = sim::corridor_block(office);
+      std::optional<Eigen::Vector2d> at;
+      if (b.IsMap() && b["position"]) {
+        const auto v = doc.numbers(b, "position", 2);
+        at = Eigen::Vector2d(v[0], v[1]);
+      }
+      box = sim::corridor_block(office, at);
     } catch (const std::invalid_argument& e) {
       doc.fail(b, std::string("blocked_corridor: ") + e.what());
-    }
-    if (b.IsMap() && b["position"]) {
-      const auto v = doc.numbers(b, "position", 2);
-      box.centre = {v[0], v[1]};
     }
     if (b.IsMap() && b["size"]) {
       const auto v = doc.numbers(b, "size", 2);
@@ -218,9 +222,12 @@ sim::FaultConfig fault_config(const json& f, const world::OfficeModel& office, c
   if (f.contains("blocked_corridor")) {
     const json& b = f.at("blocked_corridor");
     if (!b.is_boolean() || b.get<bool>()) {
-      sim::BoxObstacle box = sim::corridor_block(office);
+      std::optional<Eigen::Vector2d> at;
+      if (b.is_object() && b.contains("position")) {
+        at = Eigen::Vector2d(b.at("position").at(0).get<double>(), b.at("position").at(1).get<double>());
+      }
+      sim::BoxObstacle box = sim::corridor_block(office, at);
       if (b.is_object()) {
-        if (b.contains("position")) box.centre = {b.at("position").at(0).get<double>(), b.at("position").at(1).get<double>()};
         if (b.contains("size")) box.size = {b.at("size").at(0).get<double>(), b.at("size").at(1).get<double>()};
         box.height = b.value("height", box.height);
       }

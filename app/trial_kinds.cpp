@@ -20,12 +20,14 @@
 #include "officebot/planner/library.hpp"
 #include "officebot/planner/planner.hpp"
 #include "officebot/planner/settings.hpp"
+#include "officebot/planner/step_cap.hpp"
 #include "officebot/planner/task_file.hpp"
 #include "officebot/render/camera.hpp"
 #include "officebot/sim/delivery.hpp"
 #include "officebot/sim/faults.hpp"
 #include "officebot/sim/planned.hpp"
 #include "officebot/sim/start_pose.hpp"
+#include "officebot/sim/step_cap.hpp"
 
 namespace officebot::app {
 namespace {
@@ -294,7 +296,7 @@ struct ParamCheck {
         }
       } else {
         const auto v = doc.numbers(s, 3, "start: [x, y, heading_deg]");
-        if (!office.bounds.cast<double>().contains(Eigen::Vector3d(v[0], v[1], office.bounds.center().z()))) {
+        if (!world::FloorArea::whole(office).contains(Eigen::Vector2d(v[0], v[1]))) {  // its floor, not its bounding box
           doc.fail(s, "start: (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ") lies outside the office");
         }
         sim::FreePoseOptions o;
@@ -309,7 +311,7 @@ struct ParamCheck {
     if (p["start_area"]) {
       if (!random) doc.fail(p["start_area"], "start_area is for start: random");
       try {
-        (void)sim::area_rectangles(office, sim::StartArea::parse(doc.string(p, "start_area")));
+        (void)sim::area_floor(office, sim::StartArea::parse(doc.string(p, "start_area")));
       } catch (const std::invalid_argument& ex) {
         doc.fail(p["start_area"], std::string(ex.what()) + " (rooms: " + rooms_text(office) + ")");
       }
@@ -617,7 +619,9 @@ class DeliveryKind final : public lab::TrialKind {
     if (from == 0) from = pick(random_from(l.office, to), rooms);
     if (to == 0) to = pick(to_candidates(l.office, from), rooms);
 
-    const long max_steps = p.value("max_steps", 12000L);
+    // No max_steps: the cap follows from the office's size (sim/step_cap.hpp, docs/episode.md).
+    const long max_steps =
+        p.contains("max_steps") ? p.at("max_steps").get<long>() : sim::delivery_step_cap(l.office, l.model, world::PhysicsConfig{}.step);
     world::World world(l.office);
     FaultContext fault_context;
     fault_context.from = from;
@@ -796,7 +800,9 @@ class TasksKind final : public lab::TrialKind {
     for (const auto& r : l.office.rooms) rooms.push_back(r.id);
     planner::Planner plan(settings, ctx.library(asset(t.experiment, "library")), rooms);
 
-    const long max_steps = p.value("max_steps", 30000L);
+    // No max_steps: the planner's sub-goal budgets summed over the tasks (planner/step_cap.hpp).
+    const long max_steps = p.contains("max_steps") ? p.at("max_steps").get<long>()
+                                                   : planner::task_file_step_cap(tasks, ctx.library(asset(t.experiment, "library")), settings);
     world::World world(l.office);
     FaultContext fault_context;
     fault_context.delivery = false;

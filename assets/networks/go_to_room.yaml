@@ -6,7 +6,7 @@ kind: module
 name: go-to-room
 doc: Reach the wanted room through its door, guided by the door's colour.
 parameters:
-  - {name: room, min: 1, max: 4, doc: the target room (its door and floor share its colour)}
+  - {name: room, domain: rooms, doc: "the target room: any of the office's room ids (its door and floor share its colour)"}
 variant: paper
 paper: {environment: 1.0, goal: 1.5, predecessor: 0.5, successor: 0.5, conflictor: 0.5, rounds: 2, carry_over: 0.0}
 maes: {pi: 20, phi: 20, gamma: 70, delta: 50}

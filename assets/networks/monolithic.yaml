@@ -19,7 +19,7 @@ modules:
       doc: The flat network pursuing go-to-room's sub-goal.
       merge: [go_to_room.yaml, find_objects.yaml, navigate.yaml, avoid_obstacles.yaml, escape.yaml]
       parameters:
-        - {name: room, min: 1, max: 4, doc: the target room (its door and floor share its colour)}
+        - {name: room, domain: rooms, doc: "the target room: any of the office's room ids (its door and floor share its colour)"}
       goal: [at-goal-room, path-clear, moving]
       done_when: [at-goal-room]
       variant: paper

@@ -9,7 +9,8 @@ add_library(officebot_planner
   src/queue.cpp
   src/priority.cpp
   src/planner.cpp
-  src/abstract_episode.cpp)
+  src/abstract_episode.cpp
+  src/step_cap.cpp)
 add_library(officebot::planner ALIAS officebot_planner)
 target_include_directories(officebot_planner PUBLIC include PRIVATE src)
 target_link_libraries(officebot_planner PUBLIC officebot::core PRIVATE officebot_options)

@@ -1,5 +1,5 @@
 # officebot::world — the office model (assimp meshes + YAML semantics) and its Bullet world.
-add_library(officebot_world src/office.cpp src/world.cpp)
+add_library(officebot_world src/office.cpp src/world.cpp src/floor.cpp)
 add_library(officebot::world ALIAS officebot_world)
 target_include_directories(officebot_world PUBLIC include)
 target_link_libraries(officebot_world

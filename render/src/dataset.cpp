@@ -16,6 +16,7 @@
 #include "officebot/render/camera.hpp"
 #include "officebot/render/ground_truth.hpp"
 #include "officebot/render/png.hpp"
+#include "officebot/world/floor.hpp"
 #include "officebot/world/world.hpp"
 
 namespace officebot::render {
@@ -32,15 +33,11 @@ std::string frame_name(int index) {
   return buf;
 }
 
-// The floor's pieces (their plan bounds) as the office's floor nodes give them.
-std::vector<Eigen::AlignedBox2d> floor_boxes(const world::OfficeModel& office) {
-  std::vector<Eigen::AlignedBox2d> boxes;
-  for (const auto& part : office.parts) {
-    if (!office.is_floor(part.node) || part.bounds.isEmpty()) continue;
-    boxes.emplace_back(part.bounds.min().head<2>().cast<double>(), part.bounds.max().head<2>().cast<double>());
-  }
-  if (boxes.empty()) throw std::runtime_error("poses: the office has no floor nodes");
-  return boxes;
+// The floor as the office's floor nodes' triangles (world::FloorArea, the sampler start poses use).
+world::FloorArea floor_area(const world::OfficeModel& office) {
+  world::FloorArea floor = world::FloorArea::whole(office);
+  if (floor.empty()) throw std::runtime_error("poses: the office has no floor nodes");
+  return floor;
 }
 
 // Free floor at p: nothing (walls, closed doors, objects) within `clearance` at IR height, and
@@ -177,22 +174,16 @@ std::vector<DatasetPose> make_poses(const world::OfficeModel& office, const Pose
     return out;
   }
   world::World world(office);
-  const std::vector<Eigen::AlignedBox2d> boxes = floor_boxes(office);
+  const world::FloorArea floor = floor_area(office);
   if (spec.mode == PoseMode::Random) {
-    double total = 0;
-    for (const auto& b : boxes) total += b.volume();
     for (int i = 0; i < spec.count; ++i) {
       DatasetPose pose{{}, door_states(office, spec, i)};
       set_doors(world, pose.door_open);
       Rng rng = Rng(spec.seed).derive("poses").derive(static_cast<std::uint64_t>(i));
       bool found = false;
       for (int attempt = 0; attempt < 10000 && !found; ++attempt) {
-        // A floor piece by area, then a point in it.
-        double pick = rng.uniform() * total;
-        std::size_t k = 0;
-        while (k + 1 < boxes.size() && pick >= boxes[k].volume()) pick -= boxes[k++].volume();
-        const Eigen::Vector2d p(rng.uniform(boxes[k].min().x(), boxes[k].max().x()),
-                                rng.uniform(boxes[k].min().y(), boxes[k].max().y()));
+        // Uniform over the floor's triangles: never outside the building, whatever its shape.
+        const Eigen::Vector2d p = floor.sample(rng);
         const double heading = rng.uniform(-kPi, kPi);
         if (!free_at(world, p, spec.clearance)) continue;
         pose.base = {p.x(), p.y(), heading};
@@ -205,12 +196,8 @@ std::vector<DatasetPose> make_poses(const world::OfficeModel& office, const Pose
   }
   // Grid: all doors open for the free-space test, so that grids do not depend on door states.
   set_doors(world, std::vector<bool>(office.doors.size(), true));
-  Eigen::AlignedBox2d all;
-  double area = 0;
-  for (const auto& b : boxes) {
-    all.extend(b);
-    area += b.volume();
-  }
+  const Eigen::AlignedBox2d& all = floor.bounds();
+  const double area = floor.area();
   constexpr int kHeadings = 8;
   double spacing = std::sqrt(area * kHeadings / spec.count);
   std::vector<Eigen::Vector2d> points;
@@ -219,8 +206,7 @@ std::vector<DatasetPose> make_poses(const world::OfficeModel& office, const Pose
     for (double y = all.min().y() + 0.5 * spacing; y < all.max().y(); y += spacing)
       for (double x = all.min().x() + 0.5 * spacing; x < all.max().x(); x += spacing) {
         const Eigen::Vector2d p(x, y);
-        const bool on_floor = std::any_of(boxes.begin(), boxes.end(), [&](const auto& b) { return b.contains(p); });
-        if (on_floor && free_at(world, p, spec.clearance)) points.push_back(p);
+        if (floor.contains(p) && free_at(world, p, spec.clearance)) points.push_back(p);
       }
     if (static_cast<int>(points.size()) * kHeadings >= spec.count) break;
     spacing *= 0.85;

@@ -43,7 +43,7 @@ TEST(ShippedFiles, PaperSetLoadsWithItsFourModulesAndEscape) {
   const Module& go = set.module(0);
   ASSERT_EQ(go.parameters.size(), 1u);
   EXPECT_EQ(go.parameters[0].name, "room");
-  EXPECT_EQ(go.parameters[0].max, 4);
+  EXPECT_EQ(go.parameters[0].domain, "rooms");  // the office's room ids, filled per episode
   EXPECT_EQ(go.network.goal(), (Goal{set.vocabulary().propositions.id("at-goal-room")}));
   EXPECT_DOUBLE_EQ(go.network.params().selection.threshold, 0.5);
   EXPECT_EQ(go.network.params().paper.rounds, 2);
@@ -302,6 +302,28 @@ behaviours:
   - {name: a, add: [g], action: {primitive: idle}}
 )"),
             "m.yaml:5:17: 'rounds' = 0 is out of range: expected an integer in [1, 100]");
+}
+
+TEST(LoaderErrors, ParameterDomains) {
+  const Module m = parse_module(std::string(kHead) + R"(parameters:
+  - {name: room, domain: rooms}
+behaviours:
+  - {name: a, add: [g], action: {primitive: idle}}
+)", "m.yaml", test::tiny_vocabulary());
+  ASSERT_EQ(m.parameters.size(), 1u);
+  EXPECT_EQ(m.parameters[0].domain, "rooms");
+  EXPECT_EQ(module_error(std::string(kHead) + R"(parameters:
+  - {name: room, domain: floors}
+behaviours:
+  - {name: a, add: [g], action: {primitive: idle}}
+)"),
+            "m.yaml:6:26: unknown parameter domain 'floors' (expected rooms)");
+  EXPECT_EQ(module_error(std::string(kHead) + R"(parameters:
+  - {name: room, domain: rooms, min: 1, max: 4}
+behaviours:
+  - {name: a, add: [g], action: {primitive: idle}}
+)"),
+            "m.yaml:6:5: a module parameter has one of 'min'/'max', 'values' or 'domain'");
 }
 
 TEST(LoaderErrors, MalformedYaml) {

@@ -125,6 +125,7 @@ TEST(MaesStep, InhibitionIsCappedByTheInhibitedActivation) {
 // sees, selects centre-door once θ has come down far enough.
 TEST(MaesStep, ShippedModulesKeepTheirMeanAtPi) {
   ModuleSet set = load_module_set(test::networks_dir() / "paper.yaml", Variant::Maes);
+  set.set_domain("rooms", {"1", "2", "3", "4"});  // the built-in office's rooms
   set.activate("go-to-room", {{"room", "2"}});
   const auto truth = set.vocabulary().propositions.table({"in-corridor", "door-seen"});
   const std::size_t go = *set.find("go-to-room");

@@ -11,7 +11,13 @@
 namespace officebot::behaviour {
 namespace {
 
-ModuleSet paper_set() { return load_module_set(test::networks_dir() / "paper.yaml"); }
+// The shipped set as an episode assembles it for the built-in office: go-to-room's room parameter
+// (domain: rooms) takes the office's room ids, here 1..4.
+ModuleSet paper_set() {
+  ModuleSet set = load_module_set(test::networks_dir() / "paper.yaml");
+  set.set_domain("rooms", {"1", "2", "3", "4"});
+  return set;
+}
 
 /// The winning module's and behaviour's names ("" when none).
 std::pair<std::string, std::string> winner(const ModuleSet& set, const Decision& d) {
@@ -133,6 +139,7 @@ arbitration:
   - {module: avoid, when: selects}
 )";
   ModuleSet set = parse_module_set(text, "inline.yaml", test::networks_dir());
+  set.set_domain("rooms", {"1", "2", "3", "4"});
   set.activate("go-to-room", {{"room", "4"}});
   const Decision& d = set.step(set.vocabulary().propositions.table({"in-corridor", "door-seen", "obstacle-front"}));
   EXPECT_EQ(winner(set, d).first, "go-to-room");
@@ -144,7 +151,7 @@ arbitration:
 TEST(Binding, ActivateChecksEveryParameter) {
   ModuleSet set = paper_set();
   EXPECT_THROW(set.activate("go-to-room"), std::invalid_argument);                            // missing
-  EXPECT_THROW(set.activate("go-to-room", {{"room", "5"}}), std::invalid_argument);           // out of range
+  EXPECT_THROW(set.activate("go-to-room", {{"room", "5"}}), std::invalid_argument);           // not an office room
   EXPECT_THROW(set.activate("go-to-room", {{"room", "two"}}), std::invalid_argument);         // not an integer
   EXPECT_THROW(set.activate("go-to-room", {{"room", "2"}, {"speed", "1"}}), std::invalid_argument);  // unknown
   EXPECT_THROW(set.activate("find-objects", {{"mode", "steal"}}), std::invalid_argument);     // not a label
@@ -221,6 +228,40 @@ TEST(ShippedModules, FindObjectsDelivers) {
                            {{"in-room", "object-held", "light-seen", "light-ahead"}, "find-objects", "follow-light"},
                            {{"in-room", "object-held", "light-seen", "under-light"}, "find-objects", "release"},
                        });
+}
+
+// Regression (any office, not one office): go-to-room's room is the office's room ids, whatever
+// their number. A five-room office accepts room 5; room 9 is refused with the office's rooms.
+TEST(Binding, TheRoomDomainIsTheOfficesRoomIds) {
+  ModuleSet set = load_module_set(test::networks_dir() / "paper.yaml");
+  const Module& go = set.module(*set.find("go-to-room"));
+  ASSERT_EQ(go.parameters.size(), 1u);
+  EXPECT_EQ(go.parameters[0].domain, "rooms");
+  // Unfilled: no office told the set its rooms, so no room is accepted.
+  EXPECT_NE(set.refusal("go-to-room", {{"room", "1"}}).value_or("").find("domain 'rooms' not filled"), std::string::npos);
+  set.set_domain("rooms", {"1", "2", "3", "4", "5"});
+  EXPECT_EQ(set.refusal("go-to-room", {{"room", "5"}}), std::nullopt);
+  set.activate("go-to-room", {{"room", "5"}});
+  ASSERT_EQ(set.bindings().size(), 1u);
+  EXPECT_EQ(set.bindings()[0].value, "5");
+  EXPECT_EQ(set.refusal("go-to-room", {{"room", "9"}}).value_or(""),
+            "parameter 'room' of 'go-to-room' must be one of the office's rooms (1, 2, 3, 4, 5), got '9'");
+  try {
+    set.activate("go-to-room", {{"room", "9"}});
+    FAIL() << "room 9 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "parameter 'room' of 'go-to-room' must be one of the office's rooms (1, 2, 3, 4, 5), got '9'");
+  }
+  // Ids need not be 1..N: an office numbering its rooms 10, 20 and 30.
+  set.set_domain("rooms", {"10", "20", "30"});
+  EXPECT_EQ(set.refusal("go-to-room", {{"room", "20"}}), std::nullopt);
+  EXPECT_TRUE(set.refusal("go-to-room", {{"room", "2"}}).has_value());
+  EXPECT_THROW(set.set_domain("floors", {"1"}), std::invalid_argument);
+  // The monolithic set's go-to-room declares the same domain.
+  ModuleSet mono = load_module_set(test::networks_dir() / "monolithic.yaml");
+  mono.set_domain("rooms", {"1", "2", "3", "4", "5"});
+  EXPECT_EQ(mono.refusal("go-to-room", {{"room", "5"}}), std::nullopt);
+  EXPECT_TRUE(mono.refusal("go-to-room", {{"room", "6"}}).has_value());
 }
 
 }  // namespace

@@ -16,9 +16,10 @@ officebot_add_test(officebot_delivery_pairs_test
   LABELS long)
 target_include_directories(officebot_delivery_pairs_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-# Random free start poses (engine/sim/src/start_pose.cpp): areas, clearance by rays, determinism.
+# Random free start poses (engine/sim/src/start_pose.cpp): areas (the built-in and an L-shaped office),
+# clearance by rays, determinism; and the derived delivery step cap (engine/sim/src/step_cap.cpp).
 officebot_add_test(officebot_start_pose_test
-  SOURCES start_pose_test.cpp
+  SOURCES start_pose_test.cpp step_cap_test.cpp
   LIBS officebot::sim)
 target_include_directories(officebot_start_pose_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 

@@ -276,7 +276,7 @@ struct ModuleReader {
   std::vector<ModuleParameter> parameters(const YAML::Node& map) const {
     std::vector<ModuleParameter> out;
     for (const auto& pn : optional_list(doc, map, "parameters", "module parameters")) {
-      doc.expect_map(pn, {"name", "doc", "min", "max", "values"});
+      doc.expect_map(pn, {"name", "doc", "min", "max", "values", "domain"});
       ModuleParameter p;
       const YAML::Node name_node = doc.child(pn, "name");
       p.name = read_name(doc, name_node, "parameter name");
@@ -284,7 +284,16 @@ struct ModuleReader {
         if (q.name == p.name) doc.fail(name_node, "duplicate module parameter '" + p.name + "'");
       }
       p.doc = doc.string_or(pn, "doc", "");
-      if (pn["values"].IsDefined()) {
+      const int forms = static_cast<int>(pn["values"].IsDefined()) + static_cast<int>(pn["domain"].IsDefined()) +
+                        static_cast<int>(pn["min"].IsDefined() || pn["max"].IsDefined());
+      if (forms > 1) doc.fail(pn, "a module parameter has one of 'min'/'max', 'values' or 'domain'");
+      if (pn["domain"].IsDefined()) {
+        // Filled when an episode is assembled (ModuleSet::set_domain): e.g. the office's room ids.
+        p.domain = doc.as_string(pn["domain"], "domain");
+        const bool known = std::any_of(std::begin(kParameterDomains), std::end(kParameterDomains),
+                                       [&](const ParameterDomainInfo& d) { return p.domain == d.name; });
+        if (!known) doc.fail(pn["domain"], "unknown parameter domain '" + p.domain + "' (expected rooms)");
+      } else if (pn["values"].IsDefined()) {
         doc.expect_sequence(pn["values"], "labels");
         for (const auto& v : pn["values"]) p.labels.push_back(read_name(doc, v, "label"));
         if (p.labels.empty()) doc.fail(pn["values"], "'values' needs at least one label");
@@ -394,7 +403,7 @@ struct ModuleReader {
         const auto same = std::find_if(params.begin(), params.end(), [&](const ModuleParameter& q) { return q.name == p.name; });
         if (same == params.end()) {
           if (!own_parameters) params.push_back(p);
-        } else if (same->min != p.min || same->max != p.max || same->labels != p.labels) {
+        } else if (same->min != p.min || same->max != p.max || same->labels != p.labels || same->domain != p.domain) {
           doc.fail(item, "merging '" + merged.name() + "' redeclares parameter '" + p.name + "' differently");
         }
       }

@@ -71,43 +71,85 @@ std::optional<std::size_t> ModuleSet::find(std::string_view module_name) const {
   return std::nullopt;
 }
 
-void ModuleSet::activate(std::string_view module_name, std::vector<Binding> bindings) {
-  const auto index = find(module_name);
-  if (!index) throw std::invalid_argument("no module '" + std::string(module_name) + "' in set '" + *name_ + "'");
-  const Module& m = (*modules_)[*index];
-  if (m.role != ModuleRole::Task) {
-    throw std::invalid_argument("module '" + m.name() + "' is a common module; only task modules are activated");
+void ModuleSet::set_domain(std::string_view domain_name, std::vector<std::string> values) {
+  const bool known = std::any_of(std::begin(kParameterDomains), std::end(kParameterDomains),
+                                 [&](const ParameterDomainInfo& d) { return domain_name == d.name; });
+  if (!known) throw std::invalid_argument("unknown parameter domain '" + std::string(domain_name) + "' (known: rooms)");
+  for (auto& [name, v] : domains_) {
+    if (name == domain_name) {
+      v = std::move(values);
+      return;
+    }
   }
-  // Bind every declared parameter exactly once, in declaration order.
-  std::vector<Binding> ordered;
-  ordered.reserve(m.parameters.size());
+  domains_.emplace_back(std::string(domain_name), std::move(values));
+}
+
+std::span<const std::string> ModuleSet::domain(std::string_view domain_name) const {
+  for (const auto& [name, v] : domains_) {
+    if (name == domain_name) return v;
+  }
+  return {};
+}
+
+std::optional<std::string> ModuleSet::refusal(std::string_view module_name, const std::vector<Binding>& bindings) const {
+  const auto index = find(module_name);
+  if (!index) return "no module '" + std::string(module_name) + "' in set '" + *name_ + "'";
+  const Module& m = (*modules_)[*index];
+  if (m.role != ModuleRole::Task) return "module '" + m.name() + "' is a common module; only task modules are activated";
   for (const ModuleParameter& p : m.parameters) {
     const auto it = std::find_if(bindings.begin(), bindings.end(), [&](const Binding& b) { return b.name == p.name; });
-    if (it == bindings.end()) throw std::invalid_argument("module '" + m.name() + "' needs parameter '" + p.name + "'");
-    if (p.labels.empty()) {
+    if (it == bindings.end()) return "module '" + m.name() + "' needs parameter '" + p.name + "'";
+    if (!p.domain.empty()) {
+      const auto values = domain(p.domain);
+      if (std::find(values.begin(), values.end(), it->value) == values.end()) {
+        const auto info = std::find_if(std::begin(kParameterDomains), std::end(kParameterDomains),
+                                       [&](const ParameterDomainInfo& d) { return p.domain == d.name; });
+        const std::string what = info != std::end(kParameterDomains) ? info->what : p.domain;
+        if (values.empty()) {
+          return "parameter '" + p.name + "' of '" + m.name() + "' takes one of " + what + ", but none were given (domain '" +
+                 p.domain + "' not filled), got '" + it->value + "'";
+        }
+        std::string list;
+        for (const auto& v : values) list += (list.empty() ? "" : ", ") + v;
+        return "parameter '" + p.name + "' of '" + m.name() + "' must be one of " + what + " (" + list + "), got '" +
+               it->value + "'";
+      }
+    } else if (p.labels.empty()) {
       long v = 0;
       const auto* first = it->value.data();
       const auto* last = first + it->value.size();
       const auto [end, ec] = std::from_chars(first, last, v);
       if (ec != std::errc{} || end != last || v < p.min || v > p.max) {
-        throw std::invalid_argument("parameter '" + p.name + "' of '" + m.name() + "' must be an integer in [" +
-                                    std::to_string(p.min) + ", " + std::to_string(p.max) + "], got '" + it->value + "'");
+        return "parameter '" + p.name + "' of '" + m.name() + "' must be an integer in [" + std::to_string(p.min) + ", " +
+               std::to_string(p.max) + "], got '" + it->value + "'";
       }
     } else if (std::find(p.labels.begin(), p.labels.end(), it->value) == p.labels.end()) {
-      throw std::invalid_argument("parameter '" + p.name + "' of '" + m.name() + "' cannot be '" + it->value + "'");
+      return "parameter '" + p.name + "' of '" + m.name() + "' cannot be '" + it->value + "'";
     }
-    ordered.push_back(*it);
   }
   for (const Binding& b : bindings) {
     const bool known = std::any_of(m.parameters.begin(), m.parameters.end(),
                                    [&](const ModuleParameter& p) { return p.name == b.name; });
     const auto same = std::count_if(bindings.begin(), bindings.end(), [&](const Binding& x) { return x.name == b.name; });
-    if (!known) throw std::invalid_argument("module '" + m.name() + "' has no parameter '" + b.name + "'");
-    if (same > 1) throw std::invalid_argument("parameter '" + b.name + "' is bound twice");
+    if (!known) return "module '" + m.name() + "' has no parameter '" + b.name + "'";
+    if (same > 1) return "parameter '" + b.name + "' is bound twice";
   }
-  active_ = *index;
+  return std::nullopt;
+}
+
+void ModuleSet::activate(std::string_view module_name, std::vector<Binding> bindings) {
+  if (auto why = refusal(module_name, bindings)) throw std::invalid_argument(*why);
+  const std::size_t index = *find(module_name);
+  const Module& m = (*modules_)[index];
+  // Bind every declared parameter exactly once, in declaration order.
+  std::vector<Binding> ordered;
+  ordered.reserve(m.parameters.size());
+  for (const ModuleParameter& p : m.parameters) {
+    ordered.push_back(*std::find_if(bindings.begin(), bindings.end(), [&](const Binding& b) { return b.name == p.name; }));
+  }
+  active_ = index;
   bindings_ = std::move(ordered);
-  m.network.reset(states_[*index]);
+  m.network.reset(states_[index]);
 }
 
 void ModuleSet::deactivate() {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "officebot/sim/delivery.hpp"
+#include "officebot/world/floor.hpp"
 
 namespace officebot::sim {
 namespace {
@@ -81,24 +82,21 @@ std::vector<DoorToggle> door_schedule(const DoorFaults& faults, const world::Off
   return out;
 }
 
-BoxObstacle corridor_block(const world::OfficeModel& office, std::optional<double> along) {
-  Eigen::AlignedBox3f floor;
-  floor.setEmpty();
-  for (const auto& part : office.parts) {
-    if (std::find(office.corridor_floor_nodes.begin(), office.corridor_floor_nodes.end(), part.node) !=
-        office.corridor_floor_nodes.end()) {
-      floor.extend(part.bounds);
-    }
-  }
-  if (floor.isEmpty()) throw std::invalid_argument("the office has no corridor floor to block");
-  const Eigen::Vector2d lo = floor.min().head<2>().cast<double>(), hi = floor.max().head<2>().cast<double>();
-  const Eigen::Vector2d extent = hi - lo;
-  const int axis = extent.x() >= extent.y() ? 0 : 1;  // the corridor's long axis
+BoxObstacle corridor_block(const world::OfficeModel& office, const std::optional<Eigen::Vector2d>& at) {
+  const world::FloorArea floor = world::FloorArea::corridor(office);
+  if (floor.empty()) throw std::invalid_argument("the office has no corridor floor to block");
+  // The corridor's local direction at the point: across it the floor's run is the narrower one
+  // (an L- or T-shaped corridor's bounding box says nothing about a leg's width).
+  const Eigen::Vector2d q = floor.nearest(at ? *at : floor.bounds().center());
+  const auto run_x = floor.span(q, 0), run_y = floor.span(q, 1);
+  const double wide_x = run_x.second - run_x.first, wide_y = run_y.second - run_y.first;
+  const int across = wide_x <= wide_y ? 0 : 1;
+  const auto run = across == 0 ? run_x : run_y;
   BoxObstacle box;
-  box.centre = 0.5 * (lo + hi);
-  if (along) box.centre[axis] = *along;
-  box.size[axis] = 0.04;
-  box.size[1 - axis] = extent[1 - axis];
+  box.centre = at ? *at : q;
+  if (!at) box.centre[across] = 0.5 * (run.first + run.second);
+  box.size[across] = run.second - run.first;
+  box.size[1 - across] = 0.04;
   return box;
 }
 
@@ -112,7 +110,10 @@ world::ObstacleSpec box_spec(const BoxObstacle& b, const world::OfficeModel& off
 }
 
 Faults::Faults(FaultConfig config, world::World& world, std::uint64_t seed, long horizon)
-    : config_(std::move(config)), world_(&world), people_rng_(Rng(seed).derive("faults-people")) {
+    : config_(std::move(config)),
+      world_(&world),
+      people_rng_(Rng(seed).derive("faults-people")),
+      corridor_(world::FloorArea::corridor(world.office())) {
   const world::OfficeModel& office = world.office();
   if (config_.doors) schedule_ = door_schedule(*config_.doors, office, seed, horizon);
   if (config_.block) block_ = world.add_obstacle(box_spec(*config_.block, office));
@@ -162,8 +163,14 @@ void Faults::plan_trip(Person& p) {
   // Out of the room by its door (along the door's normal), along the corridor, in by the other's.
   const auto& from_door = office.doors.at(static_cast<std::size_t>(office.room_index(p.room)));
   const auto& to_door = office.doors.at(static_cast<std::size_t>(office.room_index(to)));
-  p.path = {from_door.centre + kDoorStep * from_door.into_room, from_door.centre - kDoorStep * from_door.into_room,
-            to_door.centre - kDoorStep * to_door.into_room, to_door.centre + kDoorStep * to_door.into_room, room_point(to)};
+  // The corridor leg keeps to the corridor's floor: straight when it can, round the corners of
+  // an L- or U-shaped corridor otherwise (never through a wall).
+  const std::vector<Eigen::Vector2d> along = corridor_.route(from_door.centre - kDoorStep * from_door.into_room,
+                                                             to_door.centre - kDoorStep * to_door.into_room);
+  p.path = {from_door.centre + kDoorStep * from_door.into_room};
+  p.path.insert(p.path.end(), along.begin(), along.end());
+  p.path.push_back(to_door.centre + kDoorStep * to_door.into_room);
+  p.path.push_back(room_point(to));
   p.room = to;
 }
 

@@ -32,31 +32,19 @@ std::string StartArea::label() const {
   return "room-" + std::to_string(room);
 }
 
-std::vector<Eigen::AlignedBox2d> area_rectangles(const world::OfficeModel& office, const StartArea& area) {
-  std::vector<Eigen::AlignedBox2d> out;
+world::FloorArea area_floor(const world::OfficeModel& office, const StartArea& area) {
   if (area.kind == StartArea::Kind::Room) {
-    const int r = office.room_index(area.room);
-    if (r < 0) throw std::invalid_argument("start area: the office has no room " + std::to_string(area.room));
-    out.push_back(office.rooms[r].region);
-    return out;
-  }
-  // The corridor's rectangle: the bounds of its floor nodes.
-  Eigen::AlignedBox2d corridor;
-  corridor.setEmpty();
-  for (const auto& part : office.parts) {
-    for (const auto& node : office.corridor_floor_nodes) {
-      if (part.node == node && !part.bounds.isEmpty()) {
-        corridor.extend(part.bounds.min().head<2>().cast<double>());
-        corridor.extend(part.bounds.max().head<2>().cast<double>());
-      }
+    if (office.room_index(area.room) < 0) {
+      throw std::invalid_argument("start area: the office has no room " + std::to_string(area.room));
     }
+    world::FloorArea floor = world::FloorArea::room(office, area.room);
+    if (floor.empty()) throw std::invalid_argument("start area " + area.label() + ": the room names no floor node with triangles");
+    return floor;
   }
-  if (corridor.isEmpty()) throw std::invalid_argument("start area: the office names no corridor floor node with geometry");
-  out.push_back(corridor);
-  if (area.kind == StartArea::Kind::Anywhere) {
-    for (const auto& room : office.rooms) out.push_back(room.region);
-  }
-  return out;
+  world::FloorArea floor = world::FloorArea::corridor(office);
+  if (floor.empty()) throw std::invalid_argument("start area: the office names no corridor floor node with geometry");
+  if (area.kind == StartArea::Kind::Anywhere) floor = world::FloorArea::whole(office);
+  return floor;
 }
 
 bool pose_is_free(const world::World& world, const Eigen::Vector2d& at, const FreePoseOptions& options) {
@@ -81,18 +69,15 @@ bool pose_is_free(const world::World& world, const Eigen::Vector2d& at, const Fr
 
 robot::Pose2 random_free_pose(const world::World& world, const world::OfficeModel& office, Rng& rng,
                               const StartArea& area, const FreePoseOptions& options) {
-  const std::vector<Eigen::AlignedBox2d> rects = area_rectangles(office, area);
-  double total = 0;
-  for (const auto& r : rects) total += r.volume();
-  if (!(total > 0)) throw std::invalid_argument("start area " + area.label() + ": its floor has no area");
+  const world::FloorArea floor = area_floor(office, area);
+  if (!(floor.area() > 0)) throw std::invalid_argument("start area " + area.label() + ": its floor has no area");
   for (int draw = 0; draw < options.max_draws; ++draw) {
-    // A rectangle by its share of the area, then a point uniform in it: uniform over the union.
-    double pick = rng.uniform() * total;
-    std::size_t k = 0;
-    while (k + 1 < rects.size() && pick >= rects[k].volume()) pick -= rects[k++].volume();
-    const Eigen::AlignedBox2d& r = rects[k];
-    const Eigen::Vector2d at(rng.uniform(r.min().x(), r.max().x()), rng.uniform(r.min().y(), r.max().y()));
+    const Eigen::Vector2d at = floor.sample(rng);
     const double heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
+    // A floor node may reach under a wall and through a doorway (the built-in corridor's does, by
+    // 1 cm): a corridor start stands where room_at says "corridor", a room start in its room.
+    const int room = area.kind == StartArea::Kind::Corridor ? 0 : area.room;
+    if (area.kind != StartArea::Kind::Anywhere && office.room_at(at) != room) continue;
     if (pose_is_free(world, at, options)) return {at.x(), at.y(), heading};
   }
   throw std::runtime_error("no free start pose in " + area.label() + " after " + std::to_string(options.max_draws) +

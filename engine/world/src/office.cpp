@@ -1,5 +1,7 @@
 #include "officebot/world/office.hpp"
 
+#include "officebot/world/floor.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -331,6 +333,7 @@ OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_fi
   if (root["starts"]) {
     const YAML::Node starts = root["starts"];
     doc.expect_sequence(starts, "start poses");
+    const FloorArea floor = FloorArea::whole(office);
     for (const auto& sn : starts) {
       doc.expect_map(sn, {"name", "pose"});
       StartPose s;
@@ -338,10 +341,9 @@ OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_fi
       if (office.start(s.name) != nullptr) doc.fail(sn["name"], "duplicate start pose '" + s.name + "'");
       const auto p = doc.numbers(sn, "pose", 3);
       s.pose = {p[0], p[1], p[2] * std::numbers::pi / 180.0};
-      const Eigen::Vector2f xy(static_cast<float>(p[0]), static_cast<float>(p[1]));
-      if (!office.bounds.min().head<2>().cwiseMin(xy).isApprox(office.bounds.min().head<2>()) ||
-          !office.bounds.max().head<2>().cwiseMax(xy).isApprox(office.bounds.max().head<2>())) {
-        doc.fail(sn["pose"], "start pose '" + s.name + "' is outside the office");
+      // On a floor triangle: an L-shaped office's bounding box also holds ground outside it.
+      if (!floor.contains(Eigen::Vector2d(p[0], p[1]))) {
+        doc.fail(sn["pose"], "start pose '" + s.name + "' is outside the office (on no floor node)");
       }
       office.starts.push_back(s);
     }

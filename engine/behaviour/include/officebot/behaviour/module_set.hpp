@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "officebot/behaviour/network.hpp"
@@ -30,8 +31,21 @@ enum class ModuleRole : std::uint8_t {
 struct ModuleParameter {
   std::string name;                 ///< e.g. "room"
   std::string doc;
-  long min = 0, max = 0;            ///< integer range, inclusive (when `labels` is empty)
+  long min = 0, max = 0;            ///< integer range, inclusive (when `labels` and `domain` are empty)
   std::vector<std::string> labels;  ///< or: the allowed words (e.g. fetch, deliver)
+  /// Or: a domain the episode fills from what it loaded (kParameterDomains: "rooms", the office's
+  /// room ids), so a module fits any office; see ModuleSet::set_domain.
+  std::string domain;
+  friend bool operator==(const ModuleParameter&, const ModuleParameter&) = default;
+};
+
+/// The domains a module parameter may declare (`domain: NAME` in a module file) and what each is.
+struct ParameterDomainInfo {
+  const char* name;
+  const char* what;  ///< how messages name its values
+};
+inline constexpr ParameterDomainInfo kParameterDomains[] = {
+    {"rooms", "the office's rooms"},
 };
 
 /// A parameter's bound value, as text ("2", "deliver").
@@ -102,9 +116,22 @@ class ModuleSet {
   [[nodiscard]] std::optional<std::size_t> find(std::string_view name) const;
   [[nodiscard]] std::span<const ArbitrationRule> rules() const { return *rules_; }
 
+  /// Fills a domain (kParameterDomains) with its values as bindings write them: the episode, once
+  /// it has loaded the office, sets "rooms" to the office's room ids ("1", ..., "5"). A parameter
+  /// of an unfilled domain refuses every value. Throws std::invalid_argument for an unknown domain.
+  void set_domain(std::string_view domain, std::vector<std::string> values);
+  /// The values of a domain (empty when it was not filled).
+  [[nodiscard]] std::span<const std::string> domain(std::string_view domain) const;
+
+  /// Why activate(module, bindings) would refuse, or nullopt when it would accept: the module is
+  /// unknown or common, a parameter is missing, unknown, bound twice, out of its range or labels,
+  /// or not one of its domain's values (the message lists them, e.g. "one of the office's rooms
+  /// (1, 2, 3, 4, 5), got '9'").
+  [[nodiscard]] std::optional<std::string> refusal(std::string_view module, const std::vector<Binding>& bindings) const;
+
   /// Makes `module` (a task module) the active one with its parameters bound, and resets its
-  /// state. Every parameter must be bound once, within its range or labels; throws
-  /// std::invalid_argument otherwise (the planner's mistake, caught at the call).
+  /// state. Every parameter must be bound once, within its range, labels or domain; throws
+  /// std::invalid_argument with refusal()'s message otherwise (the planner's mistake, caught at the call).
   void activate(std::string_view module, std::vector<Binding> bindings = {});
   /// No task module is active (only the common modules run).
   void deactivate();
@@ -133,6 +160,8 @@ class ModuleSet {
   /// Per module, per behaviour: the module index it delegates to, or -1.
   std::shared_ptr<const std::vector<std::vector<std::int32_t>>> delegate_to_;
 
+  /// Filled domains: name and values (a few entries; copied with the set, it is per episode).
+  std::vector<std::pair<std::string, std::vector<std::string>>> domains_;
   std::vector<NetworkState> states_;
   std::optional<std::size_t> active_;
   std::vector<Binding> bindings_;

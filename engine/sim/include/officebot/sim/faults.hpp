@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "officebot/robot/robot.hpp"
+#include "officebot/world/floor.hpp"
 #include "officebot/world/world.hpp"
 
 namespace officebot::sim {
@@ -80,9 +81,13 @@ struct DoorToggle {
 [[nodiscard]] std::vector<DoorToggle> door_schedule(const DoorFaults& faults, const world::OfficeModel& office,
                                                     std::uint64_t seed, long horizon);
 
-/// The box across the corridor at `along` (metres along its long axis; nullopt: its middle),
-/// filling its floor's clear width: the corridor's floor nodes' bounds.
-[[nodiscard]] BoxObstacle corridor_block(const world::OfficeModel& office, std::optional<double> along = std::nullopt);
+/// The box across the corridor, read from the corridor's floor triangles (any corridor shape):
+/// centred at `at` (nullopt: the middle of the corridor's cross-section through the corridor floor's
+/// point nearest to its bounding box's centre), 0.04 m along the corridor and as wide as the floor's
+/// run across it there (the narrower of the x and y runs through the corridor point nearest `at`).
+/// Throws std::invalid_argument when the office has no corridor floor.
+[[nodiscard]] BoxObstacle corridor_block(const world::OfficeModel& office,
+                                         const std::optional<Eigen::Vector2d>& at = std::nullopt);
 
 /// The box as the world's body: a static box standing on the office's floor, in the faults' box colour.
 [[nodiscard]] world::ObstacleSpec box_spec(const BoxObstacle& box, const world::OfficeModel& office);
@@ -133,6 +138,7 @@ class Faults {
   std::size_t next_toggle_ = 0;
   std::vector<DoorToggle> waiting_;    ///< closings held back while the robot is in the doorway
   Rng people_rng_;
+  world::FloorArea corridor_;          ///< the people's way between doors
   std::vector<Person> people_;
   int block_ = -1;
   int removed_ = -1;

@@ -1,6 +1,7 @@
 #pragma once
 /// \file Random free start poses (the paper's §3.3: "we initially located the robot randomly"):
-/// a position drawn uniformly in an area's floor rectangle, kept only when nothing the robot could
+/// a position drawn uniformly over an area's floor triangles (world::FloorArea: whatever the
+/// floor's shape, never outside the building), kept only when nothing the robot could
 /// touch (walls, door frames, closed door panels, objects) lies within its radius plus a margin,
 /// and a uniform heading. Deterministic for a generator: the experiments pass their "start" stream.
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "officebot/core/rng.hpp"
 #include "officebot/robot/robot.hpp"
+#include "officebot/world/floor.hpp"
 #include "officebot/world/office.hpp"
 #include "officebot/world/world.hpp"
 
@@ -19,9 +21,9 @@ namespace officebot::sim {
 /// Where a random start may lie.
 struct StartArea {
   enum class Kind : std::uint8_t {
-    Anywhere,   ///< the corridor or any room (each rectangle weighted by its area)
-    Corridor,   ///< the corridor's floor
-    Room,       ///< one room's floor region
+    Anywhere,   ///< the corridor's or any room's floor (uniform over their triangles)
+    Corridor,   ///< the corridor's floor nodes
+    Room,       ///< one room's floor nodes
   };
   Kind kind = Kind::Anywhere;
   int room = 0;                        ///< Room: the room's id (1..N)
@@ -42,10 +44,10 @@ struct FreePoseOptions {
   int max_draws = 10000;               ///< candidates drawn before giving up
 };
 
-/// The floor rectangles of an area (office frame, metres): a room's region, the bounds of the
-/// corridor's floor nodes, or all of them. Throws std::invalid_argument for a room the office does
-/// not have, or when it has no corridor floor.
-[[nodiscard]] std::vector<Eigen::AlignedBox2d> area_rectangles(const world::OfficeModel& office, const StartArea& area);
+/// The floor of an area (office frame, metres): the triangles of a room's floor nodes, of the
+/// corridor's, or of all of them. Throws std::invalid_argument for a room the office does not have
+/// or when the area's floor has no triangles.
+[[nodiscard]] world::FloorArea area_floor(const world::OfficeModel& office, const StartArea& area);
 
 /// True when no sensed collider (kSensedGroups: walls, door frames, closed panels, objects) lies
 /// within radius + margin of `at`: `rays` horizontal spokes at `height`, each cast from the centre
@@ -53,10 +55,11 @@ struct FreePoseOptions {
 /// between neighbouring spoke ends (a corner between two spokes is caught to 0.2 mm at 32 rays).
 [[nodiscard]] bool pose_is_free(const world::World& world, const Eigen::Vector2d& at, const FreePoseOptions& options = {});
 
-/// A uniform position in the area's rectangles that pose_is_free accepts, and a heading uniform in
-/// [-pi, pi). Draws only from `rng` (pass a stream derived by name, e.g. Rng(seed).derive("start")).
-/// Throws std::runtime_error when options.max_draws candidates were all blocked, and
-/// std::invalid_argument as area_rectangles does.
+/// A position uniform over the area's floor triangles that pose_is_free accepts (and, for the
+/// corridor or a room, where OfficeModel::room_at names that area), and a heading
+/// uniform in [-pi, pi). Draws only from `rng` (pass a stream derived by name, e.g.
+/// Rng(seed).derive("start")), four numbers per candidate. Throws std::runtime_error when
+/// options.max_draws candidates were all blocked, and std::invalid_argument as area_floor does.
 [[nodiscard]] robot::Pose2 random_free_pose(const world::World& world, const world::OfficeModel& office, Rng& rng,
                                             const StartArea& area, const FreePoseOptions& options = {});
 
