@@ -1,13 +1,17 @@
 // Labelled datasets (render/dataset.*): poses, the files written and their encodings.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <set>
 
 #include "officebot/render/camera.hpp"
 #include "officebot/render/dataset.hpp"
 #include "officebot/render/png.hpp"
+#include "officebot/world/floor.hpp"
 #include "officebot/world/world.hpp"
+#include "support/l_office.hpp"
+#include "support/paths.hpp"
 #include "render/render_support.hpp"
 
 namespace officebot::render {
@@ -15,14 +19,9 @@ namespace {
 
 using test::builtin_office;
 
+// On a floor node's triangle (not merely in its bounding box).
 bool on_floor(const world::OfficeModel& office, const robot::Pose2& p) {
-  for (const auto& part : office.parts) {
-    if (!office.is_floor(part.node)) continue;
-    if (p.x >= part.bounds.min().x() && p.x <= part.bounds.max().x() && p.y >= part.bounds.min().y() &&
-        p.y <= part.bounds.max().y())
-      return true;
-  }
-  return false;
+  return world::FloorArea::whole(office).contains({p.x, p.y});
 }
 
 // Random poses: on the floor, 4 cm from any wall (16 rays), the same for one seed, different
@@ -150,6 +149,57 @@ TEST(Dataset, FilesEncodeTheGroundTruth) {
   EXPECT_EQ(s.annotations % 2, 0);  // the same doors in both levels' images
 }
 
+
+// --- any office: the L-shaped test office (tests/support/l_office.hpp) ---------------------------
+
+bool in_rect(const std::array<double, 4>& r, double x, double y) { return x >= r[0] && x <= r[2] && y >= r[1] && y <= r[3]; }
+
+// Regression: dataset poses were drawn in each floor node's bounding box, so an L-shaped
+// corridor's node put poses in the rooms inside its box and outside the building. Over the floor's
+// triangles, 500 poses all lie on the floor, none in the bounding box's outside square; both
+// corridor legs are covered near their share of the free floor. Free: centres 50 mm from wall
+// centre lines (4 cm clearance + half a wall), so every rectangle shrinks by 0.1 m on both axes:
+// H (y < 0.3) 1.4 x 0.2 + 0.2 x 0.05 = 0.29 m², V 0.2 x 1.15 = 0.23 m², rooms 0.5075 m²; shares
+// 0.282 and 0.224 of 1.0275 m², tolerance 3 binomial sd (0.06).
+TEST(DatasetPosesAnyOffice, RandomPosesStayOnAnLShapedFloor) {
+  const world::OfficeModel office = world::load_office(officebot::test::write_l_office(officebot::test::scratch("dataset-l")));
+  PoseSpec spec;
+  spec.count = 500;
+  spec.seed = 5;
+  spec.closed_probability = 0;
+  const auto poses = make_poses(office, spec);
+  ASSERT_EQ(poses.size(), 500u);
+  const world::FloorArea floor = world::FloorArea::whole(office);
+  int h = 0, v = 0;
+  for (const auto& p : poses) {
+    EXPECT_TRUE(floor.contains({p.base.x, p.base.y})) << p.base.x << ", " << p.base.y;
+    EXPECT_FALSE(in_rect(officebot::test::LOffice::kOutside, p.base.x, p.base.y)) << p.base.x << ", " << p.base.y;
+    const bool corridor = office.room_at({p.base.x, p.base.y}) == 0;
+    h += corridor && p.base.y < 0.3;
+    v += corridor && p.base.y >= 0.3;
+  }
+  EXPECT_NEAR(h / 500.0, 0.282, 0.06);
+  EXPECT_NEAR(v / 500.0, 0.224, 0.06);
+  // The same seed, the same poses.
+  const auto again = make_poses(office, spec);
+  EXPECT_EQ(again.front().base.x, poses.front().base.x);
+  EXPECT_EQ(again.back().base.y, poses.back().base.y);
+}
+
+// Grid poses keep to the floor's triangles too: no grid point in the outside square.
+TEST(DatasetPosesAnyOffice, GridPosesStayOnAnLShapedFloor) {
+  const world::OfficeModel office = world::load_office(officebot::test::write_l_office(officebot::test::scratch("dataset-l-grid")));
+  PoseSpec spec;
+  spec.mode = PoseMode::Grid;
+  spec.count = 400;
+  const auto poses = make_poses(office, spec);
+  EXPECT_EQ(poses.size(), 400u);
+  const world::FloorArea floor = world::FloorArea::whole(office);
+  for (const auto& p : poses) {
+    EXPECT_TRUE(floor.contains({p.base.x, p.base.y})) << p.base.x << ", " << p.base.y;
+    EXPECT_FALSE(in_rect(officebot::test::LOffice::kOutside, p.base.x, p.base.y)) << p.base.x << ", " << p.base.y;
+  }
+}
 
 }  // namespace
 }  // namespace officebot::render

@@ -11,6 +11,9 @@
 #include "delivery_support.hpp"
 #include "officebot/lab/files.hpp"
 #include "officebot/sim/faults.hpp"
+#include "officebot/world/floor.hpp"
+#include "support/l_office.hpp"
+#include "support/paths.hpp"
 
 namespace officebot::sim {
 namespace {
@@ -371,6 +374,58 @@ TEST(FaultsEpisode, ARemovedObjectFailsThePlannersTaskWithItsReason) {
   long exceptions = 0;
   for (const auto& line : goals.log()) exceptions += line.rfind("exception: task 1: object not found in room 2", 0) == 0 ? 1 : 0;
   EXPECT_EQ(exceptions, 1);  // the first attempt is retried; the second fails the task
+}
+
+// --- any office: the L-shaped test office (tests/support/l_office.hpp) ---------------------------
+
+const world::OfficeModel& l_office() {
+  static const world::OfficeModel o = world::load_office(officebot::test::write_l_office(officebot::test::scratch("faults-l")));
+  return o;
+}
+
+// Regression: the corridor box filled the corridor floor's bounding box's short side, which for an
+// L-shaped corridor is 1.5 m across rooms and the outside. Read from the triangles, it spans the
+// leg it stands in (0.3 m between the wall centre lines) and is 0.04 m along it.
+TEST(CorridorBlockAnyOffice, TheBoxSpansTheLegItStandsIn) {
+  const BoxObstacle in_h = corridor_block(l_office(), Eigen::Vector2d(1.0, 0.2));
+  EXPECT_NEAR(in_h.centre.x(), 1.0, 1e-9);
+  EXPECT_NEAR(in_h.centre.y(), 0.2, 1e-9);
+  EXPECT_NEAR(in_h.size.x(), 0.04, 1e-9);
+  EXPECT_NEAR(in_h.size.y(), 0.3, 1e-6);
+  const BoxObstacle in_v = corridor_block(l_office(), Eigen::Vector2d(0.1, 1.0));
+  EXPECT_NEAR(in_v.size.x(), 0.3, 1e-6);
+  EXPECT_NEAR(in_v.size.y(), 0.04, 1e-9);
+  // The default: the corridor point nearest to its bounding box's centre (0.75, 0.75) is on a
+  // leg's inner edge 0.45 m away ((0.3, 0.75) or (0.75, 0.3)), and the box is centred across that
+  // leg, at (0.15, 0.75) or (0.75, 0.15): 0.6 m from the box's centre either way.
+  const BoxObstacle mid = corridor_block(l_office());
+  EXPECT_TRUE(world::FloorArea::corridor(l_office()).contains(mid.centre)) << mid.centre.transpose();
+  EXPECT_NEAR(std::max(mid.size.x(), mid.size.y()), 0.3, 1e-6);
+  EXPECT_NEAR(std::min(mid.size.x(), mid.size.y()), 0.04, 1e-9);
+  EXPECT_NEAR((mid.centre - Eigen::Vector2d(0.75, 0.75)).norm(), 0.6, 1e-6);
+}
+
+// People walk between the rooms of an L-shaped office on its floor: 3 people over 6000 steps never
+// stand off the floor's triangles (a straight door-to-door walk would cross room 1 or the outside).
+TEST(PeopleAnyOffice, PeopleKeepToTheFloorOfAnLShapedOffice) {
+  world::World world(l_office());
+  robot::Robot robot(assets().khepera, world, {0.15, 0.15, 0});
+  FaultConfig config;
+  config.people = PeopleFaults{3, 0.2, 0.02, 0.12, 0};
+  Faults faults(config, world, 4, 6000);
+  const world::FloorArea floor = world::FloorArea::whole(l_office());
+  std::vector<std::string> records;
+  double walked = 0;
+  for (long step = 1; step <= 6000; ++step) {
+    faults.before_step(step, robot, records);
+    for (int i = 0; i < faults.people(); ++i) {
+      ASSERT_TRUE(floor.contains(faults.person_position(i))) << "person " << i << " at step " << step << ": "
+                                                             << faults.person_position(i).transpose();
+    }
+  }
+  for (int i = 0; i < faults.people(); ++i) walked += faults.person_walked(i);
+  // They walk (6000 steps x 0.2 m/s x 32 ms = 38.4 m each at most; waiting for the robot only slows them).
+  EXPECT_GT(walked, 3 * 10.0);
 }
 
 }  // namespace

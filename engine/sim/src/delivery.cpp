@@ -140,6 +140,10 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
   Rng light_noise = seed.derive("light");
   const auto& vocab = parts.modules.vocabulary().propositions;
   const robot::RobotModel& model = parts.robot.model();
+  // Parameters of domain "rooms" (go-to-room's room) take this office's room ids, whatever they are.
+  std::vector<std::string> room_ids;
+  for (const auto& r : office.rooms) room_ids.push_back(std::to_string(r.id));
+  parts.modules.set_domain("rooms", std::move(room_ids));
 
   result.final_pose = parts.robot.pose();
   result.path.emplace_back(result.final_pose.x, result.final_pose.y);

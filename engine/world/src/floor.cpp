@@ -92,9 +92,9 @@ Eigen::Vector2d FloorArea::sample(Rng& rng) const {
 std::pair<double, double> FloorArea::span(const Eigen::Vector2d& p, int axis) const {
   if (!contains(p)) return {p[axis], p[axis]};
   // March out in 2 mm steps (narrower than any wall gap a floor would have), then bisect the
-  // last step to 0.1 mm: a floor's run need not be one triangle's edge.
+  // last step to 10 nm: a floor's run need not be one triangle's edge.
   const auto end = [&](double direction) {
-    constexpr double kStep = 0.002, kTolerance = 1e-4;
+    constexpr double kStep = 0.002, kTolerance = 1e-8;
     Eigen::Vector2d on = p;
     for (;;) {
       Eigen::Vector2d next = on;
@@ -125,45 +125,74 @@ std::vector<Eigen::Vector2d> FloorArea::route(const Eigen::Vector2d& from, const
   if (triangles_.empty()) return {from, to};
   const Eigen::Vector2d a = nearest(from), b = nearest(to);
   if (holds_segment(a, b)) return {a, b};
-  // Waypoints: every centroid, and the midpoint of every edge two triangles share (the ways
-  // from one triangle into the next). Dijkstra over the legs that stay on the floor.
-  std::vector<Eigen::Vector2d> nodes{a, b};
-  for (const auto& t : triangles_) nodes.push_back((t[0] + t[1] + t[2]) / 3.0);
-  for (std::size_t i = 0; i < triangles_.size(); ++i) {
-    for (std::size_t j = i + 1; j < triangles_.size(); ++j) {
+  const std::size_t n = triangles_.size();
+  const auto holding = [&](const Eigen::Vector2d& p) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (in_triangle(triangles_[i], p)) return i;
+    }
+    return n;
+  };
+  const std::size_t start = holding(a), goal = holding(b);
+  if (start == n || goal == n) return {a, b};
+  // Portals: where two triangles' edges lie on one line and overlap (a shared edge, or part of
+  // one: meshes meet at T-junctions, as an L's two legs do), through the overlap's midpoint.
+  struct Portal {
+    std::size_t to;
+    Eigen::Vector2d at;
+  };
+  std::vector<std::vector<Portal>> portals(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
       for (int e = 0; e < 3; ++e) {
+        const Eigen::Vector2d p0 = triangles_[i][e], p1 = triangles_[i][(e + 1) % 3];
+        const Eigen::Vector2d d = p1 - p0;
+        const double len = d.norm();
+        if (!(len > 0)) continue;
+        const Eigen::Vector2d u = d / len;
         for (int f = 0; f < 3; ++f) {
-          const auto& p = triangles_[i];
-          const auto& q = triangles_[j];
-          const bool same = ((p[e] - q[f]).norm() < 1e-9 && (p[(e + 1) % 3] - q[(f + 1) % 3]).norm() < 1e-9) ||
-                            ((p[e] - q[(f + 1) % 3]).norm() < 1e-9 && (p[(e + 1) % 3] - q[f]).norm() < 1e-9);
-          if (same) nodes.push_back(0.5 * (p[e] + p[(e + 1) % 3]));
+          const Eigen::Vector2d q0 = triangles_[j][f], q1 = triangles_[j][(f + 1) % 3];
+          if (std::abs(cross(u, q0 - p0)) > 1e-7 || std::abs(cross(u, q1 - p0)) > 1e-7) continue;
+          const double s0 = std::max(0.0, std::min(u.dot(q0 - p0), u.dot(q1 - p0)));
+          const double s1 = std::min(len, std::max(u.dot(q0 - p0), u.dot(q1 - p0)));
+          if (s1 - s0 < 1e-6) continue;
+          const Eigen::Vector2d mid = p0 + 0.5 * (s0 + s1) * u;
+          portals[i].push_back({j, mid});
+          portals[j].push_back({i, mid});
         }
       }
     }
   }
-  const std::size_t n = nodes.size();
+  // Dijkstra over the triangles, each entered at a portal (the start's at a).
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<Eigen::Vector2d> entry(n, a);
   std::vector<std::size_t> previous(n, n);
   std::vector<bool> done(n, false);
-  dist[0] = 0;
+  dist[start] = 0;
   for (;;) {
     std::size_t u = n;
     for (std::size_t i = 0; i < n; ++i) {
       if (!done[i] && std::isfinite(dist[i]) && (u == n || dist[i] < dist[u])) u = i;
     }
-    if (u == n || u == 1) break;
+    if (u == n || u == goal) break;
     done[u] = true;
-    for (std::size_t v = 0; v < n; ++v) {
-      if (done[v]) continue;
-      const double d = dist[u] + (nodes[v] - nodes[u]).norm();
-      if (d < dist[v] && holds_segment(nodes[u], nodes[v])) dist[v] = d, previous[v] = u;
+    for (const Portal& p : portals[u]) {
+      const double dd = dist[u] + (p.at - entry[u]).norm();
+      if (!done[p.to] && dd < dist[p.to]) dist[p.to] = dd, entry[p.to] = p.at, previous[p.to] = u;
     }
   }
-  if (!std::isfinite(dist[1])) return {a, b};
-  std::vector<Eigen::Vector2d> path;
-  for (std::size_t v = 1; v != n; v = previous[v]) path.push_back(nodes[v]);
-  std::reverse(path.begin(), path.end());
+  if (!std::isfinite(dist[goal])) return {a, b};
+  std::vector<Eigen::Vector2d> chain{b};
+  for (std::size_t t = goal; t != start; t = previous[t]) chain.push_back(entry[t]);
+  chain.push_back(a);
+  std::reverse(chain.begin(), chain.end());
+  // Pulled tight: from each kept point, on to the farthest point still in straight view on the floor.
+  std::vector<Eigen::Vector2d> path{a};
+  for (std::size_t k = 0; k + 1 < chain.size();) {
+    std::size_t m = chain.size() - 1;
+    while (m > k + 1 && !holds_segment(chain[k], chain[m])) --m;
+    path.push_back(chain[m]);
+    k = m;
+  }
   return path;
 }
 

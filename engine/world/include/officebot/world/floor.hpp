@@ -49,12 +49,13 @@ class FloorArea {
   /// point in it. Draws exactly three numbers from `rng`. Throws std::logic_error when empty().
   [[nodiscard]] Eigen::Vector2d sample(Rng& rng) const;
   /// The run of floor through p along an axis (0: x, 1: y): the interval [lo, hi] of that
-  /// coordinate over which the line through p stays on the area, to 0.1 mm. {p, p} when p is off it.
+  /// coordinate over which the line through p stays on the area, to 10 nm. {p, p} when p is off it.
   [[nodiscard]] std::pair<double, double> span(const Eigen::Vector2d& p, int axis) const;
   /// A path on the area from a to b (both included), for walkers that must keep to the floor (the
-  /// people fault): b straight when the segment stays on the area, otherwise the shortest chain over
-  /// the triangles' centroids and shared-edge midpoints whose every leg does. Points off the area
-  /// are first moved to nearest(). Falls back to {a, b} when no chain exists (a floor in pieces).
+  /// people fault): straight when the segment stays on the area; otherwise through the midpoints of
+  /// the edges (or the overlapping parts of edges) the triangles share, on the shortest such chain,
+  /// pulled tight where a straight leg stays on the floor. Points off the area are first moved to
+  /// nearest(). Falls back to {a, b} when no chain exists (a floor in pieces).
   [[nodiscard]] std::vector<Eigen::Vector2d> route(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   /// True when the segment a-b lies on the area (checked every 5 mm).
   [[nodiscard]] bool holds_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
