@@ -40,8 +40,14 @@ class AbstractContext : public WorkerContext {
   std::map<fs::path, TaskFile> tasks_;
 };
 
+// The abstract office's rooms: given, or 1..N for a travel table of N + 1 rows (the corridor's
+// and each room's), so a table of any size is an office of that many rooms.
 std::vector<int> rooms_of(const json& p) {
-  return p.contains("rooms") ? p.at("rooms").get<std::vector<int>>() : std::vector<int>{1, 2, 3, 4};
+  if (p.contains("rooms")) return p.at("rooms").get<std::vector<int>>();
+  std::vector<int> rooms;
+  const std::size_t rows = p.contains("travel") ? p.at("travel").size() : 0;
+  for (std::size_t r = 1; r < rows; ++r) rooms.push_back(static_cast<int>(r));
+  return rooms;
 }
 
 fs::path asset(const Experiment& e, const char* key) {
@@ -82,7 +88,11 @@ class AbstractTasks : public TrialKind {
       const long lo = doc.integer_or(r, "min_deadline", 1), hi = doc.integer_or(r, "max_deadline", 3);
       if (lo < 0 || hi < lo) doc.fail(r, "deadlines: expected 0 <= min_deadline <= max_deadline");
     }
-    std::size_t n = 5;
+    // Without `rooms`, the travel table's size says how many rooms there are (rooms_of).
+    const YAML::Node travel = doc.child(p, "travel");
+    doc.expect_sequence(travel, "travel: a square table of steps, row = from, column = to, 0 = corridor");
+    std::size_t n = travel.size();
+    if (n < 2) doc.fail(travel, "travel: expected at least 2 rows (the corridor and one room)");
     if (p["rooms"]) {
       doc.expect_sequence(p["rooms"], "rooms: a list of room ids");
       for (const auto& r : p["rooms"]) {
@@ -95,8 +105,6 @@ class AbstractTasks : public TrialKind {
         if (r.as<double>() >= static_cast<double>(n)) doc.fail(r, "rooms must be 1..N (the travel table's rows)");
       }
     }
-    const YAML::Node travel = doc.child(p, "travel");
-    doc.expect_sequence(travel, "travel: a square table of steps, row = from, column = to, 0 = corridor");
     if (travel.size() != n) doc.fail(travel, "travel: expected " + std::to_string(n) + " rows (the corridor and each room)");
     for (const auto& row : travel) {
       for (double v : doc.numbers(row, n, "a travel row")) {

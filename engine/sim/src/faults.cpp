@@ -123,7 +123,8 @@ Faults::Faults(FaultConfig config, world::World& world, std::uint64_t seed, long
       throw std::invalid_argument("room " + std::to_string(config_.object_removed_room) + " has no object to remove");
     }
     // Off the office's floor, where nothing looks (as a parcel its user took, sim/planned.cpp).
-    world.set_object_pose(removed_, Eigen::Isometry3d(Eigen::Translation3d(-1.0 - 0.1 * removed_, -1.5, 0.0)));
+    const Eigen::Vector2d away = world::off_floor_point(office, removed_) - Eigen::Vector2d(0.0, 0.5);
+    world.set_object_pose(removed_, Eigen::Isometry3d(Eigen::Translation3d(away.x(), away.y(), 0.0)));
   }
   if (config_.light && office.room_index(config_.light->room) < 0) {
     throw std::invalid_argument("no room " + std::to_string(config_.light->room) + " for the light failure");

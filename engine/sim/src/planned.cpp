@@ -1,5 +1,7 @@
 #include "officebot/sim/planned.hpp"
 
+#include "officebot/world/floor.hpp"
+
 #include <algorithm>
 #include <limits>
 
@@ -49,7 +51,7 @@ void PlannerSubGoals::apply_world_event(const planner::ScriptEvent& e) {
       const Eigen::Vector3d p = world_->object_pose(static_cast<int>(o)).translation();
       if ((p.head<2>() - at).norm() > office.places[src].radius) continue;
       const int dst = m->to > 0 ? place_of_room(office, m->to) : -1;
-      const Eigen::Vector2d to = dst >= 0 ? office.places[dst].position : Eigen::Vector2d(-1.0, -1.0);
+      const Eigen::Vector2d to = dst >= 0 ? office.places[dst].position : world::off_floor_point(office, static_cast<int>(o));
       world_->set_object_pose(static_cast<int>(o), Eigen::Isometry3d(Eigen::Translation3d(to.x(), to.y(), 0.0)));
       log_.push_back("world: the object in room " + std::to_string(m->from) + " is moved " +
                      (m->to > 0 ? "to room " + std::to_string(m->to) : std::string("away")));
@@ -164,7 +166,8 @@ void PlannerSubGoals::settle(long step) {
       // The user takes it (it leaves the floor: the gripper must not fetch it again here); it
       // is back in the pool ensure_object_at draws from.
       if (!world_->object_carried(o->object)) {
-        world_->set_object_pose(o->object, Eigen::Isometry3d(Eigen::Translation3d(-1.0 - 0.1 * o->object, -1.0, 0.0)));
+        const Eigen::Vector2d away = world::off_floor_point(office, o->object);
+        world_->set_object_pose(o->object, Eigen::Isometry3d(Eigen::Translation3d(away.x(), away.y(), 0.0)));
         log_.push_back("world: the user of task " + std::to_string(o->task) + " takes " + office.objects[o->object].id +
                        " in room " + std::to_string(o->to));
       }

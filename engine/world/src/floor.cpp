@@ -210,4 +210,9 @@ Eigen::Vector2d FloorArea::nearest(const Eigen::Vector2d& p) const {
   return best;
 }
 
+Eigen::Vector2d off_floor_point(const OfficeModel& office, int index) {
+  const Eigen::Vector2d corner = office.bounds.isEmpty() ? Eigen::Vector2d::Zero() : Eigen::Vector2d(office.bounds.min().head<2>().cast<double>());
+  return corner - Eigen::Vector2d(1.0 + 0.1 * index, 1.0);
+}
+
 }  // namespace officebot::world

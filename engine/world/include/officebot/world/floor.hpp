@@ -70,4 +70,9 @@ class FloorArea {
   Eigen::AlignedBox2d bounds_;
 };
 
+/// Where an object leaves the office (taken by its user, removed by a fault): 1 m south-west of
+/// the office's bounding box, `index` × 0.1 m further west, off every floor whatever the office's
+/// coordinates (a fixed (-1, -1) lies inside an office that spans negative ones).
+[[nodiscard]] Eigen::Vector2d off_floor_point(const OfficeModel& office, int index);
+
 }  // namespace officebot::world

@@ -42,7 +42,7 @@ struct MeshPart {
 };
 
 struct Room {
-  int id = 0;                   ///< the number the paper uses (room 1..4)
+  int id = 0;                   ///< positive; the number the paper uses (1..4 in the built-in office, any ids elsewhere)
   std::string name;
   Rgb colour;                   ///< the room's and its door's colour
   Eigen::AlignedBox2d region;   ///< floor region (axis-aligned), metres
