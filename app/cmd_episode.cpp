@@ -76,8 +76,14 @@ void run_episode_command(const EpisodeArgs& a) {
   Loaded loaded = load_checked(a);
   auto& [office, model, modules, perception_config, perceiver, primitives] = loaded;
   const robot::Pose2 start = parse_pose(a.start, office);
-  if (office.room_index(a.from) < 0) throw CLI::ValidationError("--from", "no room " + std::to_string(a.from) + " in " + a.office);
-  if (office.room_index(a.to) < 0) throw CLI::ValidationError("--to", "no room " + std::to_string(a.to) + " in " + a.office);
+  std::string rooms;  // the office's room ids, for the messages
+  for (const auto& r : office.rooms) rooms += (rooms.empty() ? "" : ", ") + std::to_string(r.id);
+  if (office.room_index(a.from) < 0) {
+    throw CLI::ValidationError("--from", "no room " + std::to_string(a.from) + " in " + a.office + " (its rooms: " + rooms + ")");
+  }
+  if (office.room_index(a.to) < 0) {
+    throw CLI::ValidationError("--to", "no room " + std::to_string(a.to) + " in " + a.office + " (its rooms: " + rooms + ")");
+  }
   if (a.from == a.to) throw CLI::ValidationError("--to", "the destination must differ from the departure room");
   if (sim::object_of_room(office, a.from) < 0) {
     throw CLI::ValidationError("--from", "room " + std::to_string(a.from) + " has no object to fetch");

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "officebot/render/png.hpp"
+#include "support/l_office.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
@@ -129,6 +130,59 @@ TEST(Cli, EpisodeCameraEveryTakesAFrameEveryKthStep) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("--camera-every"), std::string::npos) << bad.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+}
+
+// Any office, not one office: a five-room L-shaped office (tests/support/l_office.hpp). Room 5
+// is accepted (go-to-room's room takes the office's ids); room 9 is refused with the office's
+// rooms; a module file that still caps the room at 4 is refused at assembly, before any step.
+TEST(Cli, EpisodeTakesEveryRoomOfTheOfficeLoaded) {
+  const auto dir = test::scratch("episode_any_office");
+  const std::string office = test::write_l_office(dir, true).string();
+  Outcome r = officebot("episode --office " + office + " --from 5 --to 1 --max-steps 40 --out " + (dir / "five").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json five = nlohmann::json::parse(test::read_file(dir / "five/summary.json"));
+  EXPECT_EQ(five.at("from").get<int>(), 5);
+  EXPECT_EQ(five.at("steps").get<long>(), 40);
+  EXPECT_EQ(five.at("max_steps").get<long>(), 40);
+  EXPECT_FALSE(five.at("max_steps_derived").get<bool>());
+
+  r = officebot("episode --office " + office + " --from 9 --to 1 --out " + (dir / "nine").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no room 9 in " + office + " (its rooms: 1, 2, 3, 4, 5)"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "nine"));
+
+  // The shipped networks with go-to-room's room capped at 4, as the files were before.
+  const auto nets = dir / "capped";
+  std::filesystem::copy(test::asset("networks"), nets);
+  std::string go = test::read_file(nets / "go_to_room.yaml");
+  const std::string domain = "{name: room, domain: rooms,";
+  ASSERT_NE(go.find(domain), std::string::npos);
+  go.replace(go.find(domain), domain.size(), "{name: room, min: 1, max: 4,");
+  test::write_file(nets / "go_to_room.yaml", go);
+  r = officebot("episode --office " + office + " --from 5 --to 1 --modules " + (nets / "paper.yaml").string() + " --out " +
+                (dir / "capped-run").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("go-to-room cannot go to room 5 of L-shaped test office: parameter 'room' of 'go-to-room' must "
+                          "be an integer in [1, 4], got '5'"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "capped-run"));
+}
+
+// --max-steps' default is derived, and the help says so; a delivery run without it records the
+// built-in office's derived cap, 11,500 (docs/episode.md, "The step cap").
+TEST(Cli, EpisodeStepCapIsDerivedByDefault) {
+  Outcome r = officebot("episode --help");
+  ASSERT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("Default: derived"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("12000"), std::string::npos) << r.output;
+  const auto dir = test::scratch("episode_derived_cap");
+  r = officebot("episode --from 2 --to 1 --camera-every 4 --out " + (dir / "run").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(test::read_file(dir / "run/summary.json"));
+  EXPECT_EQ(s.at("max_steps").get<long>(), 11500);
+  EXPECT_TRUE(s.at("max_steps_derived").get<bool>());
+  EXPECT_LE(s.at("steps").get<long>(), 11500);
 }
 
 TEST(Cli, RenderWritesAFrameOfTheAskedSize) {

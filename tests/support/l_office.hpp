@@ -122,8 +122,10 @@ inline void door_part(Obj& o, bool horizontal, double c, double d, bool panel) {
 
 }  // namespace l_office_detail
 
-/// Writes l-office.{obj,mtl,yaml} into `dir` and returns the YAML's path.
-inline std::filesystem::path write_l_office(const std::filesystem::path& dir) {
+/// Writes l-office.{obj,mtl,yaml} into `dir` and returns the YAML's path. With `parcels`, every
+/// room also has a light, a place and a parcel (a 16 x 16 x 20 mm box) at its centre, so that
+/// deliveries can run between any two rooms.
+inline std::filesystem::path write_l_office(const std::filesystem::path& dir, bool parcels = false) {
   using namespace l_office_detail;
   struct RoomSpec {
     int id;
@@ -171,7 +173,16 @@ inline std::filesystem::path write_l_office(const std::filesystem::path& dir) {
     yaml << "  - id: " << k << "\n    name: room " << k << "\n    region: {min: [" << r.x0 << ", " << r.y0 << "], max: ["
          << r.x1 << ", " << r.y1 << "]}\n    floor: [floor_room" << k << "]\n    door: {frame: door" << k
          << "_frame, panel: door" << k << "_panel, open: true}\n";
+    if (parcels) {
+      const double cx = 0.5 * (r.x0 + r.x1), cy = 0.5 * (r.y0 + r.y1);
+      o.node("object" + k, "object");
+      o.box(cx - 0.008, cy - 0.008, 0, cx + 0.008, cy + 0.008, 0.02);
+      yaml << "    light: {id: light" << k << ", position: [" << cx << ", " << cy << ", 0.09]}\n"
+           << "    places: [{id: place" << k << ", position: [" << cx << ", " << cy << "]}]\n"
+           << "    objects: [{id: parcel" << k << ", node: object" << k << ", mass: 0.005}]\n";
+    }
   }
+  if (parcels) mtl << "newmtl object\nKd 0.9 0.5 0.1\n";
   yaml << "starts:\n  - {name: corridor, pose: [0.15, 0.15, 0]}\n";
   write_file(dir / "l-office.obj", o.text());
   write_file(dir / "l-office.mtl", mtl.str());
