@@ -19,6 +19,7 @@
 #include "officebot/lab/spec.hpp"
 #include "officebot/render/png.hpp"
 #include "officebot/sim/start_pose.hpp"
+#include "support/l_office.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 #include "trajectory_figure.hpp"
@@ -250,6 +251,50 @@ void expect_refused(const std::string& params, int line, const std::string& what
     EXPECT_EQ(e.mark().line, line) << e.what();
     EXPECT_NE(e.message().find(what), std::string::npos) << e.what();
   }
+}
+
+// Any office: a delivery experiment on the five-room L-shaped office (tests/support/l_office.hpp)
+// validates with room 5 and a random start; room 9 is refused at its line with the office's rooms;
+// a module set whose go-to-room caps the room at 4 is refused at the 'modules' line; a fixed start
+// in the bounding box's outside square is off the floor.
+TEST(DeliveryKindParams, AnyOfficesRoomsAreTheOfficesOwn) {
+  const auto dir = officebot::test::scratch("lab_kinds_any_office");
+  const std::string office = officebot::test::write_l_office(dir, true).string();
+  const auto plan_text = [&](const std::string& modules, const std::string& params) {
+    return "format: officebot-experiment/1\nname: l\noffice: " + office + "\nrobot: " +
+           officebot::test::asset("robots/khepera2.yaml").string() + "\nmodules: " + modules + "\nkind: delivery\nparams:\n" +
+           params;
+  };
+  const std::string paper = officebot::test::asset("networks/paper.yaml").string();
+  lab::Registry registry;
+  register_lab(registry);
+  const auto refusal = [&](const std::string& modules, const std::string& params) -> std::pair<int, std::string> {
+    const fs::path file = officebot::test::write_file(dir / "l.yaml", plan_text(modules, params));
+    try {
+      (void)lab::load_plan(file, registry);
+    } catch (const LoadError& e) {
+      return {e.mark().line, e.message()};
+    }
+    return {0, "accepted"};
+  };
+  EXPECT_EQ(refusal(paper, "  from: 5\n  to: 3\n  start: random\n  start_area: room-4\n").second, "accepted");
+  const auto nine = refusal(paper, "  from: 9\n  to: 1\n");
+  EXPECT_EQ(nine.first, 8);
+  EXPECT_NE(nine.second.find("no room 9 in L-shaped test office (rooms: 1, 2, 3, 4, 5"), std::string::npos) << nine.second;
+  const auto outside = refusal(paper, "  from: 5\n  to: 1\n  start: [1.2, 1.2, 0]\n");
+  EXPECT_EQ(outside.first, 10);
+  EXPECT_NE(outside.second.find("lies outside the office"), std::string::npos) << outside.second;
+  // The shipped networks with go-to-room's room capped at 4, as the file was before.
+  const auto nets = dir / "capped";
+  fs::copy(officebot::test::asset("networks"), nets);
+  std::string go = officebot::test::read_file(nets / "go_to_room.yaml");
+  const std::string domain = "{name: room, domain: rooms,";
+  ASSERT_NE(go.find(domain), std::string::npos);
+  go.replace(go.find(domain), domain.size(), "{name: room, min: 1, max: 4,");
+  officebot::test::write_file(nets / "go_to_room.yaml", go);
+  const auto capped = refusal((nets / "paper.yaml").string(), "  from: 2\n  to: 1\n");
+  EXPECT_EQ(capped.first, 5);
+  EXPECT_NE(capped.second.find("go-to-room cannot go to room 5 of L-shaped test office"), std::string::npos) << capped.second;
 }
 
 // Line 7 is "params:", so the first parameter is on line 8.
