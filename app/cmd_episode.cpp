@@ -21,9 +21,11 @@
 #include "officebot/render/top_down.hpp"
 #include "officebot/planner/library.hpp"
 #include "officebot/planner/settings.hpp"
+#include "officebot/planner/step_cap.hpp"
 #include "officebot/sim/delivery.hpp"
 #include "officebot/sim/planned.hpp"
 #include "officebot/sim/primitives.hpp"
+#include "officebot/sim/step_cap.hpp"
 
 namespace officebot::app {
 namespace {
@@ -33,7 +35,7 @@ struct EpisodeArgs {
   std::string tasks, planner, library;
   bool no_adjustment = false;
   int from = 0, to = 0;
-  long max_steps = 12000;
+  long max_steps = 0;  // 0: derived (delivery: from the office's size; --tasks: from the tasks' budgets)
   int camera_every = 1;
   std::uint64_t seed = 1;
   std::string video;
@@ -74,8 +76,14 @@ void run_episode_command(const EpisodeArgs& a) {
   Loaded loaded = load_checked(a);
   auto& [office, model, modules, perception_config, perceiver, primitives] = loaded;
   const robot::Pose2 start = parse_pose(a.start, office);
-  if (office.room_index(a.from) < 0) throw CLI::ValidationError("--from", "no room " + std::to_string(a.from) + " in " + a.office);
-  if (office.room_index(a.to) < 0) throw CLI::ValidationError("--to", "no room " + std::to_string(a.to) + " in " + a.office);
+  std::string rooms;  // the office's room ids, for the messages
+  for (const auto& r : office.rooms) rooms += (rooms.empty() ? "" : ", ") + std::to_string(r.id);
+  if (office.room_index(a.from) < 0) {
+    throw CLI::ValidationError("--from", "no room " + std::to_string(a.from) + " in " + a.office + " (its rooms: " + rooms + ")");
+  }
+  if (office.room_index(a.to) < 0) {
+    throw CLI::ValidationError("--to", "no room " + std::to_string(a.to) + " in " + a.office + " (its rooms: " + rooms + ")");
+  }
   if (a.from == a.to) throw CLI::ValidationError("--to", "the destination must differ from the departure room");
   if (sim::object_of_room(office, a.from) < 0) {
     throw CLI::ValidationError("--from", "room " + std::to_string(a.from) + " has no object to fetch");
@@ -99,7 +107,7 @@ void run_episode_command(const EpisodeArgs& a) {
   std::vector<sim::DeliveryObserver*> observers{&trace};
   if (video) observers.push_back(&*video);
   sim::DeliveryConfig config;
-  config.max_steps = a.max_steps;
+  config.max_steps = a.max_steps > 0 ? a.max_steps : sim::delivery_step_cap(office, model, world.config().step);
   config.seed = a.seed;
   config.camera_every = a.camera_every;
   const sim::DeliveryResult result = sim::run_delivery(
@@ -135,7 +143,8 @@ void run_episode_command(const EpisodeArgs& a) {
   summary["to"] = a.to;
   summary["start"] = {start.x, start.y, start.theta};
   summary["steps"] = result.steps;
-  summary["max_steps"] = a.max_steps;
+  summary["max_steps"] = config.max_steps;
+  summary["max_steps_derived"] = a.max_steps == 0;
   summary["camera_every"] = a.camera_every;
   summary["success"] = result.success;
   summary["finished"] = result.finished;
@@ -189,7 +198,7 @@ void run_tasks_command(const EpisodeArgs& a) {
   std::vector<sim::DeliveryObserver*> observers{&trace};
   if (video) observers.push_back(&*video);
   sim::DeliveryConfig config;
-  config.max_steps = a.max_steps;
+  config.max_steps = a.max_steps > 0 ? a.max_steps : planner::task_file_step_cap(tasks, library, settings);
   config.seed = a.seed;
   config.camera_every = a.camera_every;
   const sim::TasksResult result =
@@ -220,7 +229,8 @@ void run_tasks_command(const EpisodeArgs& a) {
   summary["seed"] = a.seed;
   summary["start"] = {start.x, start.y, start.theta};
   summary["steps"] = result.episode.steps;
-  summary["max_steps"] = a.max_steps;
+  summary["max_steps"] = config.max_steps;
+  summary["max_steps_derived"] = a.max_steps == 0;
   summary["camera_every"] = a.camera_every;
   summary["success"] = result.episode.success;
   summary["finished"] = result.episode.finished;
@@ -267,7 +277,11 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--start", args->start, "Start pose: x,y,heading (m, m, degrees) or a start pose name (corridor, room-k, ...)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of every random stream (sensor noise)")->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
-  cmd->add_option("--max-steps", args->max_steps, "Step cap (32 ms each)")->check(CLI::Range(1L, 100000000L))->capture_default_str();
+  cmd->add_option("--max-steps", args->max_steps,
+                  "Step cap (32 ms each). Default: derived. One delivery: 5 crossings of the office's floor (its width + "
+                  "height) at cruise speed, a quarter of the robot's top speed (11,500 for the built-in office); --tasks: "
+                  "the planner's sub-goal budgets summed over the sub-goals of every task (docs/episode.md, \"The step cap\")")
+      ->check(CLI::Range(1L, 100000000L));
   cmd->add_option("--camera-every", args->camera_every,
                   "A camera frame (and door detection) every K-th step; between frames perception reads the last frame's "
                   "findings (the paper's experiments use 4: docs/performance.md, \"The camera rate\")")

@@ -1,5 +1,5 @@
 officebot_add_test(officebot_world_test
-  SOURCES office_test.cpp world_test.cpp
+  SOURCES office_test.cpp world_test.cpp floor_test.cpp
   LIBS officebot::world)
 target_include_directories(officebot_world_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Generated offices (engine/world/src/generate.cpp), checked in the Bullet world with the sim's

@@ -173,8 +173,8 @@ TEST(GeneratedOffice, StartsAreFreeAndDoorwaysClearInTheBulletWorld) {
     // A start in every dead end of the corridor (one per leg at least).
     EXPECT_GE(in_corridor, static_cast<int>(layout.corridor.size()) + 1);
     // Random corridor starts stay in the corridor's legs, never in the rooms between them.
-    const auto legs = sim::area_rectangles(office, sim::StartArea::parse("corridor"));
-    EXPECT_EQ(legs.size(), layout.corridor.size());
+    const world::FloorArea corridor_floor = sim::area_floor(office, sim::StartArea::parse("corridor"));
+    for (const auto& leg : layout.corridor) EXPECT_TRUE(corridor_floor.contains(leg.center()));
     Rng rng(9);
     for (int i = 0; i < 20; ++i) {
       const robot::Pose2 p = sim::random_free_pose(world, office, rng, sim::StartArea::parse("corridor"), free);
