@@ -32,6 +32,11 @@ pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)   # lighter than assim
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)   # videoio: app/episode_video.cpp
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Boost.Graph's A* (engine/world's path oracle); header-only, Debian's libboost-graph-dev.
+find_package(Boost 1.74 REQUIRED)
+if(NOT EXISTS "${Boost_INCLUDE_DIRS}/boost/graph/astar_search.hpp")
+  message(FATAL_ERROR "Boost.Graph's headers are missing (boost/graph/astar_search.hpp): install libboost-graph-dev")
+endif()
 
 # Bullet as an imported target, so that its include path and libraries travel together.
 add_library(officebot_bullet INTERFACE)

@@ -1,7 +1,10 @@
-# officebot::world — the office model (assimp meshes + YAML semantics) and its Bullet world.
-add_library(officebot_world src/office.cpp src/world.cpp)
+# officebot::world — the office model (assimp meshes + YAML semantics), its Bullet world and the
+# path oracle (the shortest collision-free path, from the model).
+add_library(officebot_world src/office.cpp src/world.cpp src/oracle.cpp)
 add_library(officebot::world ALIAS officebot_world)
 target_include_directories(officebot_world PUBLIC include)
 target_link_libraries(officebot_world
   PUBLIC officebot::core Eigen3::Eigen
-  PRIVATE officebot::bullet PkgConfig::ASSIMP officebot_options)
+  PRIVATE officebot::bullet PkgConfig::ASSIMP opencv_core opencv_imgproc Boost::headers officebot_options)
+# The path oracle: OpenCV's distance transform and Boost.Graph's A* (oracle.cpp only).
+target_include_directories(officebot_world SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -36,3 +36,9 @@ officebot_add_test(officebot_faults_test
   SOURCES faults_test.cpp
   LIBS officebot::sim officebot::render officebot::lab)
 target_include_directories(officebot_faults_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The delivery yardstick (engine/sim/src/yardstick.cpp): the path oracle on the shipped office.
+officebot_add_test(officebot_yardstick_test
+  SOURCES yardstick_test.cpp
+  LIBS officebot::sim)
+target_include_directories(officebot_yardstick_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
