@@ -24,6 +24,8 @@
 #include "officebot/sim/delivery.hpp"
 #include "officebot/sim/planned.hpp"
 #include "officebot/sim/primitives.hpp"
+#include "officebot/sim/yardstick.hpp"
+#include "officebot/world/oracle.hpp"
 
 namespace officebot::app {
 namespace {
@@ -70,6 +72,27 @@ Loaded load_checked(const EpisodeArgs& a) try {
   throw CLI::ValidationError("--modules", e.what());
 }
 
+// summary.json's "oracle": the shortest collision-free path's length and steps, and the driven
+// length and steps over them (null where the oracle found no path).
+nlohmann::ordered_json oracle_summary(const sim::DeliveryYardstick& y, const world::OracleConfig& c,
+                                      const sim::DeliveryResult& r) {
+  const auto number = [&](double v) { return y.reachable && std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; };
+  nlohmann::ordered_json o;
+  o["reachable"] = y.reachable;
+  if (!y.reachable) o["why"] = y.why;
+  o["length_m"] = number(y.length_m);
+  o["fetch_m"] = number(y.fetch_m);
+  o["deliver_m"] = number(y.deliver_m);
+  o["steps"] = number(y.steps);
+  o["cruise_speed_m_s"] = y.cruise_speed;
+  o["path_ratio"] = number(sim::ratio(r.path_length, y.length_m));
+  o["steps_ratio"] = number(sim::ratio(static_cast<double>(r.steps), y.steps));
+  o["snapped_m"] = y.snapped_m;
+  o["cell_m"] = c.cell;
+  o["clearance_m"] = c.radius + c.margin;
+  return o;
+}
+
 void run_episode_command(const EpisodeArgs& a) {
   Loaded loaded = load_checked(a);
   auto& [office, model, modules, perception_config, perceiver, primitives] = loaded;
@@ -88,6 +111,12 @@ void run_episode_command(const EpisodeArgs& a) {
 
   world::World world(office);
   robot::Robot robot(model, world, start);
+  // The yardstick (docs/experiments.md, "The path oracle"), from the doors as they stand at the start.
+  std::vector<bool> doors;
+  for (std::size_t d = 0; d < office.doors.size(); ++d) doors.push_back(world.door_open(static_cast<int>(d)));
+  const world::Oracle oracle(office, sim::oracle_config(model, doors));
+  const sim::DeliveryYardstick yardstick = sim::delivery_yardstick(
+      oracle, office, {start.x, start.y}, a.from, a.to, sim::cruise_speed(modules, model), world.config().step);
   std::optional<EpisodeVideo> video = open_video(a, world, model, "delivery " + task + ", seed " + std::to_string(a.seed));
   const std::filesystem::path out = a.out;
   prepare_out_dir(out);
@@ -150,6 +179,7 @@ void run_episode_command(const EpisodeArgs& a) {
   summary["step_length_s"] = world.config().step;
   summary["simulated_time_s"] = world.time();
   summary["path_length_m"] = result.path_length;
+  summary["oracle"] = oracle_summary(yardstick, oracle.config(), result);
   summary["final_pose"] = {result.final_pose.x, result.final_pose.y, result.final_pose.theta};
   write_atomically(out / "summary.json", summary.dump(2) + "\n");
   std::printf("delivery %s: %s in %ld steps (%.1f s simulated, %.2f m); wrote %s/{trace.csv,trajectory.png,summary.json}\n",

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "episode_setup.hpp"
 #include "episode_video.hpp"
@@ -26,6 +27,8 @@
 #include "officebot/sim/faults.hpp"
 #include "officebot/sim/planned.hpp"
 #include "officebot/sim/start_pose.hpp"
+#include "officebot/sim/yardstick.hpp"
+#include "officebot/world/oracle.hpp"
 
 namespace officebot::app {
 namespace {
@@ -120,6 +123,13 @@ class SimContext final : public lab::WorkerContext {
   const planner::TaskFile& tasks(const fs::path& p) {
     return get(tasks_, p, [&] { return planner::TaskFile::load(p); });
   }
+  // The path oracle of an office and robot with these doors open, built once (~0.2 s) and then
+  // shared by every trial of this worker that starts with the same doors.
+  const world::Oracle& oracle(const EpisodeFiles& f, const Loaded& l, const std::vector<bool>& doors) {
+    auto& slot = oracles_[{f.office.string(), f.robot.string(), doors}];
+    if (!slot) slot = std::make_unique<world::Oracle>(l.office, sim::oracle_config(l.model, doors));
+    return *slot;
+  }
 
  private:
   template <class T, class F>
@@ -132,6 +142,7 @@ class SimContext final : public lab::WorkerContext {
   std::map<fs::path, planner::PlannerSettings> settings_;
   std::map<fs::path, planner::BehaviourLibrary> libraries_;
   std::map<fs::path, planner::TaskFile> tasks_;
+  std::map<std::tuple<std::string, std::string, std::vector<bool>>, std::unique_ptr<world::Oracle>> oracles_;
 };
 
 // --- load-time checks -------------------------------------------------------------------------
@@ -515,6 +526,17 @@ class VideoFile {
   std::optional<EpisodeVideo> video_;
 };
 
+// The path oracle's yardstick beside what the robot drove (docs/experiments.md, "The path
+// oracle"): null where the oracle found no path (a door closed at the start).
+void oracle_metrics(const sim::DeliveryYardstick& y, const sim::DeliveryResult& r, json& m) {
+  const auto number = [&](double v) { return y.reachable && std::isfinite(v) ? json(v) : json(nullptr); };
+  m["oracle_reachable"] = y.reachable;
+  m["oracle_length_m"] = number(y.length_m);
+  m["oracle_steps"] = number(y.steps);
+  m["path_ratio"] = number(sim::ratio(r.path_length, y.length_m));
+  m["steps_ratio"] = number(sim::ratio(static_cast<double>(r.steps), y.steps));
+}
+
 std::string module_of(const std::string& label) { return label.substr(0, label.find(' ')); }
 
 // module_sequence [[step, label], ...] and the timeline's segments [[start, end, lane, label], ...]:
@@ -606,7 +628,8 @@ class DeliveryKind final : public lab::TrialKind {
   lab::TrialResult run(const lab::Trial& t, lab::WorkerContext* context) const override {
     auto& ctx = dynamic_cast<SimContext&>(*context);
     const json& p = t.params;
-    SimContext::Setup& s = ctx.setup(files_of(t.experiment, p));
+    const EpisodeFiles files = files_of(t.experiment, p);
+    SimContext::Setup& s = ctx.setup(files);
     Loaded& l = s.loaded;
     const Rng rng(t.seed);
 
@@ -640,6 +663,13 @@ class DeliveryKind final : public lab::TrialKind {
     config.camera_every = p.value("camera_every", 1);
     faults.configure(config);
 
+    // The yardstick, from the doors as they stand at the start.
+    std::vector<bool> doors;
+    for (std::size_t d = 0; d < l.office.doors.size(); ++d) doors.push_back(world.door_open(static_cast<int>(d)));
+    const sim::DeliveryYardstick yardstick = sim::delivery_yardstick(
+        ctx.oracle(files, l, doors), l.office, {start.x, start.y}, from, to, sim::cruise_speed(l.modules, l.model),
+        world.config().step);
+
     lab::TrialResult out;
     TraceFile trace(t.run_dir / "trace.csv", p.value("trace", false));
     VideoFile video(p, t, world, l.model,
@@ -665,6 +695,7 @@ class DeliveryKind final : public lab::TrialKind {
     m["start"] = pose_json(start);
     m["start_room"] = l.office.room_at({start.x, start.y});
     m["path_length"] = r.path_length;
+    oracle_metrics(yardstick, r, m);
     m["selection_work"] = work_per_step(r);
     m["object_distance"] = r.object_distance;
     json segments = json::array();

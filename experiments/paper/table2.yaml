@@ -49,6 +49,19 @@ tables:
     title: "Table 2: deliveries that succeeded within 12,000 steps, per set"
     type: outcomes
     metric: success
+  # Over the path oracle (docs/experiments.md, "The path oracle"): each run's driven length and
+  # steps over the shortest collision-free path's from its start through both places, at the
+  # robot's cruise speed (0.045 m/s). Failed runs count too (their ratios up to the cap).
+  - id: table2-path-ratio
+    title: "Table 2 over the oracle: driven path length / shortest collision-free path length"
+    type: summary
+    metric: path_ratio
+    decimals: 3
+  - id: table2-steps-ratio
+    title: "Table 2 over the oracle: steps / the oracle's steps at the cruise speed"
+    type: summary
+    metric: steps_ratio
+    decimals: 3
 paper:
   table2:
     seed-2012: {min: 804, mean: 1930, max: 5370}

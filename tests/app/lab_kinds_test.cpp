@@ -19,6 +19,7 @@
 #include "officebot/lab/spec.hpp"
 #include "officebot/render/png.hpp"
 #include "officebot/sim/start_pose.hpp"
+#include "officebot/sim/yardstick.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 #include "trajectory_figure.hpp"
@@ -140,6 +141,36 @@ TEST_F(DeliveryKind, ACappedDeliveryReportsTheCapTheModulesAndThePath) {
   // Trial 1 has its own seed (its sensor noise), yet in 600 steps of corridor travel the noise
   // changes no decision: both paths are the same.
   EXPECT_NE(trial(results(), "corridor", 0).at("seed"), trial(results(), "corridor", 1).at("seed"));
+}
+
+// The path oracle's yardstick in every delivery's metrics: the same length the engine computes for
+// the trial's start and rooms, its steps at 0.045 m/s x 32 ms, and the ratios from the result's own
+// driven length and steps (a failed, capped delivery gets them too).
+TEST_F(DeliveryKind, EveryDeliveryReportsTheOracleAndItsRatios) {
+  const robot::RobotModel khepera = robot::load_robot(officebot::test::asset("robots/khepera2.yaml"));
+  const world::Oracle oracle(office(), sim::oracle_config(khepera));
+  for (const char* variant : {"corridor", "random", "monolithic"}) {
+    for (int i = 0; i < 2; ++i) {
+      const json& m = trial(results(), variant, i).at("metrics");
+      ASSERT_TRUE(m.at("oracle_reachable").get<bool>()) << variant << " " << i;
+      const Eigen::Vector2d start(m.at("start")[0].get<double>(), m.at("start")[1].get<double>());
+      const sim::DeliveryYardstick y =
+          sim::delivery_yardstick(oracle, office(), start, m.at("from").get<int>(), m.at("to").get<int>(), 0.045, 0.032);
+      const double length = m.at("oracle_length_m").get<double>(), steps = m.at("oracle_steps").get<double>();
+      EXPECT_NEAR(length, y.length_m, 1e-9) << variant << " " << i;
+      EXPECT_NEAR(steps, length / (0.045 * 0.032), 1e-6);
+      EXPECT_NEAR(m.at("path_ratio").get<double>(), m.at("path_length").get<double>() / length, 1e-12);
+      EXPECT_NEAR(m.at("steps_ratio").get<double>(), m.at("steps").get<double>() / steps, 1e-12);
+      EXPECT_GT(length, 0.5);  // every pair's shortest delivery is longer than 1.7 m from the corridor start
+    }
+  }
+  // 2 -> 1 from the corridor start: 3.02 m (tests/sim/yardstick_test.cpp), 2,097 steps; the capped
+  // run drove far less than that in its 600 steps.
+  const json& m = trial(results(), "corridor", 0).at("metrics");
+  EXPECT_NEAR(m.at("oracle_length_m").get<double>(), 3.02, 0.01);
+  EXPECT_NEAR(m.at("oracle_steps").get<double>(), 2097, 10);
+  EXPECT_LT(m.at("path_ratio").get<double>(), 1.0);
+  EXPECT_NEAR(m.at("steps_ratio").get<double>(), 600 / m.at("oracle_steps").get<double>(), 1e-12);
 }
 
 TEST_F(DeliveryKind, TheMonolithicNetworkDrivesTheEpisodeWithOneFlatNetwork) {

@@ -23,7 +23,9 @@ struct TextTable {
   std::string note;
 };
 
-std::string ci(const json& lo, const json& hi) { return "[" + format_number(lo) + ", " + format_number(hi) + "]"; }
+std::string ci(const json& lo, const json& hi, int decimals = 1) {
+  return "[" + format_number(lo, decimals) + ", " + format_number(hi, decimals) + "]";
+}
 
 std::string diff_text(const json& d, const json& pct) {
   if (!d.is_number()) return "";
@@ -68,9 +70,11 @@ std::vector<TextTable> text_tables(const json& t) {
     out.push_back(std::move(b));
   } else if (type == "summary") {
     TextTable a{t.at("title").get<std::string>(),
-                {"variant", "n", "min", "mean", conf, "max", "sd", "paper min / mean / max", "ours - paper (min / mean / max)"},
+                {"variant", "n", "min", "mean", conf, "median", "90th pct", "max", "sd", "paper min / mean / max",
+                 "ours - paper (min / mean / max)"},
                 {},
-                "min, mean and max of " + metric + " over the trials; " + conf + " of the mean by Student's t."};
+                "min, mean, median, 90th percentile (linear interpolation) and max of " + metric + " over the trials; " +
+                    conf + " of the mean by Student's t."};
     for (const auto& r : t.at("rows")) {
       std::string paper, diff;
       if (r.at("paper").is_object()) {
@@ -80,9 +84,12 @@ std::vector<TextTable> text_tables(const json& t) {
         diff = format_number(r.at("difference_min")) + " / " + format_number(r.at("difference_mean")) + " / " +
                format_number(r.at("difference_max"));
       }
-      a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>()), format_number(r.at("min")),
-                        format_number(r.at("mean")), ci(r.at("ci_low"), r.at("ci_high")), format_number(r.at("max")),
-                        format_number(r.at("sd")), paper, diff});
+      const int digits = t.value("decimals", 1);  // the table's `decimals`: ratios want 3
+      a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>()),
+                        format_number(r.at("min"), digits), format_number(r.at("mean"), digits),
+                        ci(r.at("ci_low"), r.at("ci_high"), digits), format_number(r.value("median", json()), digits),
+                        format_number(r.value("p90", json()), digits), format_number(r.at("max"), digits),
+                        format_number(r.at("sd"), digits), paper, diff});
     }
     out.push_back(std::move(a));
   } else if (type == "spread") {

@@ -282,7 +282,8 @@ struct Loader {
     if (root["tables"]) {
       doc.expect_sequence(root["tables"], "tables: a list of tables");
       for (const auto& t : root["tables"]) {
-        doc.expect_map(t, {"id", "title", "type", "metric", "variants", "baseline", "treatment", "paired", "confidence"});
+        doc.expect_map(t, {"id", "title", "type", "metric", "variants", "baseline", "treatment", "paired", "confidence",
+                           "decimals"});
         TableSpec s;
         s.id = doc.string(t, "id");
         if (!is_safe_name(s.id)) doc.fail(t["id"], "table id '" + s.id + "': " + kNameRule);
@@ -316,6 +317,10 @@ struct Loader {
         }
         s.paired = doc.boolean_or(t, "paired", true);
         s.confidence = doc.number_in_or(t, "confidence", 0.5, 0.999, 0.95);
+        s.decimals = static_cast<int>(doc.number_in_or(t, "decimals", 0, 6, 1));
+        if (t["decimals"] && s.decimals != doc.number_in_or(t, "decimals", 0, 6, 1)) {
+          doc.fail(t["decimals"], "decimals: expected an integer in 0..6");
+        }
         e.tables.push_back(std::move(s));
       }
     }

@@ -91,17 +91,29 @@ double student_t_quantile(double p, double df) {
   return 0.5 * (lo + hi);
 }
 
+double quantile(std::span<const double> x, double p) {
+  if (x.empty()) return kNaN;
+  std::vector<double> sorted(x.begin(), x.end());
+  std::sort(sorted.begin(), sorted.end());
+  const double h = (static_cast<double>(sorted.size()) - 1) * std::clamp(p, 0.0, 1.0);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
 Summary summarize(std::span<const double> x, double confidence) {
   Summary s;
   s.n = x.size();
   s.confidence = confidence;
   if (x.empty()) {
-    s.mean = s.sd = s.min = s.max = s.ci_low = s.ci_high = kNaN;
+    s.mean = s.sd = s.min = s.median = s.p90 = s.max = s.ci_low = s.ci_high = kNaN;
     return s;
   }
   s.mean = mean_of(x);
   s.min = *std::min_element(x.begin(), x.end());
   s.max = *std::max_element(x.begin(), x.end());
+  s.median = quantile(x, 0.5);
+  s.p90 = quantile(x, 0.9);
   if (x.size() < 2) {
     s.sd = s.ci_low = s.ci_high = kNaN;
     return s;

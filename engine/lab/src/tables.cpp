@@ -22,8 +22,11 @@ std::vector<const json*> trials_of(const std::vector<json>& trials, const std::s
 }
 
 json summary_row(const std::string& variant, const Summary& s) {
-  return {{"variant", variant}, {"n", s.n},          {"mean", num(s.mean)}, {"sd", num(s.sd)},
-          {"ci_low", num(s.ci_low)}, {"ci_high", num(s.ci_high)}, {"min", num(s.min)}, {"max", num(s.max)}};
+  return {{"variant", variant},       {"n", s.n},
+          {"mean", num(s.mean)},       {"sd", num(s.sd)},
+          {"ci_low", num(s.ci_low)},   {"ci_high", num(s.ci_high)},
+          {"min", num(s.min)},         {"median", num(s.median)},
+          {"p90", num(s.p90)},         {"max", num(s.max)}};
 }
 
 json compare_table(const TableSpec& t, const std::vector<const json*>& trials) {
@@ -211,6 +214,7 @@ json compute_tables(const Plan& plan, const std::vector<json>& trials) {
       table["experiment"] = e.name;
       table["metric"] = t.metric;
       table["confidence"] = t.confidence;
+      if (t.decimals != 1) table["decimals"] = t.decimals;
       out.push_back(std::move(table));
     }
   }

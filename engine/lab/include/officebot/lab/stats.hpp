@@ -15,13 +15,21 @@ namespace officebot::lab {
 /// The p-quantile of Student's t (0 < p < 1), e.g. student_t_quantile(0.975, 9) = 2.2622.
 [[nodiscard]] double student_t_quantile(double p, double df);
 
-/// n, mean, sample sd (n - 1), min, max and the two-sided CI of the mean by Student's t.
-/// With n < 2 the sd and the interval are NaN; with n = 0 everything but n is NaN.
+/// The p-quantile (0 <= p <= 1) by linear interpolation between order statistics (Hyndman & Fan
+/// type 7, R's and NumPy's default): x sorted, h = (n - 1) p, x[floor h] + (h - floor h) (x[floor h + 1] - x[floor h]).
+/// quantile({1, 2, 3, 4}, 0.9) = 3.7. NaN for no values.
+[[nodiscard]] double quantile(std::span<const double> x, double p);
+
+/// n, mean, sample sd (n - 1), min, median, 90th percentile (quantile()), max and the two-sided CI
+/// of the mean by Student's t. With n < 2 the sd and the interval are NaN; with n = 0 everything
+/// but n is NaN.
 struct Summary {
   std::size_t n = 0;
   double mean = 0;
   double sd = 0;
   double min = 0;
+  double median = 0;
+  double p90 = 0;
   double max = 0;
   /// mean -/+ t_{(1+c)/2, n-1} sd / sqrt(n)
   double ci_low = 0;
