@@ -17,8 +17,9 @@ endfunction()
 # One run reports everything (docs/performance.md):
 #  - render_bench.cpp: camera frames at three sizes beside a bare OSMesa draw of the same meshes,
 #    the top-down figure; prints the camera / bare ratios at the end (and holds main());
-#  - bench_physics.cpp: Bullet steps, the 16 sensor rays, asset loading.
-officebot_add_bench(officebot_bench SOURCES render_bench.cpp bench_physics.cpp LIBS officebot::render officebot::robot)
+#  - bench_physics.cpp: Bullet steps, the 16 sensor rays, asset loading;
+#  - bench_oracle.cpp: the path oracle: its grid at 5 and 10 mm, one delivery query.
+officebot_add_bench(officebot_bench SOURCES render_bench.cpp bench_physics.cpp bench_oracle.cpp LIBS officebot::render officebot::robot)
 
 # video_bench.cpp: one --video frame per codec, with and without the top-down background
 # rendered again, and a step between frames (docs/episode.md, "The video").

@@ -54,6 +54,20 @@ TEST(Stats, ConfidenceIntervalOfTheTextbookExample) {
   EXPECT_NEAR(s.ci_high, 6.787487, 1e-6);
 }
 
+// Quantiles by linear interpolation (type 7): {2, 4, 4, 4, 5, 5, 7, 9} sorted; median: h = 7 x 0.5 =
+// 3.5 -> 4 + 0.5 (5 - 4) = 4.5; 90th: h = 6.3 -> 7 + 0.3 (9 - 7) = 7.6. {1, 2, 3, 4}: h = 2.7 -> 3.7.
+TEST(Stats, MedianAndNinetiethPercentileInterpolateBetweenOrderStatistics) {
+  const std::vector<double> x{9, 2, 4, 5, 4, 7, 4, 5};  // unsorted on purpose
+  const Summary s = summarize(x);
+  EXPECT_DOUBLE_EQ(s.median, 4.5);
+  EXPECT_DOUBLE_EQ(s.p90, 7.6);
+  EXPECT_DOUBLE_EQ(quantile(std::vector<double>{1, 2, 3, 4}, 0.9), 3.7);
+  EXPECT_DOUBLE_EQ(quantile(std::vector<double>{1, 2, 3, 4}, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(quantile(std::vector<double>{1, 2, 3, 4}, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(summarize(std::vector<double>{3}).p90, 3.0);
+  EXPECT_TRUE(std::isnan(summarize(std::vector<double>{}).median));
+}
+
 TEST(Stats, TooFewValuesGiveNoInterval) {
   const Summary one = summarize(std::vector<double>{3});
   EXPECT_DOUBLE_EQ(one.mean, 3.0);

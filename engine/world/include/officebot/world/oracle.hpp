@@ -3,8 +3,9 @@
 /// computed from the office model (never seen by the robot). It is the yardstick that turns
 /// "the robot took a short path" into a number (docs/experiments.md, "The path oracle").
 ///
-/// Build once per office, robot size and door state (about 0.1-0.3 s for the built-in office at
-/// 5 mm cells); the Oracle is then const, and queries on it may run from any number of threads.
+/// Build once per office, robot size and door state (about 10 ms for the built-in office at 5 mm
+/// cells); the Oracle is then const, and queries on it may run from any number of threads (one
+/// delivery's query, two legs, about 5-9 ms).
 ///
 /// How (the reasons are in docs/experiments.md):
 /// - a grid of square cells over the office's floor plane; a cell is *floor* when its centre lies on
@@ -13,13 +14,16 @@
 ///   non-floor parts, door frames and the panels of closed doors, clipped to the slab
 ///   [floor + bottom, floor + height] and projected; every cell such a footprint touches is marked
 ///   (lamps and objects are not obstacles);
-/// - clearance: cv::distanceTransform from the obstacle and off-floor cells, less half a cell
-///   diagonal (so that it never overstates); a cell is *free* when its clearance is at least
-///   radius + margin;
+/// - clearance: cv::distanceTransform from the marked cells bounds each cell centre's distance to
+///   the obstacles within half a cell diagonal; where that decides nothing (the bound straddles
+///   radius + margin) the exact distance to the nearby footprints is taken. A cell is *free* when
+///   its clearance is at least radius + margin (and it is that far from the floor's edge, by the
+///   distance transform's bound);
 /// - search: Boost.Graph's astar_search on the free cells, 8-connected, with the octile distance
 ///   as the (admissible, consistent) heuristic; the cell path is then shortened by line of sight
-///   over free cells (string pulling). Every point of the returned polyline lies in a free cell,
-///   so it keeps at least radius + margin - cell/sqrt(2) from every obstacle.
+///   over free cells (string pulling) and made taut over the free region's reflex corners near it.
+///   Every point of the returned polyline lies in a free cell, so it keeps at least
+///   radius + margin - cell/sqrt(2) from every obstacle.
 #include <cstdint>
 #include <initializer_list>
 #include <memory>
@@ -92,8 +96,9 @@ class Oracle {
 
   /// True when the point lies in a free cell (the robot's centre may be there).
   [[nodiscard]] bool is_free(const Eigen::Vector2d& p) const;
-  /// The cell's clearance, metres: a lower bound on the distance from the point's cell centre to the
-  /// nearest obstacle or floor edge (0 off the floor or outside the grid).
+  /// The cell's clearance, metres: the distance from the point's cell centre to the nearest
+  /// obstacle or floor edge, exact within a cell of radius + margin, else a lower bound within half
+  /// a cell diagonal (0 off the floor, in a marked cell or outside the grid).
   [[nodiscard]] double clearance(const Eigen::Vector2d& p) const;
   /// True when every cell the segment crosses is free.
   [[nodiscard]] bool segment_free(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
