@@ -317,10 +317,10 @@ struct Loader {
         }
         s.paired = doc.boolean_or(t, "paired", true);
         s.confidence = doc.number_in_or(t, "confidence", 0.5, 0.999, 0.95);
-        s.decimals = static_cast<int>(doc.number_in_or(t, "decimals", 0, 6, 1));
-        if (t["decimals"] && s.decimals != doc.number_in_or(t, "decimals", 0, 6, 1)) {
-          doc.fail(t["decimals"], "decimals: expected an integer in 0..6");
-        }
+        const double decimals = doc.number_in_or(t, "decimals", 0, 6, 1);
+        if (decimals != std::floor(decimals)) doc.fail(t["decimals"], "decimals: expected an integer in 0..6");
+        if (t["decimals"] && s.type != "summary") doc.fail(t["decimals"], "'decimals' is for summary tables only");
+        s.decimals = static_cast<int>(decimals);
         e.tables.push_back(std::move(s));
       }
     }
@@ -519,6 +519,7 @@ json Plan::to_json() const {
       x["tables"].push_back({{"id", t.id}, {"title", t.title}, {"type", t.type}, {"metric", t.metric},
                              {"variants", t.variants}, {"baseline", t.baseline}, {"treatment", t.treatment},
                              {"paired", t.paired}, {"confidence", t.confidence}, {"paper", t.paper}});
+      if (t.decimals != 1) x["tables"].back()["decimals"] = t.decimals;  // absent: plans as they were
     }
     x["figures"] = json::array();
     for (const auto& f : e.figures) {
@@ -561,6 +562,7 @@ Plan Plan::from_json(const json& j) {
       s.treatment = t.value("treatment", "");
       s.paired = t.value("paired", true);
       s.confidence = t.value("confidence", 0.95);
+      s.decimals = t.value("decimals", 1);
       s.paper = t.value("paper", json());
       e.tables.push_back(std::move(s));
     }

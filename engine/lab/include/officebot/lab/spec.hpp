@@ -46,7 +46,7 @@ struct TableSpec {
   std::string treatment;
   bool paired = true;
   double confidence = 0.95;
-  /// Digits after the point in the report's cells (1; ratios such as path_ratio want 3).
+  /// summary only: digits after the point in the report's cells (1; ratios such as path_ratio want 3).
   int decimals = 1;
   /// The paper's numbers for this table (from the file's `paper.<id>`), or null.
   nlohmann::json paper;
