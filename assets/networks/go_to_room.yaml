@@ -29,13 +29,13 @@ behaviours:
     doc: Drive at the door, keeping it centred.
     preconditions: [door-seen, door-centred]
     add: [door-near]
-    action: {primitive: approach_bearing, target: door, speed: 5, gain: 6}
+    action: {primitive: approach_bearing, target: door, speed: 5, gain: 6, centre: 150}
   - name: pass-door
     doc: Go straight through the doorway.
     preconditions: [door-near, door-centred]
     add: [door-passed, in-room]
     delete: [in-corridor]
-    action: {primitive: forward, speed: 5}
+    action: {primitive: forward, speed: 5, centre: 150}
   - name: enter-room
     doc: Move on into the room, clear of the doorway.
     preconditions: [in-room]

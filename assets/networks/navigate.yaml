@@ -20,7 +20,7 @@ behaviours:
     preconditions: [in-other-room]
     add: [in-corridor]
     delete: [in-other-room]
-    action: {primitive: approach_bearing, target: exit, speed: 4, gain: 6}
+    action: {primitive: approach_bearing, target: exit, speed: 4, gain: 6, centre: 150}
   - name: follow-right-wall
     doc: Travel the corridor along its right wall.
     preconditions: [in-corridor, wall-right]

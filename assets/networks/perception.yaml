@@ -35,6 +35,8 @@ propositions:
   door_lateral: 0.04        # m off the door's normal line (after the stand-off point): approach the stand-off point again
   door_pass_distance: 0.30  # m of odometry the passage (door-near, door-centred) stays latched
   door_memory: 0.6          # m travelled after which an unseen door estimate is dropped
+  door_miss_frames: 6       # fresh frames that miss a door estimated within reach and in view: the estimate is dropped
+  door_bearing_gate: 0.3    # rad: a door seen whole this far off its estimate's bearing for door_miss_frames frames is estimated anew
   door_closed_width: 0.30   # black blob this wide, and
   door_closed_bearing: 0.35 # this centred (rad), faced from the corridor: door-closed
   door_closed_search: 1.2   # m searched in the corridor without the wanted colour before a black door counts as the wanted one

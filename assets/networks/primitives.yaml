@@ -13,6 +13,7 @@ primitives:
     doc: Both wheels at the same speed (straight ahead; negative speed backs up).
     parameters:
       - {name: speed, unit: rad/s, min: -10, max: 10, default: 5, doc: wheel speed}
+      - {name: centre, unit: rad/s per m, min: 0, max: 2000, default: 0, doc: "while a doorway's passage is latched: steer towards the middle between the posts the side IR sensors see, this many rad/s per metre off it (0: off)"}
 
   - name: turn
     doc: Spin on the spot (left wheel at -speed, right wheel at +speed), optionally while creeping forward or back.
@@ -43,6 +44,7 @@ primitives:
       - {name: target, values: [door, object, light, exit, open], default: door, doc: "whose bearing to steer to (exit: the door of the room the robot is in; open: away from what the IR sees, while stuck)"}
       - {name: speed, unit: rad/s, min: 0, max: 10, default: 4, doc: mean wheel speed}
       - {name: gain, unit: rad/s per rad, min: 0, max: 100, default: 6, doc: wheel speed difference per radian of bearing error}
+      - {name: centre, unit: rad/s per m, min: 0, max: 2000, default: 0, doc: "while a doorway's passage is latched: steer towards the middle between the posts the side IR sensors see, this many rad/s per metre off it (0: off)"}
 
   - name: follow_light
     doc: >-

@@ -66,7 +66,7 @@ TEST(Arbitration, TheActiveTaskModuleActsWhenThePathIsClear) {
   EXPECT_EQ(*d.rule, 2u);
   EXPECT_EQ(d.why, "the active task module acts");
   EXPECT_EQ(set.vocabulary().primitives[d.action->primitive].name, "approach_bearing");
-  EXPECT_EQ(d.action->parameters, (std::vector<double>{0.0, 0.0, 6.0}));  // target door, speed 0, gain 6
+  EXPECT_EQ(d.action->parameters, (std::vector<double>{0.0, 0.0, 6.0, 0.0}));  // target door, speed 0, gain 6, no centring
   EXPECT_EQ(set.bindings()[0], (Binding{"room", "2"}));
 }
 

@@ -200,6 +200,39 @@ TEST(Perceiver, TheWantedDoorIsTriangulatedAndApproachedFromInFront) {
   EXPECT_FALSE(r.is(p, "door-near"));
 }
 
+// Issue 15: a door estimate the camera should see (within reach, straight ahead) but does not see
+// for door_miss_frames fresh frames is dropped, so that a wrong estimate cannot hold the robot
+// turning at nothing; while the door stays in view the estimate is kept.
+TEST(Perceiver, AnEstimateTheCameraNoLongerSeesWhereItShouldIsDropped) {
+  Rig& r = rig();
+  for (const bool shown : {true, false}) {
+    Perceiver p(*r.vocab, r.khepera, r.config);
+    p.set_target({Target::Kind::GoToRoom, 2, false});
+    for (int i = 0; i <= 100; ++i) {
+      const robot::Pose2 pose{0.40 + 0.005 * i, 0.60, 0.0};
+      SensorInput in = quiet();
+      const Findings f = r.look(pose);
+      in.findings = &f;
+      in.odometry = pose;
+      p.update(in);
+    }
+    ASSERT_TRUE(p.percept().door_at) << shown;
+    // Facing the estimate from 0.2 m: the frame shows the door, or (occluded) shows nothing.
+    const Eigen::Vector2d at = *p.percept().door_at;
+    const robot::Pose2 here{at.x() - 0.14, at.y() - 0.14, std::atan2(0.14, 0.14)};
+    for (int k = 0; k < r.config.thresholds.door_miss_frames; ++k) {
+      SensorInput in = quiet();
+      Findings f = r.look(here);
+      if (!shown) f.doors.clear();
+      in.findings = &f;
+      in.odometry = here;
+      p.update(in);
+      const bool last = k + 1 == r.config.thresholds.door_miss_frames;
+      EXPECT_EQ(p.percept().door_at.has_value(), shown || !last) << "shown " << shown << ", frame " << k;
+    }
+  }
+}
+
 // The camera every 4th step (DeliveryConfig::camera_every): between frames the perceiver reads the
 // last frame's findings, taken at an earlier odometry pose. Weaving east past door 2 (heading
 // swinging ±0.3 rad), the door is still triangulated within 3 cm, and on a step without a frame

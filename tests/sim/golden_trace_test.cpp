@@ -18,14 +18,14 @@ TEST(GoldenTrace, ADeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(2, 1, 1, 1500);
   EXPECT_EQ(std::count(run.trace.begin(), run.trace.end(), '\n'), 1501);
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "008f463048cd764dd26c07425bf132f8b4e090e2f256d126350baeda14edb040")
+            "ca3dd30464b33c92f4ab6152ffe8e7d7b0c796616b0cdbca1250fa687b312b64")
       << "the 1,500-step trace of delivery 2 -> 1, seed 1 changed";
 }
 
 TEST(GoldenTrace, AFromARoomDeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(3, 1, 9, 1500, "room-4");
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "a6c7cc3b1e7c5c8b65bbe7e3c5d6b58d163f399762f907fc086e988e373b44ca")
+            "b19eda760cf0e4baedd4132524478e2ccdb1c12f5c572e3f30e95997889792ce")
       << "the 1,500-step trace of delivery 3 -> 1 from room 4, seed 9 changed";
 }
 

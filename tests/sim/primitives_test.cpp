@@ -41,7 +41,7 @@ TEST(Primitives, NoActionOrADelegationStops) {
 
 TEST(Primitives, ForwardAndTurnSetTheWheels) {
   Fixture f;
-  const MotorCommand fw = f.run("forward", {5});
+  const MotorCommand fw = f.run("forward", {5, 0});
   EXPECT_DOUBLE_EQ(fw.left, 5);
   EXPECT_DOUBLE_EQ(fw.right, 5);
   const MotorCommand t = f.run("turn", {3, 0});  // > 0 turns left: left wheel back, right forward
@@ -86,25 +86,52 @@ TEST(Primitives, FollowWallSteersByTheGapError) {
 TEST(Primitives, ApproachBearingSteersToThePerceivedBearing) {
   Fixture f;
   f.percept.door = 0.1;
-  const MotorCommand c = f.run("approach_bearing", {0, 4, 6});
+  const MotorCommand c = f.run("approach_bearing", {0, 4, 6, 0});
   EXPECT_NEAR(c.left, 4 * std::cos(0.1) - 0.6, 1e-9);
   EXPECT_NEAR(c.right, 4 * std::cos(0.1) + 0.6, 1e-9);
   // Behind: turn on the spot, bounded by max_turn.
   f.percept.door = -2.5;
-  const MotorCommand b = f.run("approach_bearing", {0, 4, 6});
+  const MotorCommand b = f.run("approach_bearing", {0, 4, 6, 0});
   EXPECT_NEAR(b.left, f.primitives.max_turn, 1e-9);
   EXPECT_NEAR(b.right, -f.primitives.max_turn, 1e-9);
   // Out of view, last seen on the right: turn right at 2 rad/s for speed 0.
   f.percept.door.reset();
   f.percept.door_side = -1;
-  const MotorCommand s = f.run("approach_bearing", {0, 0, 6});
+  const MotorCommand s = f.run("approach_bearing", {0, 0, 6, 0});
   EXPECT_DOUBLE_EQ(s.left, 2);
   EXPECT_DOUBLE_EQ(s.right, -2);
   // The exit target reads the exit bearing.
   f.percept.exit = -0.2;
-  const MotorCommand e = f.run("approach_bearing", {3, 0, 6});
+  const MotorCommand e = f.run("approach_bearing", {3, 0, 6, 0});
   EXPECT_NEAR(e.left, 1.2, 1e-9);
   EXPECT_NEAR(e.right, -1.2, 1e-9);
+}
+
+// Issue 15: through a doorway (a passage latched) forward and approach_bearing keep the body
+// midway between the posts. Sensor 0 (90° left, 24 mm off the axis) reads 275 = 30 mm, so the left
+// gap is 30 + 24 - 35 = 19 mm; sensor 5 reads 150 = 50 mm, a right gap of 39 mm: 10 mm off the
+// middle towards the left post, so with centre 150 the robot turns right by 150 · 0.010 = 1.5 rad/s.
+// With one post only, it keeps 20 mm from it; without a passage nothing changes.
+TEST(Primitives, InADoorwayTheBodyIsKeptMidwayBetweenThePosts) {
+  Fixture f;
+  f.ir[0] = 275;
+  f.ir[5] = 150;
+  f.percept.passing = true;
+  const MotorCommand c = f.run("forward", {5, 150});
+  EXPECT_NEAR(c.left, 5 + 1.5, 1e-9);
+  EXPECT_NEAR(c.right, 5 - 1.5, 1e-9);
+  f.percept.door = 0.1;  // approach: the centring adds to the bearing's turn
+  const MotorCommand a = f.run("approach_bearing", {0, 4, 6, 150});
+  EXPECT_NEAR(a.left, 4 * std::cos(0.1) - (0.6 - 1.5), 1e-9);
+  EXPECT_NEAR(a.right, 4 * std::cos(0.1) + (0.6 - 1.5), 1e-9);
+  f.ir[5] = 0;  // the left post alone, 1 mm nearer than 20 mm: away from it by 150 · 0.001
+  const MotorCommand one = f.run("forward", {5, 150});
+  EXPECT_NEAR(one.left - one.right, 2 * 0.15, 1e-9);
+  f.ir[5] = 150;
+  f.percept.passing = false;
+  const MotorCommand off = f.run("forward", {5, 150});
+  EXPECT_DOUBLE_EQ(off.left, 5);
+  EXPECT_DOUBLE_EQ(off.right, 5);
 }
 
 // follow_light: left sensors (0, 1, 2, 7) above ambient 5 sum to 300, right (3, 4, 5, 6) to 100:

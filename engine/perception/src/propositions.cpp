@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include <Eigen/Geometry>
+
 #include "officebot/core/yaml.hpp"
 
 namespace officebot::perception {
@@ -64,7 +66,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   }
   if (const YAML::Node p = root["propositions"]) {
     doc.expect_map(p, {"door_reach", "door_facing_width", "door_centred", "door_near_width",
-                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_closed_width", "door_closed_bearing", "door_closed_search",
+                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_miss_frames", "door_bearing_gate", "door_closed_width", "door_closed_bearing", "door_closed_search",
                        "door_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
                        "obstacle", "obstacle_release", "wall", "object_near", "object_seen", "stuck_steps",
@@ -85,6 +87,8 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.door_lateral = doc.number_in_or(p, "door_lateral", 0.001, 1, t.door_lateral);
     t.door_pass_distance = doc.number_in_or(p, "door_pass_distance", 0, 10, t.door_pass_distance);
     t.door_memory = doc.number_in_or(p, "door_memory", 0, 100, t.door_memory);
+    t.door_bearing_gate = doc.number_in_or(p, "door_bearing_gate", 0.01, kPi, t.door_bearing_gate);
+    t.door_miss_frames = static_cast<int>(doc.number_in_or(p, "door_miss_frames", 1, 100000, t.door_miss_frames));
     t.door_closed_width = doc.number_in_or(p, "door_closed_width", 0, 1, t.door_closed_width);
     t.door_closed_bearing = doc.number_in_or(p, "door_closed_bearing", 0, kPi, t.door_closed_bearing);
     t.door_closed_search = doc.number_in_or(p, "door_closed_search", 0, 100, t.door_closed_search);
@@ -273,7 +277,10 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   const PropositionThresholds& t = config_.thresholds;
   const double w = robot_.camera.width;
   Track out;
-  const DoorSighting* s = (in.findings != nullptr && room > 0) ? in.findings->door(room) : nullptr;
+  // The wanted door is taken in only from outside other rooms: seen from inside one, through its
+  // doorway, the floor under the blob lies beyond walls the camera cannot tell from floor.
+  const bool blind = commit_rules && place_ > 0 && place_ != target_.room;
+  const DoorSighting* s = (in.findings != nullptr && room > 0 && !blind) ? in.findings->door(room) : nullptr;
   out.sighting = s;
   std::optional<double> whole;  // bearing of the frame's centre, when all of it is in view
   if (s != nullptr) {
@@ -290,11 +297,19 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   if (s != nullptr && fresh_) {
     const double c = 0.5 * (s->left + s->right);
     m.seen_at = travelled_;
-    const auto ground = m.fixed_normal ? std::nullopt : floor_point(c, std::min(s->bottom, 1.0));
+    // The floor point under a blob's lower edge, only when that edge is in view: a blob cut by
+    // the image's bottom (a post seen from close by) stands on floor nearer than the image shows,
+    // and its "foot" put the door right in front of the camera (issue 15: leaving a room from
+    // beside its door, the exit was placed under the robot and the passage latched into the wall).
+    const auto foot = [&](double u, double v) -> std::optional<Eigen::Vector2d> {
+      if (v >= 1.0 - t.door_edge_margin) return std::nullopt;
+      return floor_point(u, v);
+    };
+    const auto ground = m.fixed_normal ? std::nullopt : foot(c, s->bottom);
     if (whole && m.fixed_normal) {
       // Position from odometry memory; the wall's direction from the floor under the posts.
-      const auto gl = floor_point(s->left, std::min(s->bottom_left, 1.0));
-      const auto gr = floor_point(s->right, std::min(s->bottom_right, 1.0));
+      const auto gl = foot(s->left, s->bottom_left);
+      const auto gr = foot(s->right, s->bottom_right);
       if (gl && gr) m.frame_edges = std::array<Eigen::Vector2d, 2>{to_odometry(*gl), to_odometry(*gr)};
       m.frame_close = gl && gr && 0.5 * (gl->norm() + gr->norm()) <= t.door_ground_range;
     }
@@ -324,8 +339,8 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
         }
       }
       // The floor under each post in this frame (ground-plane range): one frame's wall line.
-      const auto gl = floor_point(s->left, std::min(s->bottom_left, 1.0));
-      const auto gr = floor_point(s->right, std::min(s->bottom_right, 1.0));
+      const auto gl = foot(s->left, s->bottom_left);
+      const auto gr = foot(s->right, s->bottom_right);
       if (gl && gr) m.frame_edges = std::array<Eigen::Vector2d, 2>{to_odometry(*gl), to_odometry(*gr)};
       // Close by, the floor under the posts is the better estimate (its error grows with the
       // square of the range); farther away, the triangulated edges.
@@ -349,6 +364,30 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   }
   std::optional<std::pair<double, double>> predicted;
   if (m.at) predicted = bearing_range(*m.at);
+  // An estimate the camera should see now (within reach, well inside the view) but has not seen
+  // for door_miss_frames fresh frames is wrong (a blob taken for the door, a far rough guess):
+  // it is dropped and the door sought again. A doorway known from odometry is kept.
+  if (predicted && fresh_ && !m.fixed_normal && !m.passing && !blind) {
+    const bool in_view = predicted->second <= t.door_reach &&
+                         std::abs(predicted->first) <= 0.3 * robot_.camera.horizontal_fov;
+    m.missed = s != nullptr ? 0 : m.missed + (in_view ? 1 : 0);
+    // Seen whole, but not where the estimate says (its bearing from the camera off the frame's by
+    // more than door_bearing_gate): the estimate came from something else, and is made anew.
+    if (whole) {
+      const Eigen::Vector2d camera = Eigen::Vector2d(odo_.x, odo_.y) +
+                                     Eigen::Rotation2Dd(odo_.theta) * robot_.camera_mount.translation().head<2>();
+      const Eigen::Vector2d d = *m.at - camera;
+      const double off = std::abs(wrap(std::atan2(d.y(), d.x()) - odo_.theta - *whole));
+      m.astray = off > t.door_bearing_gate ? m.astray + 1 : 0;
+    }
+    if (m.missed >= t.door_miss_frames || m.astray >= t.door_miss_frames) {
+      const int side = m.side;
+      m = DoorMemory{};
+      m.side = side;
+      predicted.reset();
+      if (m.at) predicted = bearing_range(*m.at);
+    }
+  }
   const auto normal = door_normal(m);
   if (normal) m.last_normal = normal;
   // First to the stand-off point on the door's normal (once its edges are triangulated), so

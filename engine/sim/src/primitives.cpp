@@ -20,10 +20,10 @@ struct Spec {
 // The primitives this file implements and their parameters, in the order an Action holds them.
 const Spec kSpecs[] = {
     {"stop", {}},
-    {"forward", {"speed"}},
+    {"forward", {"speed", "centre"}},
     {"turn", {"speed", "forward"}},
     {"follow_wall", {"side", "distance", "speed", "gain"}},
-    {"approach_bearing", {"target", "speed", "gain"}},
+    {"approach_bearing", {"target", "speed", "gain", "centre"}},
     {"follow_light", {"speed", "gain"}},
     {"arm_down", {}},
     {"arm_up", {}},
@@ -80,8 +80,10 @@ MotorCommand MotorPrimitives::execute(const behaviour::Action* action, const Pri
   switch (kinds_[action->primitive]) {
     case Kind::Stop:
       return {};
-    case Kind::Forward:
-      return {p[0], p[0], {}, {}};
+    case Kind::Forward: {
+      const double turn = centring(p[1], p[0], in);
+      return {p[0] - turn, p[0] + turn, {}, {}};
+    }
     case Kind::Turn:
       return {p[1] - p[0], p[1] + p[0], {}, {}};
     case Kind::FollowWall:
@@ -102,19 +104,46 @@ MotorCommand MotorPrimitives::execute(const behaviour::Action* action, const Pri
   return {};
 }
 
-// Keep the body `distance` from the wall on `side`: the gap is the smaller of the side (±90°)
-// and diagonal (±45°) sensors' perpendicular readings; the wheels differ by gain · error.
-MotorCommand MotorPrimitives::follow_wall(const behaviour::Action& a, const PrimitiveInput& in) const {
-  const bool right = a.parameters[0] > 0.5;
-  const double want = a.parameters[1], speed = a.parameters[2], gain = a.parameters[3];
-  const int side_sensor = right ? 5 : 0, diagonal = right ? 4 : 1;
+// The gap between the body and what the side (±90°) and diagonal (±45°) sensors of one side see,
+// perpendicular to the heading (m; infinity when neither sees anything).
+double MotorPrimitives::side_gap(bool right, const PrimitiveInput& in) const {
   double gap = std::numeric_limits<double>::infinity();
-  for (int i : {side_sensor, diagonal}) {
+  for (int i : {right ? 5 : 0, right ? 4 : 1}) {
     const double d = ir_distance(in.ir[i]);
     if (!std::isfinite(d)) continue;
     const auto& m = robot_.sensors[i];
     gap = std::min(gap, d * std::abs(std::sin(m.heading)) + std::abs(m.position.y()) - robot_.radius);
   }
+  return gap;
+}
+
+// While a doorway's passage is latched: the turn (rad/s, positive left) that keeps the body midway
+// between the posts the side IR sensors see, `centre` rad/s per metre off the middle; with a post
+// on one side only, away from it when it is nearer than kPostClearance. Bounded to 40 % of the
+// speed (and at least 1 rad/s), like the wall follower. The doorway's width is not assumed: the
+// middle is where both gaps are equal, whatever the office.
+double MotorPrimitives::centring(double centre, double speed, const PrimitiveInput& in) const {
+  constexpr double kPostClearance = 0.02;  // m
+  if (centre <= 0 || !in.percept.passing) return 0;
+  const double left = side_gap(false, in), right = side_gap(true, in);
+  double error = 0;  // m: positive, more room on the left
+  if (std::isfinite(left) && std::isfinite(right)) {
+    error = 0.5 * (left - right);
+  } else if (std::isfinite(left)) {
+    error = std::min(0.0, left - kPostClearance);
+  } else if (std::isfinite(right)) {
+    error = std::max(0.0, kPostClearance - right);
+  }
+  const double bound = std::max(1.0, 0.4 * std::abs(speed));
+  return std::clamp(centre * error, -bound, bound);
+}
+
+// Keep the body `distance` from the wall on `side`: the gap is the smaller of the side (±90°)
+// and diagonal (±45°) sensors' perpendicular readings; the wheels differ by gain · error.
+MotorCommand MotorPrimitives::follow_wall(const behaviour::Action& a, const PrimitiveInput& in) const {
+  const bool right = a.parameters[0] > 0.5;
+  const double want = a.parameters[1], speed = a.parameters[2], gain = a.parameters[3];
+  const double gap = side_gap(right, in);
   // Positive: steer towards the wall side.
   double towards = 0;
   if (std::isfinite(gap)) {
@@ -145,8 +174,8 @@ MotorCommand MotorPrimitives::approach(const behaviour::Action& a, const Primiti
     const double v = speed > 0 ? speed : 2.0;
     return {-side * v, side * v, {}, {}};
   }
-  const double turn = std::clamp(gain * *bearing, -max_turn, max_turn);
   const double forward = speed * std::max(0.0, std::cos(*bearing));
+  const double turn = std::clamp(gain * *bearing + centring(a.parameters[3], forward, in), -max_turn, max_turn);
   return {forward - turn, forward + turn, {}, {}};
 }
 

@@ -46,6 +46,8 @@ struct PropositionThresholds {
   double door_lateral = 0.04;        ///< m off the door's normal line: the stand-off point is approached again
   double door_pass_distance = 0.30;  ///< m of odometry the passage through a near door stays latched
   double door_memory = 0.6;          ///< m travelled after which an unseen door estimate is forgotten
+  double door_bearing_gate = 0.3;    ///< rad: a door seen whole this far off its estimate's bearing (door_miss_frames frames) is estimated anew
+  int door_miss_frames = 6;          ///< fresh frames in a row that miss a door estimated within reach and in view: it is dropped
   double door_closed_width = 0.30;   ///< a black blob this wide (image fraction) is a closed door
   double door_closed_bearing = 0.35; ///< ... within this |bearing| (rad)
   double door_closed_search = 1.2;   ///< m searched in the corridor without the wanted colour before a black door counts as it
@@ -195,6 +197,8 @@ class Perceiver {
     std::optional<Eigen::Vector2d> passing_normal;  ///< the door's normal when the passage latched
     bool waypoint_done = false;        ///< the stand-off point in front of it was reached
     std::optional<Eigen::Vector2d> waypoint;  ///< the stand-off point (odometry frame)
+    int missed = 0;                    ///< fresh frames in a row without the door where it should be in view
+    int astray = 0;                    ///< fresh frames in a row that saw it whole off its estimate's bearing
   };
 
   struct Track {

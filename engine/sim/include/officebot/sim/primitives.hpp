@@ -48,6 +48,10 @@ class MotorPrimitives {
  private:
   enum class Kind : std::uint8_t { Stop, Forward, Turn, FollowWall, ApproachBearing, FollowLight, ArmDown, ArmUp, Grip, Release };
   [[nodiscard]] MotorCommand follow_wall(const behaviour::Action& a, const PrimitiveInput& in) const;
+  /// m between the body and what one side's IR sensors (side and diagonal) see; infinity: nothing.
+  [[nodiscard]] double side_gap(bool right, const PrimitiveInput& in) const;
+  /// While a passage is latched: the turn (rad/s, + left) towards the middle between the posts.
+  [[nodiscard]] double centring(double centre, double speed, const PrimitiveInput& in) const;
   [[nodiscard]] MotorCommand approach(const behaviour::Action& a, const PrimitiveInput& in) const;
   [[nodiscard]] MotorCommand follow_light(const behaviour::Action& a, const PrimitiveInput& in) const;
 
