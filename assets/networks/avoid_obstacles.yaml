@@ -27,8 +27,10 @@ behaviours:
     delete: [obstacle-right]
     action: {primitive: turn, speed: 4, forward: -1}
   - name: turn-from-front
-    doc: Obstacle ahead only; turn left.
+    doc: >-
+      Obstacle ahead only; turn left, or, at a corner of the corridor (a wall on the left, none on
+      the right), right, the way the corridor goes on.
     preconditions: [obstacle-front]
     add: [path-clear]
     delete: [obstacle-front]
-    action: {primitive: turn, speed: 4, forward: -1}
+    action: {primitive: turn, speed: 4, forward: -1, towards: open}

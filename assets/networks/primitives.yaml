@@ -20,6 +20,7 @@ primitives:
     parameters:
       - {name: speed, unit: rad/s, min: -10, max: 10, default: 3, doc: "wheel speed; > 0 turns left (counter-clockwise)"}
       - {name: forward, unit: rad/s, min: -10, max: 10, default: 0, doc: "added to both wheels: < 0 backs away while turning"}
+      - {name: towards, values: [fixed, open], default: fixed, doc: "fixed: the sign of speed says the side; open: |speed| towards the side the IR sees less on when an obstacle ahead came into range"}
 
   - name: follow_wall
     doc: >-

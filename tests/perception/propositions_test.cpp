@@ -86,6 +86,34 @@ TEST(Perceiver, ObstaclesAndWallsFromIr) {
   EXPECT_FALSE(r.is(p, "obstacle-left"));
 }
 
+// Issue 15: an obstacle ahead at a corner of the corridor (a wall in following range on the left,
+// none on the right) is turned from to the right, the way the corridor goes on, and that side is
+// kept while the obstacle stays; a wall met head-on, or any obstacle in a room, is turned from to
+// the left as before.
+TEST(Perceiver, AnObstacleAheadAtACorridorCornerIsLeftByItsOpenSide) {
+  Rig& r = rig();
+  for (const int floor : {0, 2}) {
+    Perceiver p(*r.vocab, r.khepera, r.config);
+    p.set_target({Target::Kind::GoToRoom, 1, false});
+    Findings f;
+    f.floor_room = floor;
+    SensorInput in = quiet();
+    in.findings = &f;
+    in.ir = {120, 0, 300, 460, 0, 0, 0, 0};  // ahead, a wall on the left, nothing on the right
+    p.update(in);
+    ASSERT_TRUE(r.is(p, "obstacle-front"));
+    EXPECT_EQ(p.percept().open_side, floor == 0 ? -1 : 1) << floor;
+    in.ir = {0, 0, 400, 400, 0, 0, 0, 120};  // still ahead, the wall gone: the side is kept
+    p.update(in);
+    EXPECT_EQ(p.percept().open_side, floor == 0 ? -1 : 1) << floor;
+    in.ir = {};
+    p.update(in);
+    in.ir = {0, 0, 460, 460, 0, 0, 0, 0};  // a wall met head-on: left
+    p.update(in);
+    EXPECT_EQ(p.percept().open_side, 1) << floor;
+  }
+}
+
 // Light: seen 20 above ambient, ahead when sensor 2 or 3 is the brightest, under at 272; the
 // bearing is the readings' vector sum.
 TEST(Perceiver, LightPropositionsAndBearing) {

@@ -44,13 +44,26 @@ TEST(Primitives, ForwardAndTurnSetTheWheels) {
   const MotorCommand fw = f.run("forward", {5, 0});
   EXPECT_DOUBLE_EQ(fw.left, 5);
   EXPECT_DOUBLE_EQ(fw.right, 5);
-  const MotorCommand t = f.run("turn", {3, 0});  // > 0 turns left: left wheel back, right forward
+  const MotorCommand t = f.run("turn", {3, 0, 0});  // > 0 turns left: left wheel back, right forward
   EXPECT_DOUBLE_EQ(t.left, -3);
   EXPECT_DOUBLE_EQ(t.right, 3);
   EXPECT_FALSE(t.arm_down.has_value());
-  const MotorCommand back = f.run("turn", {4, -1});  // turning while backing off
+  const MotorCommand back = f.run("turn", {4, -1, 0});  // turning while backing off
   EXPECT_DOUBLE_EQ(back.left, -5);
   EXPECT_DOUBLE_EQ(back.right, 3);
+}
+
+// turn towards open (issue 15): |speed| to the side perception found open, whatever speed's sign.
+TEST(Primitives, TurnTowardsOpenTakesThePerceivedOpenSide) {
+  Fixture f;
+  f.percept.open_side = -1;
+  const MotorCommand r = f.run("turn", {4, -1, 1});
+  EXPECT_DOUBLE_EQ(r.left, -1 + 4);
+  EXPECT_DOUBLE_EQ(r.right, -1 - 4);
+  f.percept.open_side = 1;
+  const MotorCommand l = f.run("turn", {-4, -1, 1});
+  EXPECT_DOUBLE_EQ(l.left, -1 - 4);
+  EXPECT_DOUBLE_EQ(l.right, -1 + 4);
 }
 
 // The IR calibration table inverted: 450 is 20 mm, 275 is 30 mm, halfway 362.5 is 25 mm.

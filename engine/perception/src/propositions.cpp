@@ -629,7 +629,16 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   // With hysteresis: an obstacle stays until its reading falls below obstacle_release, so that
   // avoiding it is not undone by the next step's behaviour turning back into it.
   const double reading[3] = {zone ? 0.0 : front, left, right};
+  const bool front_before = obstacle_[0];
   for (int k = 0; k < 3; ++k) obstacle_[k] = reading[k] >= (obstacle_[k] ? t.obstacle_release : t.obstacle);
+  // An obstacle ahead, new this step, at a corner of the corridor (a wall in following range on
+  // one side, none on the other): turn from it to the open side, the way the corridor goes on; kept
+  // until it is out of range. Anywhere else (a wall met head-on, a room: its lamp, its object, a
+  // doorway's posts) the turn keeps its fixed side, to the left.
+  if (obstacle_[0] && !front_before) {
+    const bool wall_left = ir[0] >= t.wall, wall_right = ir[5] >= t.wall;
+    percept_.open_side = place_ == 0 && wall_left && !wall_right ? -1 : 1;
+  }
   set(Id::ObstacleFront, obstacle_[0]);
   set(Id::ObstacleLeft, obstacle_[1]);
   set(Id::ObstacleRight, obstacle_[2]);

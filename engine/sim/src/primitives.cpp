@@ -21,7 +21,7 @@ struct Spec {
 const Spec kSpecs[] = {
     {"stop", {}},
     {"forward", {"speed", "centre"}},
-    {"turn", {"speed", "forward"}},
+    {"turn", {"speed", "forward", "towards"}},
     {"follow_wall", {"side", "distance", "speed", "gain"}},
     {"approach_bearing", {"target", "speed", "gain", "centre"}},
     {"follow_light", {"speed", "gain"}},
@@ -84,8 +84,11 @@ MotorCommand MotorPrimitives::execute(const behaviour::Action* action, const Pri
       const double turn = centring(p[1], p[0], in);
       return {p[0] - turn, p[0] + turn, {}, {}};
     }
-    case Kind::Turn:
-      return {p[1] - p[0], p[1] + p[0], {}, {}};
+    case Kind::Turn: {
+      // towards open: the turn's sign is the side perception says is open (Percept::open_side).
+      const double speed = p[2] > 0.5 ? std::abs(p[0]) * in.percept.open_side : p[0];
+      return {p[1] - speed, p[1] + speed, {}, {}};
+    }
     case Kind::FollowWall:
       return follow_wall(*action, in);
     case Kind::ApproachBearing:

@@ -117,6 +117,9 @@ struct Percept {
   std::optional<double> object;        ///< the object ahead (front IR, else the light's bearing)
   std::optional<double> light;         ///< the light: bearing of the readings' vector sum
   std::optional<double> open;          ///< the most open side: opposite the IR readings' vector sum (stuck only)
+  /// The side an obstacle ahead is turned to: +1 left; -1 right when it came into range at a
+  /// corner of the corridor (a wall on the left, none on the right). Kept while it stays.
+  int open_side = 1;
   int door_side = 1, exit_side = 1, object_side = 1, light_side = 1;  ///< where each was last seen: +1 left, -1 right
   int room = -1;                       ///< where the robot believes it is: room id, 0 corridor, -1 unknown
   double light_max = 0;                ///< the largest light reading
