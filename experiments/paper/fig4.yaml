@@ -57,3 +57,7 @@ figures:
 discussion: |
   - The paper shows the trajectories only. Ours are drawn over the top-down render of the built-in
     office, coloured by the active sub-goal, with the step counts in the tables above.
+  - After the fetch in room 2 the robot still first drives east, away from room 1, whose door it
+    passed on the way in: the robot does not yet keep a map of the doors it has seen (issue 15;
+    docs/experiments.md says what was tried). The driven length is given over the oracle's in the
+    results (path_ratio).
