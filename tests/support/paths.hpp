@@ -1,5 +1,7 @@
 #pragma once
 // Where tests find the repository's assets and write scratch files.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -9,9 +11,11 @@ namespace officebot::test {
 inline std::filesystem::path source_dir() { return OFFICEBOT_SOURCE_DIR; }
 inline std::filesystem::path asset(const std::string& rel) { return source_dir() / "assets" / rel; }
 
-/// A fresh scratch folder for one test, under the test's working directory.
+/// A fresh scratch folder for one test, under the test's working directory. Its name carries the
+/// process id: ctest runs each test in its own process, several at once, and tests that share a
+/// fixture (an office written once per process) must not rewrite each other's files.
 inline std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::current_path() / "scratch" / name;
+  const auto dir = std::filesystem::current_path() / "scratch" / (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
