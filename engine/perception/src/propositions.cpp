@@ -385,7 +385,6 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       m = DoorMemory{};
       m.side = side;
       predicted.reset();
-      if (m.at) predicted = bearing_range(*m.at);
     }
   }
   const auto normal = door_normal(m);
