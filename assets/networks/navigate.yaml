@@ -22,22 +22,11 @@ behaviours:
     delete: [in-other-room]
     action: {primitive: approach_bearing, target: exit, speed: 4, gain: 6, centre: 150}
   - name: follow-right-wall
-    doc: Travel the corridor along its right wall.
-    preconditions: [in-corridor, wall-right]
-    add: [door-seen]
-    action: {primitive: follow_wall, side: right, distance: 0.06, speed: 6, gain: 150}
-  - name: follow-left-wall
-    doc: Travel the corridor along its left wall.
-    preconditions: [in-corridor, wall-left]
-    add: [door-seen]
-    action: {primitive: follow_wall, side: left, distance: 0.06, speed: 6, gain: 150}
-  - name: travel-corridor
-    doc: No wall in range; drive straight on.
-    preconditions: [in-corridor, path-clear]
-    add: [door-seen]
-    action: {primitive: forward, speed: 6}
-  - name: scan-for-door
-    doc: Turn on the spot looking for the wanted colour (when nothing better applies).
+    doc: >-
+      Search the corridor along its right wall, always the right one: a wall follower that keeps
+      to one side goes round the whole boundary of the corridor system, so it passes every doorway
+      whatever the corridor's shape (straight, L, T, U), without loops. Where the wall's gap is a
+      doorway seen from the corridor, it crosses it straight on, as if it were wall.
     preconditions: [in-corridor]
     add: [door-seen]
-    action: {primitive: turn, speed: 3}
+    action: {primitive: follow_wall, side: right, distance: 0.06, speed: 6, gain: 150, lost: 0.25}

@@ -37,11 +37,16 @@ propositions:
   door_memory: 0.6          # m travelled after which an unseen door estimate is dropped
   door_miss_frames: 6       # fresh frames that miss a door estimated within reach and in view: the estimate is dropped
   door_bearing_gate: 0.3    # rad: a door seen whole this far off its estimate's bearing for door_miss_frames frames is estimated anew
+  door_bumps: 2             # passages cut short by an obstacle ahead: the estimate is dropped, the door sought again by colour
   door_closed_width: 0.30   # black blob this wide, and
   door_closed_bearing: 0.35 # this centred (rad), faced from the corridor: door-closed
   door_closed_search: 1.2   # m searched in the corridor without the wanted colour before a black door counts as the wanted one
   door_standoff: 0.12       # m in front of a door, on its wall's normal: where an approach heads first
   waypoint_radius: 0.03     # m: a remembered point counts as reached within this
+  # The doorways seen from the corridor (any colour): beside one, follow_wall crosses its gap as wall.
+  doorway_range: 0.8        # m: seen whole this close (the floor under both posts): remembered there
+  doorway_alongside: 0.15   # m: the doorway's centre this close ahead or behind ...
+  doorway_lateral: 0.30     # ... and this close to the side
   # Where the robot is: the floor class the camera saw, once the robot stands on that spot.
   floor_match_radius: 0.02  # m
   floor_memory: 400         # samples kept
@@ -57,8 +62,8 @@ propositions:
   wall: 85                  # about 95 mm from a side sensor: wall-left/right
   object_near: 400          # front sensors 2, 3: the object is within grip reach
   object_seen: 100          # front arc 1-4: steer to the object by IR
-  # Progress: stuck while going to a room.
+  # Progress: stuck while a task module runs (going to a room, finding objects).
   stuck_steps: 250          # updates (32 ms each) over which ...
-  stuck_distance: 0.02      # ... the odometry moved less than this (m) ...
+  stuck_distance: 0.05      # ... the odometry moved less than this (m) ...
   stuck_turn: 1.5           # ... and turned less than this (rad; scanning on the spot turns on and on): stuck
   escape_distance: 0.06     # m of odometry the escape lasts

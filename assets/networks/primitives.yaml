@@ -26,12 +26,14 @@ primitives:
     doc: >-
       Keep a wall on one side at a set distance (read by that side's IR sensors) while moving on:
       the wheel speeds differ by gain times the distance error. With no wall in range, curve
-      gently towards that side to find it again.
+      gently towards that side to find it again (for `lost` m after it was last in range; beside
+      a doorway perception saw from the corridor, straight on across its gap).
     parameters:
       - {name: side, values: [left, right], default: right, doc: which side the wall is kept on}
       - {name: distance, unit: m, min: 0.005, max: 0.1, default: 0.03, doc: wanted gap between the body and the wall}
       - {name: speed, unit: rad/s, min: 0, max: 10, default: 5, doc: mean wheel speed}
       - {name: gain, unit: rad/s per m, min: 0, max: 2000, default: 150, doc: wheel speed difference per metre of error}
+      - {name: lost, unit: m, min: 0, max: 1000, default: 1000, doc: "no wall in range: curve towards the side only this far (odometry) after the wall was last in range, then straight on; beside a doorway seen from the corridor, straight on"}
 
   - name: approach_bearing
     doc: >-

@@ -33,7 +33,7 @@ variants:
     description: the modules with Maes' 1989 activation spreading
     params: {activation: maes}
   - name: monolithic
-    description: all 20 behaviours in one flat network (its goal set by the sub-goal), paper activation
+    description: all 17 behaviours in one flat network (its goal set by the sub-goal), paper activation
     params: {activation: paper, modules: ../../assets/networks/monolithic.yaml}
 tables:
   - id: ablation-modularity

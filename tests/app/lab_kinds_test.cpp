@@ -181,7 +181,7 @@ TEST_F(DeliveryKind, TheMonolithicNetworkDrivesTheEpisodeWithOneFlatNetwork) {
     const json& m = trial(results(), "monolithic", i).at("metrics");
     EXPECT_EQ(m.at("steps"), 600);
     EXPECT_EQ(m.at("module_sequence"), json::parse(R"([[1, "go-to-room 2"]])"));
-    // Only the flat network steps: its 20 behaviours and its links, every step.
+    // Only the flat network steps: its 17 behaviours and its links, every step.
     EXPECT_DOUBLE_EQ(m.at("selection_work").get<double>(), static_cast<double>(flat.size() + flat.links()));
     EXPECT_GT(m.at("path_length").get<double>(), 0.2);  // it drives
   }

@@ -91,7 +91,7 @@ TEST(Arbitration, NavigateServesWhenTheTaskSelectsNothing) {
   set.deactivate();
   const Decision& e = set.step(set.vocabulary().propositions.table({"in-corridor"}));
   EXPECT_FALSE(e.task);
-  EXPECT_EQ(winner(set, e), std::make_pair(std::string("navigate"), std::string("travel-corridor")));
+  EXPECT_EQ(winner(set, e), std::make_pair(std::string("navigate"), std::string("follow-right-wall")));
   EXPECT_EQ(*e.rule, 4u);
 }
 
@@ -196,8 +196,8 @@ TEST(ShippedModules, GoToRoomFollowsTheDoorSequence) {
   set.activate("go-to-room", {{"room", "2"}});
   expect_sequence(set, {
                            {{}, "navigate", "leave-room"},
-                           {{"in-corridor"}, "navigate", "travel-corridor"},
-                           {{"in-corridor", "wall-left"}, "navigate", "follow-left-wall"},
+                           {{"in-corridor"}, "navigate", "follow-right-wall"},
+                           {{"in-corridor", "wall-left"}, "navigate", "follow-right-wall"},
                            {{"in-corridor", "obstacle-left"}, "avoid-obstacles", "turn-from-left"},
                            {{"in-corridor", "door-seen"}, "go-to-room", "centre-door"},
                            {{"in-corridor", "door-seen", "door-centred"}, "go-to-room", "approach-door"},

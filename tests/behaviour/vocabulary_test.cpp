@@ -59,7 +59,9 @@ TEST(Primitives, ParametersInDeclarationOrderWithDefaultsAndLabels) {
   const auto index = vocab->primitives.find("follow_wall");
   ASSERT_TRUE(index);
   const Primitive& fw = vocab->primitives[*index];
-  ASSERT_EQ(fw.parameters.size(), 4u);
+  ASSERT_EQ(fw.parameters.size(), 5u);
+  EXPECT_EQ(fw.parameter("lost"), 4u);
+  EXPECT_DOUBLE_EQ(*fw.parameters[4].fallback, 1000.0);
   EXPECT_EQ(fw.parameter("side"), 0u);
   EXPECT_EQ(fw.parameters[0].labels, (std::vector<std::string>{"left", "right"}));
   EXPECT_DOUBLE_EQ(*fw.parameters[0].fallback, 1.0);  // "right"

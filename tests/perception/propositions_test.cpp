@@ -261,6 +261,105 @@ TEST(Perceiver, AnEstimateTheCameraNoLongerSeesWhereItShouldIsDropped) {
   }
 }
 
+// Issue 15: a blob cut by a side of the image is part of a door: it gives no estimate (the floor
+// under its middle lies under a post), and the robot turns towards the cut side to see it whole.
+// A whole blob gives one.
+TEST(Perceiver, ABlobCutByTheImageSideGivesNoEstimateAndTurnsTheRobotToIt) {
+  Rig& r = rig();
+  const double half = 0.5 * r.khepera.camera.horizontal_fov;
+  for (const bool cut : {true, false}) {
+    Perceiver p(*r.vocab, r.khepera, r.config);
+    p.set_target({Target::Kind::GoToRoom, 2, false});
+    Findings f;
+    f.floor_room = 0;
+    DoorSighting s;
+    s.room = 2;
+    s.left = cut ? 0.0 : 0.30;
+    s.right = cut ? 0.25 : 0.55;
+    s.width = s.right - s.left;
+    s.height = 0.30;
+    s.bearing = std::atan((0.5 - 0.5 * (s.left + s.right)) * r.khepera.camera.width /
+                          (0.5 * r.khepera.camera.width / std::tan(half)));
+    s.bottom = s.bottom_left = s.bottom_right = 0.80;
+    f.doors.push_back(s);
+    SensorInput in = quiet();
+    in.findings = &f;
+    in.odometry = {0.60, 0.60, 0.0};
+    p.update(in);
+    EXPECT_EQ(p.percept().door_at.has_value(), !cut);
+    ASSERT_TRUE(p.percept().door) << cut;
+    if (cut) {
+      EXPECT_NEAR(*p.percept().door, half, 1e-9);
+    }
+  }
+}
+
+// Issue 15: a passage that meets an obstacle ahead (the front IR) twice drops the door's estimate.
+// From 0.09 m in front of door 2, facing it, the passage latches; the front IR then reads a post.
+TEST(Perceiver, APassageThatRunsIntoSomethingTwiceDropsTheEstimate) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  const Eigen::Vector2d door = r.office.doors[1].centre;
+  ASSERT_EQ(r.config.thresholds.door_bumps, 2);
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    // Up the door's normal from 0.30 m until the passage latches.
+    bool latched = false;
+    robot::Pose2 pose;
+    for (int i = 0; i <= 60 && !latched; ++i) {
+      pose = {door.x(), door.y() - 0.30 + 0.004 * i, 0.5 * kPi};
+      SensorInput in = quiet();
+      const Findings f = r.look(pose);
+      in.findings = &f;
+      in.odometry = pose;
+      p.update(in);
+      latched = p.percept().passing;
+    }
+    ASSERT_TRUE(latched) << attempt;
+    // A post ahead, then the robot knocked 0.7 rad off its line: the passage ends.
+    SensorInput bump = quiet();
+    bump.odometry = pose;
+    bump.ir[2] = bump.ir[3] = 600;
+    p.update(bump);
+    bump.ir[2] = bump.ir[3] = 0;
+    bump.odometry = {pose.x, pose.y, pose.theta + 0.7};
+    p.update(bump);
+    EXPECT_FALSE(p.percept().passing);
+    EXPECT_EQ(p.percept().door_at.has_value(), attempt < 2) << attempt;
+  }
+}
+
+// Issue 15: the doorways seen from the corridor, of every colour, are remembered; while one is
+// beside the robot (its centre within doorway_alongside ahead or behind), perception says on which
+// side, so that follow_wall crosses its gap instead of turning into the room.
+TEST(Perceiver, ADoorwaySeenFromTheCorridorIsKnownWhenTheRobotIsBesideIt) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 3, false});
+  const Eigen::Vector2d door2 = r.office.doors[1].centre;  // north wall
+  const double alongside = r.config.thresholds.doorway_alongside;
+  // From 0.7 m before door 2 (seen whole from afar: beside it the camera no longer shows it).
+  for (int i = 0; i <= 140; ++i) {
+    const double x = door2.x() - 0.70 + 0.005 * i;
+    const robot::Pose2 pose{x, 0.60, 0.0};
+    SensorInput in = quiet();
+    const Findings f = r.look(pose);
+    in.findings = &f;
+    in.odometry = pose;
+    p.update(in);
+    if (x < door2.x() - 0.30) continue;  // door 1 (x = 0.55) is beside until 0.70
+    const bool beside = std::abs(x - door2.x()) <= alongside - 0.01;
+    const bool clear = std::abs(x - door2.x()) >= alongside + 0.01;
+    if (beside) {
+      EXPECT_TRUE(p.percept().doorway_beside[0]) << x;
+    }
+    if (clear) {
+      EXPECT_FALSE(p.percept().doorway_beside[0]) << x;
+    }
+    EXPECT_FALSE(p.percept().doorway_beside[1]) << x;  // door 4, south, is 0.2 m farther east
+  }
+}
+
 // The camera every 4th step (DeliveryConfig::camera_every): between frames the perceiver reads the
 // last frame's findings, taken at an earlier odometry pose. Weaving east past door 2 (heading
 // swinging ±0.3 rad), the door is still triangulated within 3 cm, and on a step without a frame
@@ -390,8 +489,27 @@ TEST(Perceiver, InAnotherRoomTheExitIsItsOwnDoor) {
   EXPECT_FALSE(r.is(p, "in-corridor"));
   EXPECT_EQ(p.percept().room, 1);
   ASSERT_TRUE(p.percept().exit);
+  // The frame is cut by the image's left side (its left post out of view): the robot turns left,
+  // towards the cut side (issue 15), by the image's half width.
   const double truth = std::remainder(std::atan2(door.y() - at.y, door.x() - at.x) - at.theta, 2 * kPi);
-  EXPECT_NEAR(*p.percept().exit, truth, 0.12);
+  EXPECT_LE(f.door(1)->left, r.config.thresholds.door_edge_margin);
+  EXPECT_GT(truth, 0);
+  EXPECT_NEAR(*p.percept().exit, 0.5 * r.khepera.camera.horizontal_fov, 1e-9);
+  // Turned 0.3 rad left, the whole frame is in view: the door is estimated within 3 cm, and the
+  // exit's bearing is that of the stand-off point 0.12 m in front of it, inside the room.
+  const robot::Pose2 turned{at.x, at.y, at.theta + 0.3};
+  const Findings g = r.look(turned);
+  ASSERT_NE(g.door(1), nullptr);
+  SensorInput again = quiet();
+  again.findings = &g;
+  again.odometry = turned;
+  p.update(again);
+  ASSERT_TRUE(p.percept().exit_at);
+  EXPECT_NEAR((*p.percept().exit_at - door).norm(), 0.0, 0.03);
+  const Eigen::Vector2d standoff = door + Eigen::Vector2d(0, r.config.thresholds.door_standoff);
+  ASSERT_TRUE(p.percept().exit);
+  EXPECT_NEAR(*p.percept().exit,
+              std::remainder(std::atan2(standoff.y() - at.y, standoff.x() - at.x) - turned.theta, 2 * kPi), 0.12);
 }
 
 }  // namespace
@@ -459,6 +577,17 @@ TEST(Perceiver, StuckWhenNeitherMovingNorTurningAndEscapesAwayFromTheIr) {
   }
   ASSERT_TRUE(p.percept().open);
   EXPECT_NEAR(*p.percept().open, -0.625 * kPi, 1e-9);
+
+  // Finding objects too (issue 15: pinned at an object against a wall), and within stuck_distance.
+  Perceiver o(*r.vocab, r.khepera, r.config);
+  o.set_target({Target::Kind::FindObjects, 2, false});
+  ASSERT_NEAR(r.config.thresholds.stuck_distance, 0.05, 1e-12);
+  for (int i = 1; i <= 250; ++i) {
+    SensorInput in = quiet();
+    in.odometry = {0.60 + 0.045 * (i % 2), 0.60, 0.0};
+    o.update(in);
+    ASSERT_EQ(r.is(o, "stuck"), i == 250) << i;
+  }
 
   Perceiver q(*r.vocab, r.khepera, r.config);
   q.set_target({Target::Kind::GoToRoom, 2, false});

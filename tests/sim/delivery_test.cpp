@@ -47,6 +47,31 @@ TEST(FixedSubGoals, ADeliveryIsFourSubGoalsAdvancedByAchievement) {
   EXPECT_FALSE(u.active);
 }
 
+// Issue 15: find-objects away from its room (left room) steps the list back to that room's
+// go-to-room, and on from there as before; a go-to-room has no step back.
+TEST(FixedSubGoals, LeavingTheRoomDuringFindObjectsGoesBackToTheRoom) {
+  FixedSubGoals goals = FixedSubGoals::delivery(2, 1);
+  SubGoalUpdate u = goals.check({1, 0, {}});
+  u = goals.check({2, 0, {{SubGoalEvent::Kind::LeftRoom, 2}}});
+  EXPECT_FALSE(u.changed);
+  ASSERT_TRUE(u.active);
+  EXPECT_EQ(u.active->label(), "go-to-room 2");
+  u = goals.check({10, 2, {{SubGoalEvent::Kind::Achieved, 0}}});
+  ASSERT_TRUE(u.active);
+  EXPECT_EQ(u.active->label(), "find-objects fetch 2");
+  u = goals.check({100, 0, {{SubGoalEvent::Kind::LeftRoom, 2}}});
+  EXPECT_TRUE(u.changed);
+  ASSERT_TRUE(u.active);
+  EXPECT_EQ(u.active->label(), "go-to-room 2");
+  EXPECT_EQ(u.records, (std::vector<std::string>{"left room 2 during find-objects fetch 2", "activate go-to-room 2"}));
+  u = goals.check({200, 2, {{SubGoalEvent::Kind::Achieved, 0}}});
+  ASSERT_TRUE(u.active);
+  EXPECT_EQ(u.active->label(), "find-objects fetch 2");
+  u = goals.check({300, 2, {{SubGoalEvent::Kind::Achieved, 0}}});
+  ASSERT_TRUE(u.active);
+  EXPECT_EQ(u.active->label(), "go-to-room 1");
+}
+
 TEST(Delivery, ObjectAndPlaceOfEachRoomComeFromTheOffice) {
   const auto& office = test::assets().office;
   for (int room = 1; room <= 4; ++room) {

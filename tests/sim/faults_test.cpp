@@ -313,7 +313,7 @@ TEST(FaultsEpisode, NoFaultsLeaveTheGoldenTraceUnchanged) {
   config.max_steps = 1500;
   config.faults = &faults;
   (void)run_delivery(rig.parts(goals), {2, 1}, config, {&trace});
-  EXPECT_EQ(lab::sha256_hex(text.str()), "ca3dd30464b33c92f4ab6152ffe8e7d7b0c796616b0cdbca1250fa687b312b64");
+  EXPECT_EQ(lab::sha256_hex(text.str()), "d7f01fe21bb795cfd49e512108a4cc1c817d1da8bd70bb36383bed805d08ae31");
 }
 
 // Room 2's parcel is gone: find-objects fetch searches under the light for its budget, then the

@@ -18,14 +18,14 @@ TEST(GoldenTrace, ADeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(2, 1, 1, 1500);
   EXPECT_EQ(std::count(run.trace.begin(), run.trace.end(), '\n'), 1501);
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "ca3dd30464b33c92f4ab6152ffe8e7d7b0c796616b0cdbca1250fa687b312b64")
+            "d7f01fe21bb795cfd49e512108a4cc1c817d1da8bd70bb36383bed805d08ae31")
       << "the 1,500-step trace of delivery 2 -> 1, seed 1 changed";
 }
 
 TEST(GoldenTrace, AFromARoomDeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(3, 1, 9, 1500, "room-4");
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "b19eda760cf0e4baedd4132524478e2ccdb1c12f5c572e3f30e95997889792ce")
+            "46ef88e8ad6872b53139fcebf0d23dfe76d8449008696fb37777b72fc1949b1f")
       << "the 1,500-step trace of delivery 3 -> 1 from room 4, seed 9 changed";
 }
 

@@ -80,19 +80,36 @@ TEST(Primitives, IrDistanceInvertsTheCalibrationTable) {
 TEST(Primitives, FollowWallSteersByTheGapError) {
   Fixture f;
   f.ir[5] = 150;
-  const MotorCommand c = f.run("follow_wall", {1, 0.03, 5, 150});
+  const MotorCommand c = f.run("follow_wall", {1, 0.03, 5, 150, 1000});
   EXPECT_NEAR(c.left, 5 + 150 * 0.009, 1e-9);
   EXPECT_NEAR(c.right, 5 - 150 * 0.009, 1e-9);
   // The same wall on the left: steer left.
   f.ir[5] = 0;
   f.ir[0] = 150;
-  const MotorCommand l = f.run("follow_wall", {0, 0.03, 5, 150});
+  const MotorCommand l = f.run("follow_wall", {0, 0.03, 5, 150, 1000});
   EXPECT_NEAR(l.left, 5 - 150 * 0.009, 1e-9);
   EXPECT_NEAR(l.right, 5 + 150 * 0.009, 1e-9);
   // No wall in range: curve gently towards the side (30 % of the speed).
   f.ir[0] = 0;
-  const MotorCommand n = f.run("follow_wall", {1, 0.03, 5, 150});
+  const MotorCommand n = f.run("follow_wall", {1, 0.03, 5, 150, 1000});
   EXPECT_NEAR(n.left - n.right, 2 * 0.3 * 5, 1e-9);
+  // Beside a doorway perception saw from the corridor, on that side: straight on across its gap.
+  f.percept.doorway_beside = {false, true};
+  const MotorCommand d = f.run("follow_wall", {1, 0.03, 5, 150, 1000});
+  EXPECT_DOUBLE_EQ(d.left, 5);
+  EXPECT_DOUBLE_EQ(d.right, 5);
+  // A doorway on the other side does not stop the curve towards the followed side.
+  f.percept.doorway_beside = {true, false};
+  const MotorCommand o = f.run("follow_wall", {1, 0.03, 5, 150, 1000});
+  EXPECT_NEAR(o.left - o.right, 2 * 0.3 * 5, 1e-9);
+  // The wall lost longer ago than `lost` (0.25 m; 0.30 m travelled since): straight on, to find one ahead.
+  f.percept.wall_since = {0.0, 0.30};
+  const MotorCommand s = f.run("follow_wall", {1, 0.03, 5, 150, 0.25});
+  EXPECT_DOUBLE_EQ(s.left, 5);
+  EXPECT_DOUBLE_EQ(s.right, 5);
+  f.percept.wall_since = {0.0, 0.20};
+  const MotorCommand c2 = f.run("follow_wall", {1, 0.03, 5, 150, 0.25});
+  EXPECT_NEAR(c2.left - c2.right, 2 * 0.3 * 5, 1e-9);
 }
 
 // approach_bearing door, speed 4, gain 6: bearing 0.1 rad left gives turn 0.6, forward 4·cos 0.1.

@@ -66,7 +66,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   }
   if (const YAML::Node p = root["propositions"]) {
     doc.expect_map(p, {"door_reach", "door_facing_width", "door_centred", "door_near_width",
-                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_miss_frames", "door_bearing_gate", "door_closed_width", "door_closed_bearing", "door_closed_search",
+                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_miss_frames", "door_bearing_gate", "door_bumps", "door_closed_width", "door_closed_bearing", "door_closed_search", "doorway_range", "doorway_alongside", "doorway_lateral",
                        "door_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
                        "obstacle", "obstacle_release", "wall", "object_near", "object_seen", "stuck_steps",
@@ -89,6 +89,10 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.door_memory = doc.number_in_or(p, "door_memory", 0, 100, t.door_memory);
     t.door_bearing_gate = doc.number_in_or(p, "door_bearing_gate", 0.01, kPi, t.door_bearing_gate);
     t.door_miss_frames = static_cast<int>(doc.number_in_or(p, "door_miss_frames", 1, 100000, t.door_miss_frames));
+    t.doorway_range = doc.number_in_or(p, "doorway_range", 0, 10, t.doorway_range);
+    t.doorway_alongside = doc.number_in_or(p, "doorway_alongside", 0, 10, t.doorway_alongside);
+    t.doorway_lateral = doc.number_in_or(p, "doorway_lateral", 0, 10, t.doorway_lateral);
+    t.door_bumps = static_cast<int>(doc.number_in_or(p, "door_bumps", 1, 100000, t.door_bumps));
     t.door_closed_width = doc.number_in_or(p, "door_closed_width", 0, 1, t.door_closed_width);
     t.door_closed_bearing = doc.number_in_or(p, "door_closed_bearing", 0, kPi, t.door_closed_bearing);
     t.door_closed_search = doc.number_in_or(p, "door_closed_search", 0, 100, t.door_closed_search);
@@ -306,6 +310,10 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       return floor_point(u, v);
     };
     const auto ground = m.fixed_normal ? std::nullopt : foot(c, s->bottom);
+    // A blob cut by the image's side shows part of the door: the floor under its middle is not
+    // under the door's (issue 15: from beside a room's door, the exit was placed on a post and
+    // the passage latched into it). It gives no first estimate; the robot turns to see it whole.
+    const bool cut = s->left <= t.door_edge_margin || s->right >= 1.0 - t.door_edge_margin;
     if (whole && m.fixed_normal) {
       // Position from odometry memory; the wall's direction from the floor under the posts.
       const auto gl = foot(s->left, s->bottom_left);
@@ -355,7 +363,7 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       } else if (ground) {
         m.at = to_odometry(*ground);
       }
-    } else if (!m.at && ground) {
+    } else if (!m.at && ground && !cut) {
       m.at = to_odometry(*ground);
     }
   }
@@ -426,7 +434,10 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
     } else if (predicted) {
       out.steer = predicted->first;
     } else if (s != nullptr) {
-      out.steer = now_bearing(s->bearing);
+      // Cut by one side of the image: towards that side, until the whole frame is in view.
+      const bool cut_left = s->left <= t.door_edge_margin, cut_right = s->right >= 1.0 - t.door_edge_margin;
+      const double half = 0.5 * robot_.camera.horizontal_fov;
+      out.steer = now_bearing(cut_left != cut_right ? (cut_left ? half : -half) : s->bearing);
     }
     out.centred = (s != nullptr || m.fixed_normal) && out.steer && std::abs(*out.steer) <= t.door_centred;
     bool near = out.centred && ((s != nullptr && s->width >= t.door_near_width) || (predicted && predicted->second <= t.door_near_range));
@@ -441,10 +452,25 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   }
   // The passage ends after door_pass_distance, or when something (avoiding an obstacle) turned
   // the robot off its line: then the approach starts again from the stand-off point.
+  // Something ahead (the front IR) during a passage: the doorway is not where the estimate puts
+  // it (a post, the wall beside it). At the end of the door_bumps-th such passage the estimate is
+  // dropped (a doorway known from odometry too: it drifted) and the door sought again by colour.
+  if (m.passing && obstacle_[0] && !m.bumped) {
+    m.bumped = true;
+    ++m.bumps;
+  }
   if (m.passing && (travelled_ - m.passing_since > t.door_pass_distance ||
                     std::abs(wrap(odo_.theta - m.passing_heading)) > t.door_align)) {
     if (travelled_ - m.passing_since <= t.door_pass_distance) m.waypoint_done = false;
     m.passing = false;
+    m.bumped = false;
+    if (m.bumps >= t.door_bumps) {
+      const int side = m.side;
+      m = DoorMemory{};
+      m.side = side;
+      out = Track{s, std::nullopt, false};
+      return out;
+    }
   }
   if (m.passing) out.steer = whole ? *whole : 0.0;
   // Not while still in a doorway: only once the robot is clear_distance into the corridor (or room).
@@ -512,7 +538,36 @@ void Perceiver::update_doors(const SensorInput& in) {
   set(Id::DoorClosed, closed);
 }
 
-// Stuck: while going to a room, the odometry has stayed within stuck_distance over stuck_steps
+// Doorways seen from the corridor, of every colour: where each room's doorway is (the floor under
+// both posts of a frame seen whole, within doorway_range), and whether one is beside the robot now.
+// Not from inside a room: seen through its doorway, the floor under a blob lies beyond walls.
+void Perceiver::update_doorways(const SensorInput& in) {
+  const PropositionThresholds& t = config_.thresholds;
+  if (in.findings != nullptr && fresh_ && place_ == 0) {
+    const double w = robot_.camera.width;
+    for (const DoorSighting& s : in.findings->doors) {
+      if (s.room <= 0 || s.left <= t.door_edge_margin || s.right >= 1.0 - t.door_edge_margin) continue;
+      if ((s.width * w) / std::max(1e-9, s.height * robot_.camera.height) < t.door_min_aspect) continue;
+      if (s.bottom_left >= 1.0 - t.door_edge_margin || s.bottom_right >= 1.0 - t.door_edge_margin) continue;
+      const auto gl = floor_point(s.left, s.bottom_left), gr = floor_point(s.right, s.bottom_right);
+      if (!gl || !gr || 0.5 * (gl->norm() + gr->norm()) > t.doorway_range) continue;
+      if (doorways_.size() <= static_cast<std::size_t>(s.room)) doorways_.resize(s.room + 1);
+      doorways_[s.room] = to_odometry(0.5 * (*gl + *gr));
+    }
+  }
+  percept_.doorway_beside = {false, false};
+  const double c = std::cos(odo_.theta), sn = std::sin(odo_.theta);
+  for (const auto& d : doorways_) {
+    if (!d) continue;
+    const Eigen::Vector2d rel = *d - Eigen::Vector2d(odo_.x, odo_.y);
+    const double ahead = c * rel.x() + sn * rel.y(), lateral = -sn * rel.x() + c * rel.y();
+    if (std::abs(ahead) <= t.doorway_alongside && std::abs(lateral) <= t.doorway_lateral) {
+      percept_.doorway_beside[lateral >= 0 ? 0 : 1] = true;
+    }
+  }
+}
+
+// Stuck: while a task module is active (going to a room, finding objects), the odometry has stayed within stuck_distance over stuck_steps
 // updates (pinned against a wall while two behaviours undo each other's turns). Then, for
 // escape_distance of odometry, `stuck` holds and `open` points away from what the IR sees.
 void Perceiver::update_stuck(const SensorInput& in) {
@@ -523,7 +578,7 @@ void Perceiver::update_stuck(const SensorInput& in) {
   last_heading_ = odo_.theta;
   // An escape ends after escape_distance of odometry, or after stuck_steps updates whatever happened.
   if (escape_ && (travelled_ >= escape_->until || --escape_->updates_left <= 0)) escape_.reset();
-  if (!escape_ && target_.kind == Target::Kind::GoToRoom && !door_.passing && !exit_.passing) {
+  if (!escape_ && target_.kind != Target::Kind::None && !door_.passing && !exit_.passing) {
     // Heading unwrapped, so that a robot scanning on the spot (turning on and on) is not stuck.
     const Eigen::Vector3d now(here.x(), here.y(), turned_);
     if (recent_.size() < n) {
@@ -591,6 +646,7 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   set(Id::AtGoalRoom, in_room && (in_room_at_start_ || travelled_ - *entered_at_ >= t.clear_distance));
 
   update_doors(in);
+  update_doorways(in);
   set(Id::DoorPassed, door_passed_);
   update_stuck(in);
 
@@ -641,6 +697,9 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   set(Id::ObstacleFront, obstacle_[0]);
   set(Id::ObstacleLeft, obstacle_[1]);
   set(Id::ObstacleRight, obstacle_[2]);
+  if (std::max(ir[0], ir[1]) >= t.wall) wall_seen_at_[0] = travelled_;
+  if (std::max(ir[5], ir[4]) >= t.wall) wall_seen_at_[1] = travelled_;
+  percept_.wall_since = {travelled_ - wall_seen_at_[0], travelled_ - wall_seen_at_[1]};
   set(Id::WallLeft, ir[0] >= t.wall && ir[0] < t.obstacle);
   set(Id::WallRight, ir[5] >= t.wall && ir[5] < t.obstacle);
   {

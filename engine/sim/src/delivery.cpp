@@ -81,6 +81,15 @@ SubGoalUpdate FixedSubGoals::check(const SubGoalCheck& in) {
         // A fixed list cannot replan; the planner will.
         out.records.push_back("door of room " + std::to_string(e.room) + " found closed (fixed list: carry on)");
         break;
+      case SubGoalEvent::Kind::LeftRoom:
+        if (next_ > 0 && goals_[next_ - 1].module == "go-to-room" && goals_[next_ - 1].room == goals_[next_].room) {
+          out.records.push_back("left room " + std::to_string(e.room) + " during " + goals_[next_].label());
+          --next_;
+          since_ = in.step;
+          out.changed = true;
+          out.records.push_back("activate " + goals_[next_].label());
+        }
+        break;
     }
   }
   // The budget of the active goal (docs/planner.md §6's wording): over it, the list gives up.
@@ -151,6 +160,7 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
   behaviour::PropositionTable before(vocab.size());
   std::optional<SubGoal> active;
   bool door_closed_reported = false;
+  long away_steps = 0;                 // find-objects running while believed outside its room
   bool was_held = parts.robot.gripper().held >= 0;
 
   if (config.camera_every < 1) throw std::invalid_argument("camera_every must be at least 1");
@@ -218,6 +228,11 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
           for (behaviour::PropositionId g : parts.modules.module(*index).sub_goal()) achieved = achieved && truth[g];
         }
         if (achieved) check.events.push_back({SubGoalEvent::Kind::Achieved, active->room});
+        // Finding objects away from the room (believed elsewhere for kLeftRoomSteps in a row).
+        away_steps = !achieved && active->module == "find-objects" && check.room >= 0 && check.room != active->room
+                         ? away_steps + 1
+                         : 0;
+        if (away_steps == kLeftRoomSteps) check.events.push_back({SubGoalEvent::Kind::LeftRoom, active->room});
         const auto closed = vocab.find("door-closed");
         if (!achieved && active->module == "go-to-room" && closed && parts.perceiver.propositions()[*closed]) {
           if (!door_closed_reported) check.events.push_back({SubGoalEvent::Kind::DoorClosed, active->room});
@@ -231,6 +246,7 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
       if (update.changed) {
         active = update.active;
         door_closed_reported = false;
+        away_steps = 0;
         if (active) {
           parts.modules.activate(active->module, active->bindings());
           parts.perceiver.set_target(active->target());

@@ -22,7 +22,7 @@ const Spec kSpecs[] = {
     {"stop", {}},
     {"forward", {"speed", "centre"}},
     {"turn", {"speed", "forward", "towards"}},
-    {"follow_wall", {"side", "distance", "speed", "gain"}},
+    {"follow_wall", {"side", "distance", "speed", "gain", "lost"}},
     {"approach_bearing", {"target", "speed", "gain", "centre"}},
     {"follow_light", {"speed", "gain"}},
     {"arm_down", {}},
@@ -145,16 +145,21 @@ double MotorPrimitives::centring(double centre, double speed, const PrimitiveInp
 // and diagonal (±45°) sensors' perpendicular readings; the wheels differ by gain · error.
 MotorCommand MotorPrimitives::follow_wall(const behaviour::Action& a, const PrimitiveInput& in) const {
   const bool right = a.parameters[0] > 0.5;
-  const double want = a.parameters[1], speed = a.parameters[2], gain = a.parameters[3];
+  const double want = a.parameters[1], speed = a.parameters[2], gain = a.parameters[3], lost = a.parameters[4];
+  const std::size_t side = right ? 1 : 0;
   const double gap = side_gap(right, in);
   // Positive: steer towards the wall side.
   double towards = 0;
   if (std::isfinite(gap)) {
     // Bounded to 40 % of the speed: a gap that opens (a doorway) must not swing the robot into it.
     towards = std::clamp(gain * (gap - want), -0.4 * speed, 0.4 * speed);
-  } else {
+  } else if (!in.percept.doorway_beside[side] && in.percept.wall_since[side] <= lost) {
     towards = 0.3 * speed;  // no wall in range: curve gently towards that side to find it
   }
+  // Beside a doorway perception has seen from the corridor, its gap is crossed straight on, as if
+  // it were wall: the search follows the corridor's walls, not into every room on the way. A wall
+  // lost more than `lost` m ago is not curved back to (in the middle of a wide corridor the curve
+  // closed into a circle that reached no wall): straight on, until a wall comes in range.
   const double sign = right ? 1.0 : -1.0;  // turning right: left wheel faster
   return {speed + sign * towards, speed - sign * towards, {}, {}};
 }

@@ -47,12 +47,16 @@ struct PropositionThresholds {
   double door_pass_distance = 0.30;  ///< m of odometry the passage through a near door stays latched
   double door_memory = 0.6;          ///< m travelled after which an unseen door estimate is forgotten
   double door_bearing_gate = 0.3;    ///< rad: a door seen whole this far off its estimate's bearing (door_miss_frames frames) is estimated anew
+  int door_bumps = 2;                ///< passages cut short by an obstacle ahead after which the door's estimate is dropped
   int door_miss_frames = 6;          ///< fresh frames in a row that miss a door estimated within reach and in view: it is dropped
   double door_closed_width = 0.30;   ///< a black blob this wide (image fraction) is a closed door
   double door_closed_bearing = 0.35; ///< ... within this |bearing| (rad)
   double door_closed_search = 1.2;   ///< m searched in the corridor without the wanted colour before a black door counts as it
   double door_standoff = 0.12;       ///< m in front of a door on its wall's normal: where the approach heads first
   double waypoint_radius = 0.03;     ///< m: a remembered point counts as reached within this
+  double doorway_range = 0.8;        ///< m: a doorway of any colour seen whole from the corridor this close is remembered where the floor under its posts is
+  double doorway_alongside = 0.15;   ///< m: a doorway seen from the corridor is beside the robot while its centre is this close ahead or behind ...
+  double doorway_lateral = 0.30;     ///< ... and this close to the side (follow_wall crosses its gap as if it were wall)
   // Where the robot is.
   double floor_match_radius = 0.02;  ///< m: a floor sample lies under the robot within this distance
   int floor_memory = 400;            ///< floor samples kept
@@ -68,8 +72,8 @@ struct PropositionThresholds {
   double wall = 85;                  ///< reading for wall-left/right (≈ 95 mm from the side sensor)
   double object_near = 400;          ///< front reading (sensors 2, 3) for object-near (object within grip reach)
   double object_seen = 100;          ///< front-arc reading (sensors 1-4) to steer to the object by IR
-  int stuck_steps = 250;             ///< while going to a room: odometry moved less than stuck_distance over this many steps ...
-  double stuck_distance = 0.02;      ///< ... (m) and turned less than stuck_turn from any of them:
+  int stuck_steps = 250;             ///< while a task module is active: odometry moved less than stuck_distance over this many steps ...
+  double stuck_distance = 0.05;      ///< ... (m) and turned less than stuck_turn from any of them:
   double stuck_turn = 1.5;           ///< ... (rad) stuck (pinned against a wall, rocking between two behaviours)
   double escape_distance = 0.06;     ///< m of odometry the escape (stuck) lasts, towards the most open side
 };
@@ -121,6 +125,12 @@ struct Percept {
   /// corner of the corridor (a wall on the left, none on the right). Kept while it stays.
   int open_side = 1;
   int door_side = 1, exit_side = 1, object_side = 1, light_side = 1;  ///< where each was last seen: +1 left, -1 right
+  /// A doorway seen from the corridor (of any colour) is beside the robot on the left / right: the
+  /// wall's gap there is a door, not a corner (follow_wall crosses it straight on).
+  std::array<bool, 2> doorway_beside{false, false};
+  /// m travelled since a wall was last in following range on the left / right (side or diagonal
+  /// IR at least `wall`); 0 at the start.
+  std::array<double, 2> wall_since{0, 0};
   int room = -1;                       ///< where the robot believes it is: room id, 0 corridor, -1 unknown
   double light_max = 0;                ///< the largest light reading
   bool passing = false;                ///< a near door's passage is latched
@@ -202,6 +212,8 @@ class Perceiver {
     std::optional<Eigen::Vector2d> waypoint;  ///< the stand-off point (odometry frame)
     int missed = 0;                    ///< fresh frames in a row without the door where it should be in view
     int astray = 0;                    ///< fresh frames in a row that saw it whole off its estimate's bearing
+    int bumps = 0;                     ///< passages that met an obstacle ahead
+    bool bumped = false;               ///< the passage latched now met one
   };
 
   struct Track {
@@ -229,6 +241,11 @@ class Perceiver {
 
   // Memory across steps (kept over target changes).
   std::vector<FloorSample> floor_;     ///< ring buffer
+  /// Per room id: the centre of its doorway as last seen whole from the corridor (odometry frame),
+  /// the floor under both posts in view. The robot's learned map of doorways.
+  std::vector<std::optional<Eigen::Vector2d>> doorways_;
+  std::array<double, 2> wall_seen_at_{0, 0};  ///< travelled when a wall was last in following range, left / right
+  void update_doorways(const SensorInput& in);
   std::size_t floor_next_ = 0;
   std::optional<Eigen::Vector2d> last_sample_;
   int place_ = -1;                     ///< believed room (0 corridor, -1 unknown)

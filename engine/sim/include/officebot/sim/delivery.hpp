@@ -53,11 +53,19 @@ struct SubGoalEvent {
   enum class Kind : std::uint8_t {
     Achieved,        ///< the active task module's goal propositions all hold
     DoorClosed,      ///< go-to-room saw the wanted door closed (door-closed); `room` is its target
+    /// find-objects runs but the robot has believed itself outside its room (`room`) for
+    /// kLeftRoomSteps steps in a row (it followed another room's light through a doorway, or
+    /// started in a doorway taken for the room): the room has to be reached again.
+    LeftRoom,
   };
   Kind kind = Kind::Achieved;
   int room = 0;
   friend bool operator==(const SubGoalEvent&, const SubGoalEvent&) = default;
 };
+
+/// Steps in a row find-objects may run with the robot believing itself outside its room before
+/// the episode reports SubGoalEvent::LeftRoom (about 2 s: a belief flickering in a doorway is not it).
+inline constexpr long kLeftRoomSteps = 60;
 
 /// The check phase's input (the planner's CheckInput: step, room, events).
 struct SubGoalCheck {
@@ -100,6 +108,8 @@ class FixedSubGoals final : public SubGoalSource {
   [[nodiscard]] static FixedSubGoals delivery(int from, int to, SubGoalBudgets budgets = {});
   /// With budgets, a sub-goal still not achieved after its budget's steps ends the list: the
   /// update is finished with the reason in `failure` (and a "gave up: ..." record).
+  /// On LeftRoom, find-objects is replaced by the go-to-room of its room before it (when the list
+  /// has one): the room is reached again, then find-objects runs anew.
   SubGoalUpdate check(const SubGoalCheck& in) override;
   [[nodiscard]] const std::vector<SubGoal>& goals() const { return goals_; }
 
