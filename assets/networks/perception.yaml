@@ -47,6 +47,8 @@ propositions:
   doorway_range: 0.8        # m: seen whole this close (the floor under both posts): remembered there
   doorway_alongside: 0.15   # m: the doorway's centre this close ahead or behind ...
   doorway_lateral: 0.30     # ... and this close to the side
+  doorway_ahead: 0.15       # m: a doorway's centre this close straight ahead (a corridor's end with a door) ...
+  doorway_across: 0.08      # ... and this close to the heading line: follow_wall turns from it as from a wall
   # Where the robot is: the floor class the camera saw, once the robot stands on that spot.
   floor_match_radius: 0.02  # m
   floor_memory: 400         # samples kept

@@ -329,6 +329,40 @@ TEST(Perceiver, APassageThatRunsIntoSomethingTwiceDropsTheEstimate) {
   }
 }
 
+// Issue 15: a passage driven its whole length (door_pass_distance) without the believed place
+// changing crossed no doorway (an estimate with a wrong wall direction sent the robot along a
+// room's wall, lap after lap, to the cap): twice, and the estimate is dropped.
+TEST(Perceiver, APassageThatCrossesNoDoorwayTwiceDropsTheEstimate) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  const Eigen::Vector2d door = r.office.doors[1].centre;
+  const double length = r.config.thresholds.door_pass_distance;
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    bool latched = false;
+    robot::Pose2 pose;
+    for (int i = 0; i <= 60 && !latched; ++i) {
+      pose = {door.x(), door.y() - 0.30 + 0.004 * i, 0.5 * kPi};
+      SensorInput in = quiet();
+      const Findings f = r.look(pose);
+      in.findings = &f;
+      in.odometry = pose;
+      p.update(in);
+      latched = p.percept().passing;
+    }
+    ASSERT_TRUE(latched) << attempt;
+    // The odometry runs on for the passage's length, beside the doorway, still in the corridor.
+    for (int k = 1; k <= static_cast<int>(length / 0.01) + 2; ++k) {
+      SensorInput in = quiet();
+      in.odometry = {pose.x + 0.01 * k, pose.y, pose.theta};
+      p.update(in);
+    }
+    EXPECT_FALSE(p.percept().passing);
+    EXPECT_EQ(p.percept().room, 0);
+    EXPECT_EQ(p.percept().door_at.has_value(), attempt < 2) << attempt;
+  }
+}
+
 // Issue 15: the doorways seen from the corridor, of every colour, are remembered; while one is
 // beside the robot (its centre within doorway_alongside ahead or behind), perception says on which
 // side, so that follow_wall crosses its gap instead of turning into the room.
@@ -358,6 +392,35 @@ TEST(Perceiver, ADoorwaySeenFromTheCorridorIsKnownWhenTheRobotIsBesideIt) {
     }
     EXPECT_FALSE(p.percept().doorway_beside[1]) << x;  // door 4, south, is 0.2 m farther east
   }
+}
+
+// Issue 15: a doorway seen from the corridor straight ahead and close (a corridor's end with a
+// door in it, met by the wall follower) is "ahead" within doorway_ahead (0.15 m), not before.
+TEST(Perceiver, ADoorwayStraightAheadIsKnownWithinItsDistance) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 3, false});
+  const Eigen::Vector2d door2 = r.office.doors[1].centre;
+  const double ahead = r.config.thresholds.doorway_ahead;
+  int seen = 0;
+  for (int i = 0; i <= 30; ++i) {
+    const double y = 0.50 + 0.005 * i;
+    const robot::Pose2 pose{door2.x(), y, 0.5 * kPi};
+    SensorInput in = quiet();
+    const Findings f = r.look(pose);
+    in.findings = &f;
+    in.odometry = pose;
+    p.update(in);
+    const double to = door2.y() - y;
+    if (to >= ahead + 0.02) {  // the doorway is remembered within about a centimetre
+      EXPECT_FALSE(p.percept().doorway_ahead) << y;
+    }
+    if (to <= ahead - 0.02) {
+      EXPECT_TRUE(p.percept().doorway_ahead) << y;
+      ++seen;
+    }
+  }
+  EXPECT_GT(seen, 0);
 }
 
 // The camera every 4th step (DeliveryConfig::camera_every): between frames the perceiver reads the

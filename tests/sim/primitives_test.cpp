@@ -110,6 +110,20 @@ TEST(Primitives, FollowWallSteersByTheGapError) {
   f.percept.wall_since = {0.0, 0.20};
   const MotorCommand c2 = f.run("follow_wall", {1, 0.03, 5, 150, 0.25});
   EXPECT_NEAR(c2.left - c2.right, 2 * 0.3 * 5, 1e-9);
+  // A doorway straight ahead while a wall is followed: turned from on the spot, away from the
+  // followed side (right: left); with no wall on that side (crossing the corridor) it is not.
+  f.percept.doorway_ahead = true;
+  const MotorCommand x = f.run("follow_wall", {1, 0.03, 5, 150, 0.25});
+  EXPECT_NEAR(x.left - x.right, 2 * 0.3 * 5, 1e-9);  // the curve towards the lost wall, as above
+  f.ir[5] = 150;
+  const MotorCommand a = f.run("follow_wall", {1, 0.03, 5, 150, 0.25});
+  EXPECT_DOUBLE_EQ(a.left, -2.5);
+  EXPECT_DOUBLE_EQ(a.right, 2.5);
+  f.ir[5] = 0;
+  f.ir[0] = 150;
+  const MotorCommand al = f.run("follow_wall", {0, 0.03, 5, 150, 0.25});
+  EXPECT_DOUBLE_EQ(al.left, 2.5);
+  EXPECT_DOUBLE_EQ(al.right, -2.5);
 }
 
 // approach_bearing door, speed 4, gain 6: bearing 0.1 rad left gives turn 0.6, forward 4·cos 0.1.

@@ -66,7 +66,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   }
   if (const YAML::Node p = root["propositions"]) {
     doc.expect_map(p, {"door_reach", "door_facing_width", "door_centred", "door_near_width",
-                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_miss_frames", "door_bearing_gate", "door_bumps", "door_closed_width", "door_closed_bearing", "door_closed_search", "doorway_range", "doorway_alongside", "doorway_lateral",
+                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_miss_frames", "door_bearing_gate", "door_bumps", "door_closed_width", "door_closed_bearing", "door_closed_search", "doorway_range", "doorway_alongside", "doorway_lateral", "doorway_ahead", "doorway_across",
                        "door_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
                        "obstacle", "obstacle_release", "wall", "object_near", "object_seen", "stuck_steps",
@@ -92,6 +92,8 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.doorway_range = doc.number_in_or(p, "doorway_range", 0, 10, t.doorway_range);
     t.doorway_alongside = doc.number_in_or(p, "doorway_alongside", 0, 10, t.doorway_alongside);
     t.doorway_lateral = doc.number_in_or(p, "doorway_lateral", 0, 10, t.doorway_lateral);
+    t.doorway_ahead = doc.number_in_or(p, "doorway_ahead", 0, 10, t.doorway_ahead);
+    t.doorway_across = doc.number_in_or(p, "doorway_across", 0, 10, t.doorway_across);
     t.door_bumps = static_cast<int>(doc.number_in_or(p, "door_bumps", 1, 100000, t.door_bumps));
     t.door_closed_width = doc.number_in_or(p, "door_closed_width", 0, 1, t.door_closed_width);
     t.door_closed_bearing = doc.number_in_or(p, "door_closed_bearing", 0, kPi, t.door_closed_bearing);
@@ -448,6 +450,7 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       m.passing_since = travelled_;
       m.passing_heading = odo_.theta;
       m.passing_normal = normal;
+      m.passing_place = place_;
     }
   }
   // The passage ends after door_pass_distance, or when something (avoiding an obstacle) turned
@@ -462,6 +465,9 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   if (m.passing && (travelled_ - m.passing_since > t.door_pass_distance ||
                     std::abs(wrap(odo_.theta - m.passing_heading)) > t.door_align)) {
     if (travelled_ - m.passing_since <= t.door_pass_distance) m.waypoint_done = false;
+    // Driven its whole length without the place changing: no doorway was crossed (an estimate
+    // with a wrong wall direction sent the robot along the room's wall, lap after lap).
+    if (travelled_ - m.passing_since > t.door_pass_distance && place_ == m.passing_place && !m.bumped) ++m.bumps;
     m.passing = false;
     m.bumped = false;
     if (m.bumps >= t.door_bumps) {
@@ -556,13 +562,20 @@ void Perceiver::update_doorways(const SensorInput& in) {
     }
   }
   percept_.doorway_beside = {false, false};
+  percept_.doorway_ahead = false;
   const double c = std::cos(odo_.theta), sn = std::sin(odo_.theta);
-  for (const auto& d : doorways_) {
-    if (!d) continue;
+  for (std::size_t room = 0; room < doorways_.size(); ++room) {
+    const auto& d = doorways_[room];
+    // The wanted room's doorway is no wall: the robot may take it (go-to-room does, once it
+    // has the door in view).
+    if (!d || static_cast<int>(room) == target_.room) continue;
     const Eigen::Vector2d rel = *d - Eigen::Vector2d(odo_.x, odo_.y);
     const double ahead = c * rel.x() + sn * rel.y(), lateral = -sn * rel.x() + c * rel.y();
     if (std::abs(ahead) <= t.doorway_alongside && std::abs(lateral) <= t.doorway_lateral) {
       percept_.doorway_beside[lateral >= 0 ? 0 : 1] = true;
+    }
+    if (place_ == 0 && ahead > 0 && ahead <= t.doorway_ahead && std::abs(lateral) <= t.doorway_across) {
+      percept_.doorway_ahead = true;
     }
   }
 }

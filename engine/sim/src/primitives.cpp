@@ -161,6 +161,11 @@ MotorCommand MotorPrimitives::follow_wall(const behaviour::Action& a, const Prim
   // lost more than `lost` m ago is not curved back to (in the middle of a wide corridor the curve
   // closed into a circle that reached no wall): straight on, until a wall comes in range.
   const double sign = right ? 1.0 : -1.0;  // turning right: left wheel faster
+  // A doorway perception saw from the corridor straight ahead while a wall is followed (a
+  // corridor's end with a door in it, met along a side wall): turned from on the spot, away from
+  // the followed side, as the end wall would be. Crossing the corridor (no wall on the side) it
+  // is not: that is how the robot meets doors opposite the one it came out of.
+  if (in.percept.doorway_ahead && std::isfinite(gap)) return {-sign * 0.5 * speed, sign * 0.5 * speed, {}, {}};
   return {speed + sign * towards, speed - sign * towards, {}, {}};
 }
 

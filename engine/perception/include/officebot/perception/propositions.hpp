@@ -47,7 +47,7 @@ struct PropositionThresholds {
   double door_pass_distance = 0.30;  ///< m of odometry the passage through a near door stays latched
   double door_memory = 0.6;          ///< m travelled after which an unseen door estimate is forgotten
   double door_bearing_gate = 0.3;    ///< rad: a door seen whole this far off its estimate's bearing (door_miss_frames frames) is estimated anew
-  int door_bumps = 2;                ///< passages cut short by an obstacle ahead after which the door's estimate is dropped
+  int door_bumps = 2;                ///< failed passages (an obstacle ahead, or no doorway crossed) after which the door's estimate is dropped
   int door_miss_frames = 6;          ///< fresh frames in a row that miss a door estimated within reach and in view: it is dropped
   double door_closed_width = 0.30;   ///< a black blob this wide (image fraction) is a closed door
   double door_closed_bearing = 0.35; ///< ... within this |bearing| (rad)
@@ -56,6 +56,8 @@ struct PropositionThresholds {
   double waypoint_radius = 0.03;     ///< m: a remembered point counts as reached within this
   double doorway_range = 0.8;        ///< m: a doorway of any colour seen whole from the corridor this close is remembered where the floor under its posts is
   double doorway_alongside = 0.15;   ///< m: a doorway seen from the corridor is beside the robot while its centre is this close ahead or behind ...
+  double doorway_ahead = 0.15;       ///< m: a doorway's centre this close ahead, within doorway_across of the heading line, is ahead
+  double doorway_across = 0.08;      ///< m
   double doorway_lateral = 0.30;     ///< ... and this close to the side (follow_wall crosses its gap as if it were wall)
   // Where the robot is.
   double floor_match_radius = 0.02;  ///< m: a floor sample lies under the robot within this distance
@@ -128,6 +130,9 @@ struct Percept {
   /// A doorway seen from the corridor (of any colour) is beside the robot on the left / right: the
   /// wall's gap there is a door, not a corner (follow_wall crosses it straight on).
   std::array<bool, 2> doorway_beside{false, false};
+  /// A doorway seen from the corridor lies straight ahead, close (a corridor's end with a door in
+  /// it): follow_wall turns from it as from the end wall, instead of driving into the room.
+  bool doorway_ahead = false;
   /// m travelled since a wall was last in following range on the left / right (side or diagonal
   /// IR at least `wall`); 0 at the start.
   std::array<double, 2> wall_since{0, 0};
@@ -214,6 +219,7 @@ class Perceiver {
     int astray = 0;                    ///< fresh frames in a row that saw it whole off its estimate's bearing
     int bumps = 0;                     ///< passages that met an obstacle ahead
     bool bumped = false;               ///< the passage latched now met one
+    int passing_place = -1;            ///< the believed place when the passage latched
   };
 
   struct Track {
