@@ -21,12 +21,14 @@ behaviours:
     add: [in-corridor]
     delete: [in-other-room]
     action: {primitive: approach_bearing, target: exit, speed: 4, gain: 6, centre: 150}
-  - name: follow-right-wall
+  - name: follow-wall
     doc: >-
-      Search the corridor along its right wall, always the right one: a wall follower that keeps
-      to one side goes round the whole boundary of the corridor system, so it passes every doorway
-      whatever the corridor's shape (straight, L, T, U), without loops. Where the wall's gap is a
-      doorway seen from the corridor, it crosses it straight on, as if it were wall.
+      Search the corridor along one wall, always the same one for a target: a wall follower that
+      keeps to one side goes round the whole boundary of the corridor system, so it passes every
+      doorway whatever the corridor's shape (straight, L, T, U), without loops. The side is the
+      right, or, when the wanted room's doorway was seen before, the side it lies on as the search
+      starts (either side is complete; that one is shorter). Where the wall's gap is a doorway
+      seen from the corridor, it crosses it straight on, as if it were wall.
     preconditions: [in-corridor]
     add: [door-seen]
-    action: {primitive: follow_wall, side: right, distance: 0.06, speed: 6, gain: 150, lost: 0.25}
+    action: {primitive: follow_wall, side: search, distance: 0.06, speed: 6, gain: 150, lost: 0.25}

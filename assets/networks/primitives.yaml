@@ -29,7 +29,7 @@ primitives:
       gently towards that side to find it again (for `lost` m after it was last in range; beside
       a doorway perception saw from the corridor, straight on across its gap).
     parameters:
-      - {name: side, values: [left, right], default: right, doc: which side the wall is kept on}
+      - {name: side, values: [left, right, search], default: right, doc: "which side the wall is kept on; search: the side perception chose for this target's search (right, or towards the wanted room's doorway when the robot has seen it before)"}
       - {name: distance, unit: m, min: 0.005, max: 0.1, default: 0.03, doc: wanted gap between the body and the wall}
       - {name: speed, unit: rad/s, min: 0, max: 10, default: 5, doc: mean wheel speed}
       - {name: gain, unit: rad/s per m, min: 0, max: 2000, default: 150, doc: wheel speed difference per metre of error}

@@ -74,7 +74,7 @@ TEST(Arbitration, NavigateServesWhenTheTaskDelegates) {
   ModuleSet set = paper_set();
   set.activate("go-to-room", {{"room", "3"}});
   const Decision& d = set.step(set.vocabulary().propositions.table({"in-corridor", "wall-right"}));
-  EXPECT_EQ(winner(set, d), std::make_pair(std::string("navigate"), std::string("follow-right-wall")));
+  EXPECT_EQ(winner(set, d), std::make_pair(std::string("navigate"), std::string("follow-wall")));
   EXPECT_EQ(*d.rule, 3u);
   EXPECT_EQ(d.why, "the task module delegates to navigate");
   EXPECT_EQ(set.module(*d.task).network.behaviour(*d.task_behaviour).name, "find-door");
@@ -91,7 +91,7 @@ TEST(Arbitration, NavigateServesWhenTheTaskSelectsNothing) {
   set.deactivate();
   const Decision& e = set.step(set.vocabulary().propositions.table({"in-corridor"}));
   EXPECT_FALSE(e.task);
-  EXPECT_EQ(winner(set, e), std::make_pair(std::string("navigate"), std::string("follow-right-wall")));
+  EXPECT_EQ(winner(set, e), std::make_pair(std::string("navigate"), std::string("follow-wall")));
   EXPECT_EQ(*e.rule, 4u);
 }
 
@@ -196,8 +196,8 @@ TEST(ShippedModules, GoToRoomFollowsTheDoorSequence) {
   set.activate("go-to-room", {{"room", "2"}});
   expect_sequence(set, {
                            {{}, "navigate", "leave-room"},
-                           {{"in-corridor"}, "navigate", "follow-right-wall"},
-                           {{"in-corridor", "wall-left"}, "navigate", "follow-right-wall"},
+                           {{"in-corridor"}, "navigate", "follow-wall"},
+                           {{"in-corridor", "wall-left"}, "navigate", "follow-wall"},
                            {{"in-corridor", "obstacle-left"}, "avoid-obstacles", "turn-from-left"},
                            {{"in-corridor", "door-seen"}, "go-to-room", "centre-door"},
                            {{"in-corridor", "door-seen", "door-centred"}, "go-to-room", "approach-door"},

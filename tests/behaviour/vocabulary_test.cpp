@@ -63,7 +63,7 @@ TEST(Primitives, ParametersInDeclarationOrderWithDefaultsAndLabels) {
   EXPECT_EQ(fw.parameter("lost"), 4u);
   EXPECT_DOUBLE_EQ(*fw.parameters[4].fallback, 1000.0);
   EXPECT_EQ(fw.parameter("side"), 0u);
-  EXPECT_EQ(fw.parameters[0].labels, (std::vector<std::string>{"left", "right"}));
+  EXPECT_EQ(fw.parameters[0].labels, (std::vector<std::string>{"left", "right", "search"}));
   EXPECT_DOUBLE_EQ(*fw.parameters[0].fallback, 1.0);  // "right"
   EXPECT_EQ(fw.parameters[1].unit, "m");
   EXPECT_DOUBLE_EQ(*fw.parameters[1].fallback, 0.03);

@@ -423,6 +423,39 @@ TEST(Perceiver, ADoorwayStraightAheadIsKnownWithinItsDistance) {
   EXPECT_GT(seen, 0);
 }
 
+// Issue 15: the search keeps its wall on the side where the wanted room's doorway lies, when the
+// robot has seen that doorway before (the learned map); else on the right. Chosen once per target.
+TEST(Perceiver, TheSearchSideIsTowardsAWantedDoorwaySeenBefore) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 3, false});
+  const Eigen::Vector2d door2 = r.office.doors[1].centre;
+  for (int i = 0; i <= 140; ++i) {  // east past door 2, from 0.7 m before it
+    const robot::Pose2 pose{door2.x() - 0.70 + 0.005 * i, 0.60, 0.0};
+    SensorInput in = quiet();
+    const Findings f = r.look(pose);
+    in.findings = &f;
+    in.odometry = pose;
+    p.update(in);
+  }
+  EXPECT_EQ(p.percept().search_side, -1);  // room 3's doorway was not seen: the right
+  const auto side_at = [&](int room, double heading) {
+    p.set_target({Target::Kind::GoToRoom, room, false});
+    SensorInput in = quiet();
+    in.odometry = {door2.x() + 0.35, 0.60, heading};
+    p.update(in);
+    const int first = p.percept().search_side;
+    in.odometry.theta = heading + kPi;  // turned round: the side chosen is kept
+    p.update(in);
+    EXPECT_EQ(p.percept().search_side, first);
+    return first;
+  };
+  EXPECT_EQ(side_at(2, 0.0), 1);   // heading east, door 2 behind on the left
+  EXPECT_EQ(side_at(2, kPi), -1);  // heading west, ahead on the right
+  EXPECT_EQ(side_at(4, kPi), 1);   // door 4 (south wall, seen ahead on the way), heading west: left
+  EXPECT_EQ(side_at(3, kPi), -1);  // door 3 was behind the robot all along: not in the map, the right
+}
+
 // The camera every 4th step (DeliveryConfig::camera_every): between frames the perceiver reads the
 // last frame's findings, taken at an earlier odometry pose. Weaving east past door 2 (heading
 // swinging ±0.3 rad), the door is still triangulated within 3 cm, and on a step without a frame

@@ -313,7 +313,7 @@ TEST(FaultsEpisode, NoFaultsLeaveTheGoldenTraceUnchanged) {
   config.max_steps = 1500;
   config.faults = &faults;
   (void)run_delivery(rig.parts(goals), {2, 1}, config, {&trace});
-  EXPECT_EQ(lab::sha256_hex(text.str()), "d7f01fe21bb795cfd49e512108a4cc1c817d1da8bd70bb36383bed805d08ae31");
+  EXPECT_EQ(lab::sha256_hex(text.str()), "c78c12cf8896afb190ad879ac4d5dc4a4e808e28bfce97a1d801a306950f9cd5");
 }
 
 // Room 2's parcel is gone: find-objects fetch searches under the light for its budget, then the

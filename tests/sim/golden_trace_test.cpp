@@ -18,14 +18,14 @@ TEST(GoldenTrace, ADeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(2, 1, 1, 1500);
   EXPECT_EQ(std::count(run.trace.begin(), run.trace.end(), '\n'), 1501);
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "d7f01fe21bb795cfd49e512108a4cc1c817d1da8bd70bb36383bed805d08ae31")
+            "c78c12cf8896afb190ad879ac4d5dc4a4e808e28bfce97a1d801a306950f9cd5")
       << "the 1,500-step trace of delivery 2 -> 1, seed 1 changed";
 }
 
 TEST(GoldenTrace, AFromARoomDeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(3, 1, 9, 1500, "room-4");
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "46ef88e8ad6872b53139fcebf0d23dfe76d8449008696fb37777b72fc1949b1f")
+            "0035d08d807197605f08ddfcb34219b6a0ea004bad98c0d98745131219187773")
       << "the 1,500-step trace of delivery 3 -> 1 from room 4, seed 9 changed";
 }
 

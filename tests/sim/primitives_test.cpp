@@ -124,6 +124,17 @@ TEST(Primitives, FollowWallSteersByTheGapError) {
   const MotorCommand al = f.run("follow_wall", {0, 0.03, 5, 150, 0.25});
   EXPECT_DOUBLE_EQ(al.left, 2.5);
   EXPECT_DOUBLE_EQ(al.right, -2.5);
+  // side search (2): the side perception chose, here the left.
+  f.percept.search_side = 1;
+  const MotorCommand as = f.run("follow_wall", {2, 0.03, 5, 150, 0.25});
+  EXPECT_DOUBLE_EQ(as.left, 2.5);
+  EXPECT_DOUBLE_EQ(as.right, -2.5);
+  f.percept.search_side = -1;
+  f.ir[0] = 0;
+  f.ir[5] = 150;
+  const MotorCommand ar = f.run("follow_wall", {2, 0.03, 5, 150, 0.25});
+  EXPECT_DOUBLE_EQ(ar.left, -2.5);
+  EXPECT_DOUBLE_EQ(ar.right, 2.5);
 }
 
 // approach_bearing door, speed 4, gain 6: bearing 0.1 rad left gives turn 0.6, forward 4·cos 0.1.

@@ -35,7 +35,7 @@ Eigen::Vector2d place(int room) {
 Eigen::Vector2d corridor_start() { return shipped().office.start("corridor")->pose.head<2>(); }
 
 TEST(Yardstick, TheCruiseSpeedIsNavigatesCorridorSpeed) {
-  // navigate.yaml: follow-right-wall (the corridor search) at 6 rad/s, the fastest
+  // navigate.yaml: follow-wall (the corridor search) at 6 rad/s, the fastest
   // forward/follow_wall of the set; x 7.5 mm wheels = 0.045 m/s.
   EXPECT_NEAR(cruise_speed(shipped().modules, shipped().khepera), 6 * 0.0075, 1e-12);
   // The robot's own top speed caps it.

@@ -157,6 +157,7 @@ Perceiver::Perceiver(const behaviour::Vocabulary& vocabulary, const robot::Robot
 
 void Perceiver::set_target(const Target& target) {
   target_ = target;
+  search_side_.reset();
   door_ = {};
   exit_ = {};
   search_start_ = travelled_;
@@ -561,6 +562,14 @@ void Perceiver::update_doorways(const SensorInput& in) {
       doorways_[s.room] = to_odometry(0.5 * (*gl + *gr));
     }
   }
+  // The search's side, once per target, when the robot first stands in the corridor: towards
+  // the wanted room's doorway if the map has it (seen before), else the right.
+  if (!search_side_ && place_ == 0 && target_.room > 0) {
+    search_side_ = -1;
+    const auto r = static_cast<std::size_t>(target_.room);
+    if (r < doorways_.size() && doorways_[r]) search_side_ = bearing_range(*doorways_[r]).first >= 0 ? 1 : -1;
+  }
+  percept_.search_side = search_side_.value_or(-1);
   percept_.doorway_beside = {false, false};
   percept_.doorway_ahead = false;
   const double c = std::cos(odo_.theta), sn = std::sin(odo_.theta);

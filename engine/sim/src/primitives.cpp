@@ -144,7 +144,9 @@ double MotorPrimitives::centring(double centre, double speed, const PrimitiveInp
 // Keep the body `distance` from the wall on `side`: the gap is the smaller of the side (±90°)
 // and diagonal (±45°) sensors' perpendicular readings; the wheels differ by gain · error.
 MotorCommand MotorPrimitives::follow_wall(const behaviour::Action& a, const PrimitiveInput& in) const {
-  const bool right = a.parameters[0] > 0.5;
+  // side: 0 left, 1 right, 2 search (the side perception chose for this target's search).
+  const long side_label = std::lround(a.parameters[0]);
+  const bool right = side_label == 1 || (side_label == 2 && in.percept.search_side < 0);
   const double want = a.parameters[1], speed = a.parameters[2], gain = a.parameters[3], lost = a.parameters[4];
   const std::size_t side = right ? 1 : 0;
   const double gap = side_gap(right, in);

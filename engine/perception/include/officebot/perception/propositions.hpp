@@ -133,6 +133,10 @@ struct Percept {
   /// A doorway seen from the corridor lies straight ahead, close (a corridor's end with a door in
   /// it): follow_wall turns from it as from the end wall, instead of driving into the room.
   bool doorway_ahead = false;
+  /// The side a search keeps its wall on (follow_wall side `search`): +1 left, -1 right. Right,
+  /// unless the wanted room's doorway is in the learned map when the robot first stands in the
+  /// corridor for this target: then the side it lies on, kept until the target changes.
+  int search_side = -1;
   /// m travelled since a wall was last in following range on the left / right (side or diagonal
   /// IR at least `wall`); 0 at the start.
   std::array<double, 2> wall_since{0, 0};
@@ -250,6 +254,7 @@ class Perceiver {
   /// Per room id: the centre of its doorway as last seen whole from the corridor (odometry frame),
   /// the floor under both posts in view. The robot's learned map of doorways.
   std::vector<std::optional<Eigen::Vector2d>> doorways_;
+  std::optional<int> search_side_;    ///< chosen for this target (none: not yet in the corridor)
   std::array<double, 2> wall_seen_at_{0, 0};  ///< travelled when a wall was last in following range, left / right
   void update_doorways(const SensorInput& in);
   std::size_t floor_next_ = 0;
