@@ -57,7 +57,10 @@ figures:
 discussion: |
   - The paper shows the trajectories only. Ours are drawn over the top-down render of the built-in
     office, coloured by the active sub-goal, with the step counts in the tables above.
-  - After the fetch in room 2 the robot still first drives east, away from room 1, whose door it
-    passed on the way in: the robot does not yet keep a map of the doors it has seen (issue 15;
-    docs/experiments.md says what was tried). The driven length is given over the oracle's in the
-    results (path_ratio).
+  - The robot learns where the doorways it has seen from the corridor are, and its search keeps to
+    the wall on the side of the wanted one when it has seen it before (docs/networks.md). In (a),
+    after the fetch in room 2, it now drives west straight to room 1's door, which it passed on
+    the way in (before issue 15 it first drove east, away from it). In (b), after the fetch in
+    room 4, it still drives east first: the search's side is towards room 3, but at the corridor's
+    north wall avoid-obstacles turns it right, and it goes round the corridor's east end. The
+    driven length over the oracle's is in the results (path_ratio): 1.65 and 1.75.

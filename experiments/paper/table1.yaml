@@ -86,8 +86,9 @@ discussion: |
     corridor alone takes about 1,000 steps. The paper's Webots step length and speeds are not
     given, so only ratios compare.
   - The paper reports every episode complete. Ours can give a task up (the planner's budgets,
-    docs/planner.md) or reach the step cap when the reactive level loses its door, mostly when
-    leaving a room it did not enter by a tracked door; such runs count at their end step, which
-    raises both means. The outcomes table gives the counts.
+    docs/planner.md) or reach the step cap when the reactive level loses its door, now only when
+    leaving a room whose exit estimate is a few centimetres off the doorway (three near-identical
+    seeds without adjustment, docs/experiments.md); such runs count at their end step, which
+    raises that mean. The outcomes table gives the counts.
   - The reduction is a paired comparison over 30 seeds (start jitter and sensor noise); the paper
     gives one run per variant and no interval.

@@ -99,16 +99,16 @@ discussion: |
     corridor alone takes about 1,000 steps. The paper's Webots step length and speeds are not
     given, so only ratios compare.
   - Our random starts include rooms with any heading; a delivery that starts inside a room must
-    first find its way out by colour. Failures count at the 12,000-step cap, so the maximum is the
-    cap whenever one fails. Issue 15's changes to the reactive level (doorways passed centred by
-    IR, door estimates checked against the camera, corners left by their open side) took the five
-    sets from 107 to 140 of 150 delivered and a set's mean from about 7,400 to 5,900 steps; the
-    failures left are starts inside a room whose exit is not found in time (docs/experiments.md).
+    first find its way out by colour. A failure would count at the 12,000-step cap. Issue 15's
+    changes to the reactive level (doorways passed centred by IR, door estimates checked against
+    the camera, a search that keeps to one wall and crosses the doorways it has seen as wall;
+    docs/networks.md) took the five sets from 107 to 150 of 150 delivered and a set's mean from
+    about 7,400 to about 4,200 steps, so the maximum is now a delivery's (docs/experiments.md).
   - The oracle tables compare each run with the shortest collision-free path from the office
     model at the robot's cruise speed (docs/experiments.md, "The path oracle"): the robot drives
-    about twice the shortest length, and takes about three times its steps (turning on the spot to
-    scan and to face doors costs steps without length).
+    about one and a half times the shortest length, and takes about twice its steps (turning on
+    the spot to scan and to face doors costs steps without length).
   - The paper gives one set of 30. Drawn again under other seeds, a set's mean moves by a few
-    hundred steps and its minimum by more (one short delivery decides it), while its maximum stays
-    at the cap: the spread table shows how far one set of 30 can be trusted, and that the gap to
-    the paper's numbers is far larger than the spread.
+    hundred steps and its maximum by more (one long delivery decides it): the spread table shows
+    how far one set of 30 can be trusted, and that the gap to the paper's numbers is far larger
+    than the spread.
