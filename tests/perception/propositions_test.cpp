@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "officebot/behaviour/loader.hpp"
 #include "officebot/perception/propositions.hpp"
@@ -29,6 +30,15 @@ struct Rig {
   Findings look(const robot::Pose2& p) {
     const Eigen::Isometry3d base = Eigen::Translation3d(p.x, p.y, 0.0) * Eigen::AngleAxisd(p.theta, Eigen::Vector3d::UnitZ());
     return detector.detect(camera.capture(world.scene(), base * khepera.camera_mount, khepera.camera));
+  }
+  /// One step at `pose` (odometry = the pose) with the frame rendered there.
+  void see(Perceiver& p, const robot::Pose2& pose) {
+    SensorInput in;
+    in.light.fill(5);
+    const Findings f = look(pose);
+    in.findings = &f;
+    in.odometry = pose;
+    p.update(in);
   }
   bool is(const Perceiver& p, const char* name) const { return p.propositions()[vocab->propositions.id(name)]; }
 };
@@ -238,11 +248,7 @@ TEST(Perceiver, AnEstimateTheCameraNoLongerSeesWhereItShouldIsDropped) {
     p.set_target({Target::Kind::GoToRoom, 2, false});
     for (int i = 0; i <= 100; ++i) {
       const robot::Pose2 pose{0.40 + 0.005 * i, 0.60, 0.0};
-      SensorInput in = quiet();
-      const Findings f = r.look(pose);
-      in.findings = &f;
-      in.odometry = pose;
-      p.update(in);
+      r.see(p, pose);
     }
     ASSERT_TRUE(p.percept().door_at) << shown;
     // Facing the estimate from 0.2 m: the frame shows the door, or (occluded) shows nothing.
@@ -294,6 +300,17 @@ TEST(Perceiver, ABlobCutByTheImageSideGivesNoEstimateAndTurnsTheRobotToIt) {
   }
 }
 
+// Up door's normal from 0.30 m in front of it, a frame every 4 mm, until the passage latches:
+// the pose it latched at (none: it never did).
+std::optional<robot::Pose2> latch_passage(Rig& r, Perceiver& p, const Eigen::Vector2d& door) {
+  for (int i = 0; i <= 60; ++i) {
+    const robot::Pose2 pose{door.x(), door.y() - 0.30 + 0.004 * i, 0.5 * kPi};
+    r.see(p, pose);
+    if (p.percept().passing) return pose;
+  }
+  return std::nullopt;
+}
+
 // Issue 15: a passage that meets an obstacle ahead (the front IR) twice drops the door's estimate.
 // From 0.09 m in front of door 2, facing it, the passage latches; the front IR then reads a post.
 TEST(Perceiver, APassageThatRunsIntoSomethingTwiceDropsTheEstimate) {
@@ -303,19 +320,9 @@ TEST(Perceiver, APassageThatRunsIntoSomethingTwiceDropsTheEstimate) {
   const Eigen::Vector2d door = r.office.doors[1].centre;
   ASSERT_EQ(r.config.thresholds.door_bumps, 2);
   for (int attempt = 1; attempt <= 2; ++attempt) {
-    // Up the door's normal from 0.30 m until the passage latches.
-    bool latched = false;
-    robot::Pose2 pose;
-    for (int i = 0; i <= 60 && !latched; ++i) {
-      pose = {door.x(), door.y() - 0.30 + 0.004 * i, 0.5 * kPi};
-      SensorInput in = quiet();
-      const Findings f = r.look(pose);
-      in.findings = &f;
-      in.odometry = pose;
-      p.update(in);
-      latched = p.percept().passing;
-    }
+    const std::optional<robot::Pose2> latched = latch_passage(r, p, door);
     ASSERT_TRUE(latched) << attempt;
+    const robot::Pose2 pose = *latched;
     // A post ahead, then the robot knocked 0.7 rad off its line: the passage ends.
     SensorInput bump = quiet();
     bump.odometry = pose;
@@ -339,18 +346,9 @@ TEST(Perceiver, APassageThatCrossesNoDoorwayTwiceDropsTheEstimate) {
   const Eigen::Vector2d door = r.office.doors[1].centre;
   const double length = r.config.thresholds.door_pass_distance;
   for (int attempt = 1; attempt <= 2; ++attempt) {
-    bool latched = false;
-    robot::Pose2 pose;
-    for (int i = 0; i <= 60 && !latched; ++i) {
-      pose = {door.x(), door.y() - 0.30 + 0.004 * i, 0.5 * kPi};
-      SensorInput in = quiet();
-      const Findings f = r.look(pose);
-      in.findings = &f;
-      in.odometry = pose;
-      p.update(in);
-      latched = p.percept().passing;
-    }
+    const std::optional<robot::Pose2> latched = latch_passage(r, p, door);
     ASSERT_TRUE(latched) << attempt;
+    const robot::Pose2 pose = *latched;
     // The odometry runs on for the passage's length, beside the doorway, still in the corridor.
     for (int k = 1; k <= static_cast<int>(length / 0.01) + 2; ++k) {
       SensorInput in = quiet();
@@ -376,11 +374,7 @@ TEST(Perceiver, ADoorwaySeenFromTheCorridorIsKnownWhenTheRobotIsBesideIt) {
   for (int i = 0; i <= 140; ++i) {
     const double x = door2.x() - 0.70 + 0.005 * i;
     const robot::Pose2 pose{x, 0.60, 0.0};
-    SensorInput in = quiet();
-    const Findings f = r.look(pose);
-    in.findings = &f;
-    in.odometry = pose;
-    p.update(in);
+    r.see(p, pose);
     if (x < door2.x() - 0.30) continue;  // door 1 (x = 0.55) is beside until 0.70
     const bool beside = std::abs(x - door2.x()) <= alongside - 0.01;
     const bool clear = std::abs(x - door2.x()) >= alongside + 0.01;
@@ -406,11 +400,7 @@ TEST(Perceiver, ADoorwayStraightAheadIsKnownWithinItsDistance) {
   for (int i = 0; i <= 30; ++i) {
     const double y = 0.50 + 0.005 * i;
     const robot::Pose2 pose{door2.x(), y, 0.5 * kPi};
-    SensorInput in = quiet();
-    const Findings f = r.look(pose);
-    in.findings = &f;
-    in.odometry = pose;
-    p.update(in);
+    r.see(p, pose);
     const double to = door2.y() - y;
     if (to >= ahead + 0.02) {  // the doorway is remembered within about a centimetre
       EXPECT_FALSE(p.percept().doorway_ahead) << y;
@@ -432,11 +422,7 @@ TEST(Perceiver, TheSearchSideIsTowardsAWantedDoorwaySeenBefore) {
   const Eigen::Vector2d door2 = r.office.doors[1].centre;
   for (int i = 0; i <= 140; ++i) {  // east past door 2, from 0.7 m before it
     const robot::Pose2 pose{door2.x() - 0.70 + 0.005 * i, 0.60, 0.0};
-    SensorInput in = quiet();
-    const Findings f = r.look(pose);
-    in.findings = &f;
-    in.odometry = pose;
-    p.update(in);
+    r.see(p, pose);
   }
   EXPECT_EQ(p.percept().search_side, -1);  // room 3's doorway was not seen: the right
   const auto side_at = [&](int room, double heading) {

@@ -189,6 +189,14 @@ std::optional<Eigen::Vector2d> Perceiver::floor_point(double u, double v) const 
   return Eigen::Vector2d(origin.x() + t * dir.x(), origin.y() + t * dir.y());
 }
 
+bool Perceiver::cut_left(const DoorSighting& s) const { return s.left <= config_.thresholds.door_edge_margin; }
+bool Perceiver::cut_right(const DoorSighting& s) const { return s.right >= 1.0 - config_.thresholds.door_edge_margin; }
+
+bool Perceiver::whole_in_view(const DoorSighting& s) const {
+  const double aspect = (s.width * robot_.camera.width) / std::max(1e-9, s.height * robot_.camera.height);
+  return !cut_left(s) && !cut_right(s) && aspect >= config_.thresholds.door_min_aspect;
+}
+
 Eigen::Vector2d Perceiver::to_odometry(const Eigen::Vector2d& p) const {
   const double c = std::cos(frame_odo_.theta), s = std::sin(frame_odo_.theta);
   return {frame_odo_.x + c * p.x() - s * p.y(), frame_odo_.y + s * p.x() + c * p.y()};
@@ -294,10 +302,7 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
     const double c = 0.5 * (s->left + s->right);
     const double bc = now_bearing(std::atan((0.5 - c) * w / focal_));
     m.side = bc >= 0 ? 1 : -1;
-    const double aspect = (s->width * w) / std::max(1e-9, s->height * robot_.camera.height);
-    if (s->left > t.door_edge_margin && s->right < 1.0 - t.door_edge_margin && aspect >= t.door_min_aspect) {
-      whole = bc;
-    }
+    if (whole_in_view(*s)) whole = bc;
   }
   // What the frame says of where the door is: once per frame (an earlier frame's sighting
   // between frames only steers, its bearing turned by the odometry since).
@@ -316,7 +321,7 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
     // A blob cut by the image's side shows part of the door: the floor under its middle is not
     // under the door's (issue 15: from beside a room's door, the exit was placed on a post and
     // the passage latched into it). It gives no first estimate; the robot turns to see it whole.
-    const bool cut = s->left <= t.door_edge_margin || s->right >= 1.0 - t.door_edge_margin;
+    const bool cut = cut_left(*s) || cut_right(*s);
     if (whole && m.fixed_normal) {
       // Position from odometry memory; the wall's direction from the floor under the posts.
       const auto gl = foot(s->left, s->bottom_left);
@@ -438,9 +443,8 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       out.steer = predicted->first;
     } else if (s != nullptr) {
       // Cut by one side of the image: towards that side, until the whole frame is in view.
-      const bool cut_left = s->left <= t.door_edge_margin, cut_right = s->right >= 1.0 - t.door_edge_margin;
       const double half = 0.5 * robot_.camera.horizontal_fov;
-      out.steer = now_bearing(cut_left != cut_right ? (cut_left ? half : -half) : s->bearing);
+      out.steer = now_bearing(cut_left(*s) != cut_right(*s) ? (cut_left(*s) ? half : -half) : s->bearing);
     }
     out.centred = (s != nullptr || m.fixed_normal) && out.steer && std::abs(*out.steer) <= t.door_centred;
     bool near = out.centred && ((s != nullptr && s->width >= t.door_near_width) || (predicted && predicted->second <= t.door_near_range));
@@ -454,8 +458,6 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       m.passing_place = place_;
     }
   }
-  // The passage ends after door_pass_distance, or when something (avoiding an obstacle) turned
-  // the robot off its line: then the approach starts again from the stand-off point.
   // Something ahead (the front IR) during a passage: the doorway is not where the estimate puts
   // it (a post, the wall beside it). At the end of the door_bumps-th such passage the estimate is
   // dropped (a doorway known from odometry too: it drifted) and the door sought again by colour.
@@ -463,6 +465,8 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
     m.bumped = true;
     ++m.bumps;
   }
+  // The passage ends after door_pass_distance, or when something (avoiding an obstacle) turned
+  // the robot off its line: then the approach starts again from the stand-off point.
   if (m.passing && (travelled_ - m.passing_since > t.door_pass_distance ||
                     std::abs(wrap(odo_.theta - m.passing_heading)) > t.door_align)) {
     if (travelled_ - m.passing_since <= t.door_pass_distance) m.waypoint_done = false;
@@ -551,10 +555,8 @@ void Perceiver::update_doors(const SensorInput& in) {
 void Perceiver::update_doorways(const SensorInput& in) {
   const PropositionThresholds& t = config_.thresholds;
   if (in.findings != nullptr && fresh_ && place_ == 0) {
-    const double w = robot_.camera.width;
     for (const DoorSighting& s : in.findings->doors) {
-      if (s.room <= 0 || s.left <= t.door_edge_margin || s.right >= 1.0 - t.door_edge_margin) continue;
-      if ((s.width * w) / std::max(1e-9, s.height * robot_.camera.height) < t.door_min_aspect) continue;
+      if (s.room <= 0 || !whole_in_view(s)) continue;
       if (s.bottom_left >= 1.0 - t.door_edge_margin || s.bottom_right >= 1.0 - t.door_edge_margin) continue;
       const auto gl = floor_point(s.left, s.bottom_left), gr = floor_point(s.right, s.bottom_right);
       if (!gl || !gr || 0.5 * (gl->norm() + gr->norm()) > t.doorway_range) continue;

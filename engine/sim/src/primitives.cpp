@@ -156,12 +156,13 @@ MotorCommand MotorPrimitives::follow_wall(const behaviour::Action& a, const Prim
     // Bounded to 40 % of the speed: a gap that opens (a doorway) must not swing the robot into it.
     towards = std::clamp(gain * (gap - want), -0.4 * speed, 0.4 * speed);
   } else if (!in.percept.doorway_beside[side] && in.percept.wall_since[side] <= lost) {
-    towards = 0.3 * speed;  // no wall in range: curve gently towards that side to find it
+    // No wall in range: curve gently towards that side to find it. Not beside a doorway
+    // perception has seen from the corridor: its gap is crossed straight on, as if it were wall
+    // (the search follows the corridor's walls, not into every room on the way). Not once the wall
+    // was lost more than `lost` m ago (in the middle of a wide corridor the curve closed into a
+    // circle that reached no wall): straight on, until a wall comes in range.
+    towards = 0.3 * speed;
   }
-  // Beside a doorway perception has seen from the corridor, its gap is crossed straight on, as if
-  // it were wall: the search follows the corridor's walls, not into every room on the way. A wall
-  // lost more than `lost` m ago is not curved back to (in the middle of a wide corridor the curve
-  // closed into a circle that reached no wall): straight on, until a wall comes in range.
   const double sign = right ? 1.0 : -1.0;  // turning right: left wheel faster
   // A doorway perception saw from the corridor straight ahead while a wall is followed (a
   // corridor's end with a door in it, met along a side wall): turned from on the spot, away from

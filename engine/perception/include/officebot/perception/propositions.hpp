@@ -182,6 +182,11 @@ class Perceiver {
   void update_doors(const SensorInput& in);
   /// The floor point (robot frame) seen at image coordinates (fractions of width and height).
   [[nodiscard]] std::optional<Eigen::Vector2d> floor_point(double u, double v) const;
+  /// The blob touches the image's left / right side (within door_edge_margin): cut off there.
+  [[nodiscard]] bool cut_left(const DoorSighting& s) const;
+  [[nodiscard]] bool cut_right(const DoorSighting& s) const;
+  /// The whole frame is in view: cut off on neither side, and wide enough for its height.
+  [[nodiscard]] bool whole_in_view(const DoorSighting& s) const;
   /// A robot-frame point seen in the frame into the odometry frame (by the pose of the frame).
   [[nodiscard]] Eigen::Vector2d to_odometry(const Eigen::Vector2d& robot_frame) const;
   /// A bearing measured in the frame, from where the robot heads now.
