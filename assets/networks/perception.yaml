@@ -18,6 +18,10 @@ detector:
   grey_saturation: 0.08     # the corridor floor is greyer than this ...
   grey_value_max: 0.75      # ... and darker than this (walls are brighter)
   floor_majority: 0.5       # share of the strip one class needs to decide
+  floor_cell: 5             # pixels: the strip is box-averaged over cells this wide before it is classified (camera noise)
+  lamp_saturation: 0.12     # a lamp body: the office's lamp hue, at least this saturated (and less than a door) ...
+  lamp_value: 0.10          # ... and this bright (a dark lamp is dim) ...
+  lamp_strip: 0.5           # ... in this top fraction of the image (above the horizon: no floor there)
 propositions:
   # The wanted door: estimated position from bearing + ground-plane range of the blob's lower edge.
   door_reach: 0.45          # m: door-seen once the frame's two edges are triangulated and the door is this close,
@@ -58,6 +62,12 @@ propositions:
   light_seen: 20            # max reading above ambient: light-seen
   under_light: 272          # max reading: under-light
   object_zone: 230          # max reading near the lamp: front IR echoes are the object, not obstacles
+  # A dark lamp (the light sensors see no light) seen by the camera while finding objects: its
+  # centre from the blob's bearing and lower edge; the light's propositions follow from it.
+  lamp_range: 0.9           # m: a lamp seen farther than this is not taken (another room's, through a door)
+  lamp_ahead: 0.15          # rad: light-ahead within this bearing
+  lamp_under: 0.015         # m: under-light when the grip point is this close to the lamp's centre
+  lamp_zone: 0.10           # m: the object zone within this of it
   # IR (10-bit readings).
   obstacle: 450             # about 20 mm from the sensor: obstacle-front/left/right ...
   obstacle_release: 350     # ... until the reading falls below this (about 25 mm): hysteresis

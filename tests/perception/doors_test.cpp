@@ -10,7 +10,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "officebot/perception/doors.hpp"
+#include "officebot/core/rng.hpp"
 #include "officebot/render/camera.hpp"
+#include "officebot/render/camera_effects.hpp"
 #include "officebot/robot/robot.hpp"
 #include "officebot/world/world.hpp"
 #include "support/paths.hpp"
@@ -99,6 +101,56 @@ TEST(Doors, TheFloorAheadTellsTheRoom) {
   EXPECT_EQ(r.look(0.40, 0.20, 0.0).floor_room, 3);
   EXPECT_EQ(r.look(1.20, 0.20, kPi).floor_room, 4);
   EXPECT_EQ(r.look(0.30, 0.60, 0.0).floor_room, 0);
+}
+
+// Sensor noise at the perception datasets' low level (read sigma 4, shot gain 0.5) lifts a grey
+// pixel's saturation out of the corridor's band in most pixels; the strip, averaged over
+// floor_cell pixels square first, still tells every floor, where raw pixels (floor_cell 1) leave
+// the corridor undecided.
+TEST(Doors, TheFloorAheadHoldsUnderCameraNoise) {
+  Rig& r = rig();
+  const render::CameraEffects effects = render::parse_effects("gaussian_sigma=4,shot_gain=0.5");
+  DetectorConfig raw_config;
+  raw_config.floor_cell = 1;
+  const DoorDetector raw(r.office, r.khepera.camera, raw_config);
+  const struct { double x, y, theta; int room; } views[] = {
+      {0.40, 1.00, 0.0, 1}, {1.20, 1.00, kPi, 2}, {0.40, 0.20, 0.0, 3}, {1.20, 0.20, kPi, 4}, {0.30, 0.60, 0.0, 0}};
+  int raw_right = 0;
+  for (const auto& v : views) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const Eigen::Isometry3d base =
+          Eigen::Translation3d(v.x, v.y, 0.0) * Eigen::AngleAxisd(v.theta, Eigen::Vector3d::UnitZ());
+      Image frame = r.camera.capture(r.world.scene(), base * r.khepera.camera_mount, r.khepera.camera);
+      Rng noise(seed);
+      render::apply_effects(effects, frame, noise);
+      EXPECT_EQ(r.detector.detect(frame).floor_room, v.room) << "room " << v.room << " seed " << seed;
+      raw_right += raw.detect(frame).floor_room == v.room ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(r.detector.config().floor_cell, 5);
+  EXPECT_EQ(raw_right, 12);  // of 15: the rooms' pale floors hold, the corridor's grey is lost in all three
+}
+
+// A lamp's body is found by its colour (the office's lamp material) above the horizon, lit or
+// dark, with the bearing of its centre; the floors of the same hue below the horizon are not it.
+TEST(Doors, ALampIsSeenLitOrDarkWithItsBearing) {
+  Rig& r = rig();
+  const auto& light = r.office.lights[0];  // room 1's, at (0.18, 1.06), 0.09 m up
+  const double x = 0.45, y = 1.00, heading = kPi - 0.1;
+  for (const bool on : {true, false}) {
+    r.world.set_light_on(0, on);
+    const Findings f = r.look(x, y, heading);
+    ASSERT_TRUE(f.lamp.has_value()) << on;
+    const Eigen::Vector2d cam(x + 0.02 * std::cos(heading), y + 0.02 * std::sin(heading));
+    const Eigen::Vector2d to = light.position.head<2>() - cam;
+    EXPECT_NEAR(f.lamp->bearing, std::remainder(std::atan2(to.y(), to.x()) - heading, 2 * kPi), 0.03) << on;
+    EXPECT_LT(f.lamp->bottom, r.detector.config().lamp_strip) << on;
+    EXPECT_NEAR(f.lamp->underside, 0.08, 1e-6) << on;  // the lamp body's underside, from the mesh
+    EXPECT_NEAR(f.lamp->half_depth, 0.01, 1e-6) << on;
+  }
+  r.world.set_light_on(0, true);
+  // Room 4's floor is yellow like the lamps; looking down at it from the corridor, no lamp.
+  EXPECT_FALSE(r.look(1.20, 0.45, -kPi / 2).lamp.has_value());
 }
 
 // --- the look-up tables against cv::inRange -----------------------------------------------------

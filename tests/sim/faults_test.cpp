@@ -345,6 +345,36 @@ TEST(FaultsEpisode, ARemovedObjectEndsTheDeliveryFailedWithItsReasonBeforeTheCap
   EXPECT_NE(csv.find("gave up: object not found in room 2 within 600 steps"), std::string::npos);
 }
 
+// A light dark from the first step: the robot finds the place under it by the camera, which sees
+// the dark lamp's body hanging there (perception: the lamp's bearing and the height of its lower
+// edge), and delivers within the place's radius; fetching under a dark lamp, the camera's lamp
+// gives the object zone and the front IR the object. Every reading stays at ambient meanwhile.
+TEST(FaultsEpisode, UnderADarkLampTheCameraFindsThePlaceAndTheObject) {
+  for (const int dark : {1, 2}) {
+    test::Rig rig;
+    FaultConfig config;
+    config.light = LightFailure{dark, 1};
+    Faults faults(config, rig.world, 1, 12000);
+    FixedSubGoals goals = FixedSubGoals::delivery(2, 1, SubGoalBudgets{6000, 1500});
+    std::ostringstream text;
+    DeliveryCsvTrace trace(text);
+    DeliveryConfig dc;
+    dc.seed = 1;
+    dc.max_steps = 12000;
+    dc.faults = &faults;
+    const DeliveryResult r = run_delivery(rig.parts(goals), {2, 1}, dc, {&trace});
+    EXPECT_FALSE(rig.world.light_on(dark - 1)) << dark;
+    EXPECT_NE(text.str().find("fault: light " + std::to_string(dark) + " fails"), std::string::npos) << dark;
+    EXPECT_TRUE(r.success) << dark << ": " << r.outcome;
+    EXPECT_LT(r.object_distance, 0.05) << dark;  // the place's radius
+    // Under the dark lamp the camera's estimate puts it down closer than the light sensors do
+    // (about 3 cm under a lit lamp).
+    if (dark == 1) {
+      EXPECT_LT(r.object_distance, 0.025);
+    }
+  }
+}
+
 // Through the planner: the task's fetch meets the planner's find-objects budget at every attempt
 // (each an exception in the log, retried), and the task fails with the reason at the last one.
 TEST(FaultsEpisode, ARemovedObjectFailsThePlannersTaskWithItsReason) {

@@ -25,7 +25,7 @@ TEST(GoldenTrace, ADeliveryHasItsRecordedHash) {
 TEST(GoldenTrace, AFromARoomDeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(3, 1, 9, 1500, "room-4");
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "0035d08d807197605f08ddfcb34219b6a0ea004bad98c0d98745131219187773")
+            "ed58d5be33f8aadfbee39daf96e3091ed92714d4cbad793de39ae41f04a422c8")
       << "the 1,500-step trace of delivery 3 -> 1 from room 4, seed 9 changed";
 }
 

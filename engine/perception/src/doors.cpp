@@ -121,6 +121,21 @@ DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::Camera
   std::vector<ClassBand> frame, floor;
   for (double hue : hues_) frame.push_back(hue_band(hue, c.hue_tolerance, c.door_saturation, 1.0, c.door_value, 1.0));
   frame.push_back(any_hue(0, 255, 0, c.black_value * 255.0));
+  // The lamps: one band around the first lamp body's hue (the office's lamps share a material).
+  for (const auto& part : office.parts) {
+    if (part.role != world::PartRole::Lamp) continue;
+    const double z = part.bounds.min().z();
+    if (!lamp_class_ || z < lamp_underside_) lamp_underside_ = z;
+    if (lamp_class_) continue;
+    const Eigen::Vector3f size = part.bounds.sizes();
+    lamp_half_depth_ = 0.5 * std::min(size.x(), size.y());
+    double h = 0, s = 0, v = 0;
+    rgb_to_hsv(part.colour.r, part.colour.g, part.colour.b, h, s, v);
+    if (s < c.lamp_saturation) break;
+    frame.push_back(hue_band(h, c.hue_tolerance, c.lamp_saturation, std::max(c.lamp_saturation, c.door_saturation - 1.0 / 255),
+                             c.lamp_value, 1.0));
+    lamp_class_ = true;
+  }
   floor.push_back(any_hue(0, c.grey_saturation * 255, 0.15 * 255, c.grey_value_max * 255));
   for (double hue : hues_) {
     floor.push_back(hue_band(hue, c.hue_tolerance, c.floor_saturation_min, c.floor_saturation_max, 0.3, 1.0));
@@ -222,7 +237,7 @@ namespace {
 
 // Per-thread buffers of one frame's classification (sized once, reused).
 struct Scratch {
-  cv::Mat bits, mask, labels, stats, centroids, hist;
+  cv::Mat bits, mask, labels, stats, centroids, hist, floor_strip;
 };
 
 Scratch& scratch() {
@@ -285,6 +300,7 @@ int lowest_row(const cv::Mat& labels, const cv::Rect& box, int label, int c0, in
 Blob largest_blob(Scratch& s, int bit) {
   cv::bitwise_and(s.bits, cv::Scalar(bit), s.mask);
   const cv::Rect roi = cv::boundingRect(s.mask);
+  if (roi.area() == 0) return {};
   const int n = cv::connectedComponentsWithStats(s.mask(roi), s.labels, s.stats, s.centroids, 8, CV_32S);
   Blob best;
   cv::Rect local;
@@ -335,6 +351,7 @@ Findings DoorDetector::detect(const Image& frame) const {
     for (int c = 0; c < table.classes; ++c) {
       const std::size_t k = t * 8 + static_cast<std::size_t>(c);
       if (count[static_cast<std::size_t>(c)] < min_area) continue;
+      if (k == rooms + 1) continue;  // the lamps: below
       const Blob b = largest_blob(s, 1 << c);
       if (b.area < min_area) continue;
       if (k < rooms) {
@@ -346,16 +363,36 @@ Findings DoorDetector::detect(const Image& frame) const {
       }
     }
   }
+  // A lamp body: its class's largest blob in the top lamp_strip of the image (no floor there).
+  // The lamps are the last class, so s.bits still holds their table's bits.
+  if (lamp_class_) {
+    const std::size_t k = rooms + 1;
+    const int rows = std::clamp(static_cast<int>(config_.lamp_strip * h), 1, frame.height);
+    s.bits.rowRange(rows, frame.height).setTo(0);
+    const Blob b = largest_blob(s, 1 << (k % 8));
+    if (b.area >= min_area) {
+      out.lamp = LampSighting{bearing(b.cx), (b.box.y + b.box.height) / h, b.box.y / h, b.box.x / w,
+                              (b.box.x + b.box.width) / w, b.area, lamp_underside_, lamp_half_depth_};
+    }
+  }
   // The floor just ahead: the bottom strip's majority class (grey corridor first, then rooms).
   {
     const int rows = std::max(1, static_cast<int>(config_.floor_strip * h));
-    const cv::Mat strip = rgb.rowRange(frame.height - rows, frame.height);
+    // Averaged over floor_cell x floor_cell pixels (replicated at the frame's edges): a read
+    // noise of sigma levels per channel falls to sigma / floor_cell, while a floor of one colour
+    // keeps its colour to the level.
+    cv::Mat strip = rgb.rowRange(frame.height - rows, frame.height);
+    if (config_.floor_cell > 1) {
+      cv::blur(strip, s.floor_strip, cv::Size(config_.floor_cell, config_.floor_cell), cv::Point(-1, -1),
+               cv::BORDER_REPLICATE);
+      strip = s.floor_strip;
+    }
     const double total = static_cast<double>(strip.total());
     int best_room = -1;
     double best_share = config_.floor_majority;
     for (std::size_t t = 0; t < floor_tables_.size(); ++t) {
       const ClassTable& table = floor_tables_[t];
-      classify(strip, *planes_, frame_tables_.size() + t, false, table.classes, s, count);
+      classify(strip, *planes_, frame_tables_.size() + t, config_.floor_cell > 1, table.classes, s, count);  // averaged colours: fill their slabs
       for (int c = 0; c < table.classes; ++c) {
         const std::size_t k = t * 8 + static_cast<std::size_t>(c);
         const double share = count[static_cast<std::size_t>(c)] / total;
@@ -379,6 +416,9 @@ std::vector<std::uint8_t> DoorDetector::mask(const Image& frame, PixelClass what
     k = static_cast<std::size_t>(it - room_ids_.begin()) + (what == PixelClass::RoomFloor ? 1 : 0);
   } else if (what == PixelClass::Closed) {
     k = rooms;
+  } else if (what == PixelClass::Lamp) {
+    if (!lamp_class_) throw std::invalid_argument("the detector's office has no lamp colour to look for");
+    k = rooms + 1;
   }
   const bool floor = what == PixelClass::CorridorFloor || what == PixelClass::RoomFloor;
   const std::size_t t = (floor ? frame_tables_.size() : 0) + k / 8;

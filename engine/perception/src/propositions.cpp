@@ -47,7 +47,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   if (const YAML::Node d = root["detector"]) {
     doc.expect_map(d, {"door_saturation", "door_value", "hue_tolerance", "black_value", "min_area", "floor_strip",
                        "floor_saturation_min", "floor_saturation_max", "grey_saturation", "grey_value_max",
-                       "floor_majority"});
+                       "floor_majority", "floor_cell", "lamp_saturation", "lamp_value", "lamp_strip"});
     DetectorConfig& k = c.detector;
     k.door_saturation = doc.number_in_or(d, "door_saturation", 0, 1, k.door_saturation);
     k.door_value = doc.number_in_or(d, "door_value", 0, 1, k.door_value);
@@ -60,6 +60,10 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     k.grey_saturation = doc.number_in_or(d, "grey_saturation", 0, 1, k.grey_saturation);
     k.grey_value_max = doc.number_in_or(d, "grey_value_max", 0, 1, k.grey_value_max);
     k.floor_majority = doc.number_in_or(d, "floor_majority", 0, 1, k.floor_majority);
+    k.floor_cell = static_cast<int>(doc.number_in_or(d, "floor_cell", 1, 15, k.floor_cell));
+    k.lamp_saturation = doc.number_in_or(d, "lamp_saturation", 0, 1, k.lamp_saturation);
+    k.lamp_value = doc.number_in_or(d, "lamp_value", 0, 1, k.lamp_value);
+    k.lamp_strip = doc.number_in_or(d, "lamp_strip", 0.01, 1, k.lamp_strip);
     if (k.floor_saturation_min > k.floor_saturation_max) {
       doc.fail(d["floor_saturation_min"], "floor_saturation_min must not exceed floor_saturation_max");
     }
@@ -69,6 +73,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
                        "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_miss_frames", "door_bearing_gate", "door_bumps", "door_closed_width", "door_closed_bearing", "door_closed_search", "doorway_range", "doorway_alongside", "doorway_lateral", "doorway_ahead", "doorway_across",
                        "door_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
+                       "lamp_range", "lamp_ahead", "lamp_under", "lamp_zone",
                        "obstacle", "obstacle_release", "wall", "object_near", "object_seen", "stuck_steps",
                        "stuck_distance", "stuck_turn", "escape_distance"});
     PropositionThresholds& t = c.thresholds;
@@ -107,6 +112,10 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.light_seen = doc.number_in_or(p, "light_seen", 0, 1e6, t.light_seen);
     t.under_light = doc.number_in_or(p, "under_light", 0, 1e6, t.under_light);
     t.object_zone = doc.number_in_or(p, "object_zone", 0, 1e6, t.object_zone);
+    t.lamp_range = doc.number_in_or(p, "lamp_range", 0, 100, t.lamp_range);
+    t.lamp_ahead = doc.number_in_or(p, "lamp_ahead", 0, 3.2, t.lamp_ahead);
+    t.lamp_under = doc.number_in_or(p, "lamp_under", 0, 1, t.lamp_under);
+    t.lamp_zone = doc.number_in_or(p, "lamp_zone", 0, 1, t.lamp_zone);
     t.obstacle = doc.number_in_or(p, "obstacle", 0, 1023, t.obstacle);
     t.obstacle_release = doc.number_in_or(p, "obstacle_release", 0, 1023, t.obstacle_release);
     t.wall = doc.number_in_or(p, "wall", 0, 1023, t.wall);
@@ -160,6 +169,7 @@ void Perceiver::set_target(const Target& target) {
   search_side_.reset();
   door_ = {};
   exit_ = {};
+  lamp_.reset();
   search_start_ = travelled_;
   recent_.clear();
   recent_next_ = 0;
@@ -177,16 +187,36 @@ void Perceiver::set(Id id, bool value) {
   if (k >= 0) table_.set(static_cast<behaviour::PropositionId>(k), value);
 }
 
-std::optional<Eigen::Vector2d> Perceiver::floor_point(double u, double v) const {
+std::optional<Eigen::Vector2d> Perceiver::floor_point(double u, double v) const { return point_at_height(u, v, 0.0); }
+
+std::optional<Eigen::Vector2d> Perceiver::point_at_height(double u, double v, double z) const {
   // The ray through (u, v) in the camera frame (x optical axis, y left, z up), into the robot
-  // frame, down to the floor (z = 0 in the robot frame).
+  // frame, to the plane at height z (the floor: z = 0 in the robot frame).
   const double w = robot_.camera.width, h = robot_.camera.height;
   const Eigen::Vector3d ray((1.0), (0.5 - u) * w / focal_, (0.5 - v) * h / focal_);
   const Eigen::Vector3d dir = robot_.camera_mount.linear() * ray;
   const Eigen::Vector3d origin = robot_.camera_mount.translation();
-  if (dir.z() > -1e-6) return std::nullopt;
-  const double t = -origin.z() / dir.z();
+  const double rise = z - origin.z();
+  if (rise * dir.z() <= 0 || std::abs(dir.z()) < 1e-6) return std::nullopt;
+  const double t = rise / dir.z();
   return Eigen::Vector2d(origin.x() + t * dir.x(), origin.y() + t * dir.y());
+}
+
+void Perceiver::update_lamp(const SensorInput& in) {
+  if (target_.kind != Target::Kind::FindObjects) return;
+  if (!fresh_ || in.findings == nullptr || !in.findings->lamp) return;
+  const LampSighting& l = *in.findings->lamp;
+  const PropositionThresholds& t = config_.thresholds;
+  // The lower edge must be the lamp's own, not the search strip's edge or the image's sides.
+  if (l.bottom >= config_.detector.lamp_strip - 1.0 / robot_.camera.height) return;
+  if (l.left <= t.door_edge_margin || l.right >= 1.0 - t.door_edge_margin) return;
+  const double u = 0.5 - std::tan(l.bearing) * focal_ / robot_.camera.width;
+  const auto edge = point_at_height(u, l.bottom, l.underside);
+  if (!edge || edge->norm() > t.lamp_range) return;
+  // The lower edge seen is the underside's near side: the centre is half the body further on.
+  const Eigen::Vector2d from_camera = *edge - robot_.camera_mount.translation().head<2>();
+  const Eigen::Vector2d centre = *edge + l.half_depth * from_camera.normalized();
+  lamp_ = to_odometry(centre);
 }
 
 bool Perceiver::cut_left(const DoorSighting& s) const { return s.left <= config_.thresholds.door_edge_margin; }
@@ -679,7 +709,7 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   const auto brightest = std::max_element(light.begin(), light.end());
   const int arg = static_cast<int>(brightest - light.begin());
   percept_.light_max = *brightest;
-  const bool light_seen = *brightest - ambient_ >= t.light_seen;
+  bool light_seen = *brightest - ambient_ >= t.light_seen;
   {
     double sx = 0, sy = 0;
     for (int i = 0; i < robot::kSensorCount; ++i) {
@@ -694,14 +724,34 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
       percept_.light.reset();
     }
   }
-  const bool under = *brightest >= t.under_light;
+  bool under = *brightest >= t.under_light;
+  bool ahead = light_seen && (arg == 2 || arg == 3);
+  bool near_lamp = *brightest >= t.object_zone;
+  // A dark lamp (the sensors see no light) seen by the camera while finding objects: the light's
+  // propositions follow from where it hangs, the grip point's distance below its centre.
+  update_lamp(in);
+  percept_.light_by_camera = false;
+  if (!light_seen && lamp_ && target_.kind == Target::Kind::FindObjects) {
+    const auto [b, r] = bearing_range(*lamp_);
+    const double c = std::cos(odo_.theta), sn = std::sin(odo_.theta);
+    const Eigen::Vector2d grip(odo_.x + c * robot_.grip_point.x() - sn * robot_.grip_point.y(),
+                               odo_.y + sn * robot_.grip_point.x() + c * robot_.grip_point.y());
+    const double below = (grip - *lamp_).norm();
+    percept_.light = b;
+    percept_.light_side = b >= 0 ? 1 : -1;
+    percept_.light_by_camera = true;
+    light_seen = true;
+    ahead = std::abs(b) <= t.lamp_ahead || below <= t.lamp_under;
+    under = below <= t.lamp_under;
+    near_lamp = below <= t.lamp_zone;
+  }
   set(Id::LightSeen, light_seen);
-  set(Id::LightAhead, light_seen && (arg == 2 || arg == 3));
+  set(Id::LightAhead, ahead);
   set(Id::UnderLight, under);
 
   // IR. Near the lamp, while finding objects, the front arc's echoes are the object there.
   const auto& ir = in.ir;
-  const bool zone = target_.kind == Target::Kind::FindObjects && *brightest >= t.object_zone;
+  const bool zone = target_.kind == Target::Kind::FindObjects && near_lamp;
   const double front = std::max(ir[2], ir[3]);
   const double left = zone ? ir[0] : std::max(ir[0], ir[1]);
   const double right = zone ? ir[5] : std::max(ir[4], ir[5]);

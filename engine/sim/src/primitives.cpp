@@ -207,6 +207,10 @@ MotorCommand MotorPrimitives::follow_light(const behaviour::Action& a, const Pri
   }
   const double total = left + right;
   double diff = total > 0 ? gain * (left - right) / total : gain;
+  // A dark lamp seen by the camera: the readings are flat, steer by its bearing (full gain at 45°).
+  if (in.percept.light_by_camera && in.percept.light) {
+    diff = gain * std::clamp(*in.percept.light / (0.25 * std::numbers::pi), -1.0, 1.0);
+  }
   // Behind the robot the two sides read alike: turn at full gain towards the bearing's side.
   if (in.percept.light && std::abs(*in.percept.light) > 0.5 * std::numbers::pi) {
     diff = *in.percept.light >= 0 ? gain : -gain;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "officebot/core/image.hpp"
@@ -38,9 +39,24 @@ struct ClosedDoorSighting {
   int area = 0;
 };
 
+/// A lamp's body seen in the lamps' colour, in the top lamp_strip of the image (above the
+/// horizon, where no floor is): the largest such blob.
+struct LampSighting {
+  double bearing = 0;      ///< radians of the blob's centre from the optical axis, positive left
+  /// Lowest and highest rows of the blob as fractions of the image height (1 = the bottom).
+  double bottom = 0, top = 0;
+  double left = 0, right = 0;  ///< edges of the bounding box, fractions of the width
+  int area = 0;
+  /// The lamp bodies' underside above the floor (metres, the lowest of the office's lamps):
+  /// with the blob's lower edge it gives the lamp's range.
+  double underside = 0;
+  double half_depth = 0;   ///< half the lamp body's horizontal size, m: its centre lies this far beyond the lower edge seen
+};
+
 struct Findings {
   std::vector<DoorSighting> doors;        ///< at most one per room: its largest blob
   std::vector<ClosedDoorSighting> closed; ///< largest first
+  std::optional<LampSighting> lamp;       ///< a lamp body (lit or dark), when the office's lamps have a colour
   /// The floor just ahead: a room id, 0 for the (grey) corridor, -1 when undecided.
   int floor_room = -1;
   [[nodiscard]] const DoorSighting* door(int room) const;
@@ -58,6 +74,15 @@ struct DetectorConfig {
   double grey_saturation = 0.08;   ///< the corridor floor is greyer than this
   double grey_value_max = 0.75;    ///< ... and darker than this (walls are brighter)
   double floor_majority = 0.5;     ///< share of the strip one class needs to decide
+  /// The strip is box-averaged over this many pixels square before its pixels are classified, so
+  /// sensor noise on a grey floor does not lift its saturation out of the grey band (1: raw pixels).
+  int floor_cell = 5;
+  /// A lamp body: the hue of the office's lamp material ± hue_tolerance, at least this saturated
+  /// (a white lamp cannot be told from the walls: no lamp class) and less than door_saturation, at
+  /// least lamp_value bright (a dark lamp is dim), sought in the top lamp_strip of the image.
+  double lamp_saturation = 0.12;
+  double lamp_value = 0.10;
+  double lamp_strip = 0.5;
 };
 
 struct ClassBand;  // doors.cpp: a class of pixels as bands on the HSV channels
@@ -81,7 +106,7 @@ class DoorDetector {
   void prepare() const;
 
   /// The pixel classes detect() reads.
-  enum class PixelClass { Door, Closed, CorridorFloor, RoomFloor };
+  enum class PixelClass { Door, Closed, CorridorFloor, RoomFloor, Lamp };
   /// The pixels of one class over the whole frame, row-major, 255 in it and 0 elsewhere: a door
   /// band or a floor band of room `room` (an id), black, or the corridor's grey. For looking at
   /// what perception sees (and for its tests). Throws std::invalid_argument for an unknown room.
@@ -106,7 +131,10 @@ class DoorDetector {
   std::shared_ptr<ColourPlanes> planes_;
   std::vector<int> room_ids_;
   std::vector<double> hues_;
-  std::vector<ClassTable> frame_tables_;  ///< classes: each room's door band, then black
+  std::vector<ClassTable> frame_tables_;  ///< classes: each room's door band, black, then the lamps' band
+  bool lamp_class_ = false;               ///< the office's lamps have a colour to look for
+  double lamp_underside_ = 0;             ///< the lowest lamp body's underside, m
+  double lamp_half_depth_ = 0;            ///< half the first lamp body's smaller horizontal side, m
   std::vector<ClassTable> floor_tables_;  ///< classes: the corridor's grey, then each room's floor band
   double focal_px_per_width_ = 0;  ///< focal length / image width
   DetectorConfig config_;

@@ -68,6 +68,11 @@ struct PropositionThresholds {
   double light_seen = 20;            ///< max reading minus ambient for light-seen
   double under_light = 272;          ///< max reading for under-light
   double object_zone = 230;          ///< max reading near the lamp where front IR hits count as the object
+  // A dark lamp, seen by the camera (while the light sensors see no light): where it hangs.
+  double lamp_range = 0.9;           ///< m: a lamp seen farther than this is not taken (another room's, through a door)
+  double lamp_ahead = 0.15;          ///< rad: light-ahead when the lamp's bearing is within this
+  double lamp_under = 0.015;         ///< m: under-light when the grip point is this close below the lamp's centre
+  double lamp_zone = 0.10;           ///< m: the object zone (front IR is the object) within this of it
   // IR.
   double obstacle = 450;             ///< reading for obstacle-* (≈ 20 mm from the sensor) ...
   double obstacle_release = 350;     ///< ... which stays true until the reading falls below this (≈ 25 mm)
@@ -121,7 +126,10 @@ struct Percept {
   std::optional<double> door;          ///< the wanted door's bearing (or the remembered one while passing it)
   std::optional<double> exit;          ///< the bearing of the door of the room the robot is in (to leave it)
   std::optional<double> object;        ///< the object ahead (front IR, else the light's bearing)
-  std::optional<double> light;         ///< the light: bearing of the readings' vector sum
+  std::optional<double> light;         ///< the light: bearing of the readings' vector sum (or of a dark lamp seen)
+  /// The light's bearing is a dark lamp's, seen by the camera: the light readings give no side
+  /// (follow_light steers by the bearing).
+  bool light_by_camera = false;
   std::optional<double> open;          ///< the most open side: opposite the IR readings' vector sum (stuck only)
   /// The side an obstacle ahead is turned to: +1 left; -1 right when it came into range at a
   /// corner of the corridor (a wall on the left, none on the right). Kept while it stays.
@@ -182,6 +190,10 @@ class Perceiver {
   void update_doors(const SensorInput& in);
   /// The floor point (robot frame) seen at image coordinates (fractions of width and height).
   [[nodiscard]] std::optional<Eigen::Vector2d> floor_point(double u, double v) const;
+  /// The same for the plane at height z (robot frame): where the ray meets it, ahead.
+  [[nodiscard]] std::optional<Eigen::Vector2d> point_at_height(double u, double v, double z) const;
+  /// A lamp in view while finding objects: its centre in the odometry frame (lamp_).
+  void update_lamp(const SensorInput& in);
   /// The blob touches the image's left / right side (within door_edge_margin): cut off there.
   [[nodiscard]] bool cut_left(const DoorSighting& s) const;
   [[nodiscard]] bool cut_right(const DoorSighting& s) const;
@@ -281,6 +293,7 @@ class Perceiver {
 
   // Per target.
   DoorMemory door_, exit_;
+  std::optional<Eigen::Vector2d> lamp_;  ///< a lamp's centre as last seen (odometry frame), while finding objects
   int exit_room_ = -1;
   double search_start_ = 0;            ///< travelled when the target was set
   /// Odometry positions of the last stuck_steps updates (a ring), and the escape in progress.
