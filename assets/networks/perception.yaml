@@ -22,6 +22,7 @@ detector:
   lamp_saturation: 0.12     # a lamp body: the office's lamp hue, at least this saturated (and less than a door) ...
   lamp_value: 0.10          # ... and this bright (a dark lamp is dim) ...
   lamp_strip: 0.5           # ... in this top fraction of the image (above the horizon: no floor there)
+  lamp_lit: 0.75            # a lamp blob this bright is alight (the light sensors' to follow); a dimmer one is dark
 propositions:
   # The wanted door: estimated position from bearing + ground-plane range of the blob's lower edge.
   door_reach: 0.45          # m: door-seen once the frame's two edges are triangulated and the door is this close,

@@ -147,6 +147,7 @@ TEST(Doors, ALampIsSeenLitOrDarkWithItsBearing) {
     EXPECT_LT(f.lamp->bottom, r.detector.config().lamp_strip) << on;
     EXPECT_NEAR(f.lamp->underside, 0.08, 1e-6) << on;  // the lamp body's underside, from the mesh
     EXPECT_NEAR(f.lamp->half_depth, 0.01, 1e-6) << on;
+    EXPECT_EQ(f.lamp->lit, on);
   }
   r.world.set_light_on(0, true);
   // Room 4's floor is yellow like the lamps; looking down at it from the corridor, no lamp.

@@ -371,8 +371,10 @@ Findings DoorDetector::detect(const Image& frame) const {
     s.bits.rowRange(rows, frame.height).setTo(0);
     const Blob b = largest_blob(s, 1 << (k % 8));
     if (b.area >= min_area) {
+      const cv::Scalar mean = cv::mean(rgb(b.box), s.mask(b.box));  // s.mask: the lamp class's pixels
+      const bool lit = std::max({mean[0], mean[1], mean[2]}) >= config_.lamp_lit * 255.0;
       out.lamp = LampSighting{bearing(b.cx), (b.box.y + b.box.height) / h, b.box.y / h, b.box.x / w,
-                              (b.box.x + b.box.width) / w, b.area, lamp_underside_, lamp_half_depth_};
+                              (b.box.x + b.box.width) / w, b.area, lamp_underside_, lamp_half_depth_, lit};
     }
   }
   // The floor just ahead: the bottom strip's majority class (grey corridor first, then rooms).

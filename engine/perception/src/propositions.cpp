@@ -47,7 +47,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   if (const YAML::Node d = root["detector"]) {
     doc.expect_map(d, {"door_saturation", "door_value", "hue_tolerance", "black_value", "min_area", "floor_strip",
                        "floor_saturation_min", "floor_saturation_max", "grey_saturation", "grey_value_max",
-                       "floor_majority", "floor_cell", "lamp_saturation", "lamp_value", "lamp_strip"});
+                       "floor_majority", "floor_cell", "lamp_saturation", "lamp_value", "lamp_strip", "lamp_lit"});
     DetectorConfig& k = c.detector;
     k.door_saturation = doc.number_in_or(d, "door_saturation", 0, 1, k.door_saturation);
     k.door_value = doc.number_in_or(d, "door_value", 0, 1, k.door_value);
@@ -64,6 +64,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     k.lamp_saturation = doc.number_in_or(d, "lamp_saturation", 0, 1, k.lamp_saturation);
     k.lamp_value = doc.number_in_or(d, "lamp_value", 0, 1, k.lamp_value);
     k.lamp_strip = doc.number_in_or(d, "lamp_strip", 0.01, 1, k.lamp_strip);
+    k.lamp_lit = doc.number_in_or(d, "lamp_lit", 0, 1, k.lamp_lit);
     if (k.floor_saturation_min > k.floor_saturation_max) {
       doc.fail(d["floor_saturation_min"], "floor_saturation_min must not exceed floor_saturation_max");
     }
@@ -207,6 +208,8 @@ void Perceiver::update_lamp(const SensorInput& in) {
   if (!fresh_ || in.findings == nullptr || !in.findings->lamp) return;
   const LampSighting& l = *in.findings->lamp;
   const PropositionThresholds& t = config_.thresholds;
+  // A lit lamp is the light sensors' to follow: only a dark one is placed by the camera.
+  if (l.lit) return;
   // The lower edge must be the lamp's own, not the search strip's edge or the image's sides.
   if (l.bottom >= config_.detector.lamp_strip - 1.0 / robot_.camera.height) return;
   if (l.left <= t.door_edge_margin || l.right >= 1.0 - t.door_edge_margin) return;

@@ -98,13 +98,15 @@ discussion: |
   - **IR noise** ten times the robot file's changes little: the obstacle thresholds have
     hysteresis, and a reading 10 % off moves a wall's distance by millimetres.
   - **Camera noise** at the perception datasets' low level, where the door detector keeps its full
-    recall, still breaks the episodes: the floor strip's classes fail (the corridor's grey must be
-    less saturated than 0.08, and noise on grey pixels lifts their saturation), so the robot never
-    knows which room it is in and go-to-room is never achieved. The weak point is perception's
-    floor rule, not the door detector.
+    recall, used to break the episodes: noise lifted the corridor's grey pixels out of the grey
+    band (saturation below 0.08), so the robot never knew which room it was in. The floor strip is
+    now box-averaged over floor_cell (5) pixels square before it is classified, which cuts the
+    noise five-fold and keeps a one-coloured floor's colour (docs/episode.md, "Where the robot is").
   - **Wheel slip.** Door estimates, stand-off points and the passage latch live in the odometry
     frame, which over-counts every metre and radian by 1 / (1 - slip): the distances perception
     measures and those the robot drives disagree, passages end short, and most runs give up on a
     go-to-room.
-  - **Light fails.** The destination's place is found by its light; with the light out
-    find-objects deliver never ends under a lamp and gives up, the right reason.
+  - **Light fails.** The destination's place is found by its light; with the light out, the
+    camera finds the lamp's dark body hanging over the place (its colour above the horizon, its
+    range from the height of its lower edge) and the light's propositions follow from where it
+    hangs (docs/episode.md, "A dark lamp, found by the camera").

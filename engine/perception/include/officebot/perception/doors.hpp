@@ -51,6 +51,9 @@ struct LampSighting {
   /// with the blob's lower edge it gives the lamp's range.
   double underside = 0;
   double half_depth = 0;   ///< half the lamp body's horizontal size, m: its centre lies this far beyond the lower edge seen
+  /// The blob's brightness (the largest channel mean over its pixels, [0, 1]) is at least
+  /// lamp_lit: the lamp is alight (a lit body is emissive, a dark one shaded like a wall).
+  bool lit = false;
 };
 
 struct Findings {
@@ -83,6 +86,7 @@ struct DetectorConfig {
   double lamp_saturation = 0.12;
   double lamp_value = 0.10;
   double lamp_strip = 0.5;
+  double lamp_lit = 0.75;          ///< a lamp blob at least this bright is alight
 };
 
 struct ClassBand;  // doors.cpp: a class of pixels as bands on the HSV channels
