@@ -43,6 +43,7 @@ propositions:
   door_miss_frames: 6       # fresh frames that miss a door estimated within reach and in view: the estimate is dropped
   door_bearing_gate: 0.3    # rad: a door seen whole this far off its estimate's bearing for door_miss_frames frames is estimated anew
   door_bumps: 2             # passages cut short by an obstacle ahead: the estimate is dropped, the door sought again by colour
+  door_nudge: 0.02          # m: a post felt on one side during a passage moves the estimate this far along the wall, away from it
   door_closed_width: 0.30   # black blob this wide, and
   door_closed_bearing: 0.35 # this centred (rad), faced from the corridor: door-closed
   door_closed_search: 1.2   # m searched in the corridor without the wanted colour before a black door counts as the wanted one

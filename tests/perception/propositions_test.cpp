@@ -336,6 +336,49 @@ TEST(Perceiver, APassageThatRunsIntoSomethingTwiceDropsTheEstimate) {
   }
 }
 
+// Issue 15: leaving a room by the doorway it was entered by (known from odometry memory, which
+// sightings do not move), a post felt on one side during the passage means the doorway's centre
+// lies further the other way: the estimate moves door_nudge along the wall, away from the post,
+// once per passage.
+TEST(Perceiver, APostFeltLeavingByAKnownDoorwayMovesItsEstimateAwayFromIt) {
+  Rig& r = rig();
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  // Along the corridor (the door's edges triangulated, its wall's normal known), then in.
+  for (int i = 0; i <= 110; ++i) r.see(p, {0.40 + 0.005 * i, 0.60, 0.0});
+  ASSERT_TRUE(p.percept().door_at);
+  const double x = p.percept().door_at->x();
+  for (double y = 0.60; y <= 0.95; y += 0.004) r.see(p, {x, y, kPi / 2});
+  ASSERT_EQ(p.percept().room, 2);
+  // Now for room 1: room 2 is another room, left by the doorway it was entered by.
+  p.set_target({Target::Kind::GoToRoom, 1, false});
+  std::optional<robot::Pose2> latched;
+  bool free = false;  // the entry's passage (latched on the way in) has ended
+  for (double y = 0.95; y >= 0.80 && !latched; y -= 0.004) {
+    r.see(p, {x, y, -kPi / 2});
+    if (!p.percept().passing) free = true;
+    if (free && p.percept().passing) latched = robot::Pose2{x, y, -kPi / 2};
+  }
+  ASSERT_TRUE(latched);
+  ASSERT_TRUE(p.percept().exit_at);
+  const Eigen::Vector2d before = *p.percept().exit_at;
+  const double nudge = r.config.thresholds.door_nudge;
+  ASSERT_NEAR(nudge, 0.02, 1e-12);
+  // Facing south out of room 2, the left IR reads the east post for three steps (perception
+  // takes in the IR after the doors, so the estimate moves on the step after the post is felt).
+  for (int k = 0; k < 3; ++k) {
+    SensorInput in = quiet();
+    in.odometry = *latched;
+    in.ir[0] = 600;
+    p.update(in);
+    EXPECT_TRUE(p.percept().passing) << k;
+  }
+  ASSERT_TRUE(p.percept().exit_at);
+  const Eigen::Vector2d moved = *p.percept().exit_at - before;
+  EXPECT_NEAR(moved.x(), -nudge, 0.002);  // west: away from the post on the left, once
+  EXPECT_NEAR(moved.y(), 0.0, 0.003);
+}
+
 // Issue 15: a passage driven its whole length (door_pass_distance) without the believed place
 // changing crossed no doorway (an estimate with a wrong wall direction sent the robot along a
 // room's wall, lap after lap, to the cap): twice, and the estimate is dropped.

@@ -71,7 +71,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   }
   if (const YAML::Node p = root["propositions"]) {
     doc.expect_map(p, {"door_reach", "door_facing_width", "door_centred", "door_near_width",
-                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_miss_frames", "door_bearing_gate", "door_bumps", "door_closed_width", "door_closed_bearing", "door_closed_search", "doorway_range", "doorway_alongside", "doorway_lateral", "doorway_ahead", "doorway_across",
+                       "door_near_range", "door_edge_margin", "door_spread", "door_min_aspect", "door_ray_gate", "door_ray_fade", "door_ground_range", "door_align", "door_lateral", "door_pass_distance", "door_memory", "door_miss_frames", "door_bearing_gate", "door_bumps", "door_nudge", "door_closed_width", "door_closed_bearing", "door_closed_search", "doorway_range", "doorway_alongside", "doorway_lateral", "doorway_ahead", "doorway_across",
                        "door_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
                        "lamp_range", "lamp_ahead", "lamp_under", "lamp_zone",
@@ -101,6 +101,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.doorway_ahead = doc.number_in_or(p, "doorway_ahead", 0, 10, t.doorway_ahead);
     t.doorway_across = doc.number_in_or(p, "doorway_across", 0, 10, t.doorway_across);
     t.door_bumps = static_cast<int>(doc.number_in_or(p, "door_bumps", 1, 100000, t.door_bumps));
+    t.door_nudge = doc.number_in_or(p, "door_nudge", 0, 1, t.door_nudge);
     t.door_closed_width = doc.number_in_or(p, "door_closed_width", 0, 1, t.door_closed_width);
     t.door_closed_bearing = doc.number_in_or(p, "door_closed_bearing", 0, kPi, t.door_closed_bearing);
     t.door_closed_search = doc.number_in_or(p, "door_closed_search", 0, 100, t.door_closed_search);
@@ -489,6 +490,7 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
       m.passing_heading = odo_.theta;
       m.passing_normal = normal;
       m.passing_place = place_;
+      m.nudged = false;
     }
   }
   // Something ahead (the front IR) during a passage: the doorway is not where the estimate puts
@@ -497,6 +499,21 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   if (m.passing && obstacle_[0] && !m.bumped) {
     m.bumped = true;
     ++m.bumps;
+  }
+  // A post felt on one side during a passage through a doorway known from odometry memory (issue
+  // 15: leaving a room from beside its door, an exit remembered 3.5 cm off the doorway's centre
+  // latched passage after passage into the post, each ended by the turn from it, for the whole
+  // budget; sightings do not move such an estimate): the doorway's centre lies further to the
+  // other side. The estimate moves door_nudge along the wall, away from the post, once per
+  // passage; the stand-off point and the line through the door follow it. (An estimate from
+  // sightings is made anew by the next frame.)
+  if (m.passing && !m.nudged && m.fixed_normal && obstacle_[1] != obstacle_[2] && m.at && m.passing_normal) {
+    const Eigen::Vector2d along(-m.passing_normal->y(), m.passing_normal->x());
+    const Eigen::Vector2d away = obstacle_[1] ? Eigen::Vector2d(std::sin(odo_.theta), -std::cos(odo_.theta))
+                                              : Eigen::Vector2d(-std::sin(odo_.theta), std::cos(odo_.theta));
+    const double sign = along.dot(away) >= 0 ? 1.0 : -1.0;
+    *m.at += sign * t.door_nudge * along;
+    m.nudged = true;
   }
   // The passage ends after door_pass_distance, or when something (avoiding an obstacle) turned
   // the robot off its line: then the approach starts again from the stand-off point.

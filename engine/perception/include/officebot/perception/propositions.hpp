@@ -48,6 +48,9 @@ struct PropositionThresholds {
   double door_memory = 0.6;          ///< m travelled after which an unseen door estimate is forgotten
   double door_bearing_gate = 0.3;    ///< rad: a door seen whole this far off its estimate's bearing (door_miss_frames frames) is estimated anew
   int door_bumps = 2;                ///< failed passages (an obstacle ahead, or no doorway crossed) after which the door's estimate is dropped
+  /// A post felt on one side (IR obstacle left or right) during a passage: the doorway's centre
+  /// lies further the other way; the estimate moves this far (m) along the wall, once per passage.
+  double door_nudge = 0.02;
   int door_miss_frames = 6;          ///< fresh frames in a row that miss a door estimated within reach and in view: it is dropped
   double door_closed_width = 0.30;   ///< a black blob this wide (image fraction) is a closed door
   double door_closed_bearing = 0.35; ///< ... within this |bearing| (rad)
@@ -241,6 +244,7 @@ class Perceiver {
     int bumps = 0;                     ///< passages that met an obstacle ahead
     bool bumped = false;               ///< the passage latched now met one
     int passing_place = -1;            ///< the believed place when the passage latched
+    bool nudged = false;               ///< this passage already moved the estimate away from a post
   };
 
   struct Track {
