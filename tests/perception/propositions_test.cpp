@@ -431,6 +431,51 @@ TEST(Perceiver, ADoorwaySeenFromTheCorridorIsKnownWhenTheRobotIsBesideIt) {
   }
 }
 
+// Issue 15, Fig. 4 (b): the doorway the robot has just come out of is the one it stands in, not
+// one beside it (which follow_wall would cross straight on, across the corridor): it is not
+// "beside" until the robot is doorway_lateral out of it. Standing in the same place without having
+// come out of the room, it is beside.
+TEST(Perceiver, TheDoorwayJustComeOutOfIsNotBesideTheRobot) {
+  Rig& r = rig();
+  const Eigen::Vector2d door2 = r.office.doors[1].centre;  // north wall
+  const auto walk_corridor = [&](Perceiver& p) {
+    p.set_target({Target::Kind::GoToRoom, 3, false});
+    for (int i = 0; i <= 140; ++i) r.see(p, {door2.x() - 0.70 + 0.005 * i, 0.60, 0.0});
+  };
+  // Came out of room 2: in, then back out facing south.
+  Perceiver out(*r.vocab, r.khepera, r.config);
+  out.set_target({Target::Kind::GoToRoom, 2, false});
+  for (int i = 0; i <= 140; ++i) r.see(out, {door2.x() - 0.70 + 0.005 * i, 0.60, 0.0});
+  for (double y = 0.60; y <= 0.95; y += 0.004) r.see(out, {door2.x(), y, kPi / 2});
+  ASSERT_EQ(out.percept().room, 2);
+  out.set_target({Target::Kind::GoToRoom, 3, false});
+  std::optional<double> out_at;  // y where the robot believed itself out in the corridor
+  int checked = 0;
+  for (double y = 0.95; y >= 0.55; y -= 0.004) {
+    r.see(out, {door2.x(), y, -kPi / 2});
+    if (out.percept().room != 0) continue;
+    if (!out_at) out_at = y;
+    // (Door 4, on the south wall 0.2 m east, comes beside on the left at the end of the walk.)
+    const bool door4_beside = y - r.office.doors[3].centre.y() <= r.config.thresholds.doorway_alongside + 0.04;
+    if (*out_at - y < r.config.thresholds.doorway_lateral - 0.02 && !door4_beside) {
+      EXPECT_FALSE(out.percept().doorway_beside[0]) << y;
+      EXPECT_FALSE(out.percept().doorway_beside[1]) << y;
+      ++checked;
+    }
+  }
+  ASSERT_TRUE(out_at);
+  EXPECT_NEAR(*out_at, door2.y(), 0.05);
+  EXPECT_GE(checked, 25);
+  // The same spot in the doorway, facing south, reached along the corridor: beside (on the left).
+  Perceiver along(*r.vocab, r.khepera, r.config);
+  walk_corridor(along);
+  SensorInput in = quiet();
+  in.odometry = {door2.x(), 0.70, -kPi / 2};
+  along.update(in);
+  EXPECT_EQ(along.percept().room, 0);
+  EXPECT_TRUE(along.percept().doorway_beside[0] || along.percept().doorway_beside[1]);
+}
+
 // Issue 15: a doorway seen from the corridor straight ahead and close (a corridor's end with a
 // door in it, met by the wall follower) is "ahead" within doorway_ahead (0.15 m), not before.
 TEST(Perceiver, ADoorwayStraightAheadIsKnownWithinItsDistance) {

@@ -313,7 +313,7 @@ TEST(FaultsEpisode, NoFaultsLeaveTheGoldenTraceUnchanged) {
   config.max_steps = 1500;
   config.faults = &faults;
   (void)run_delivery(rig.parts(goals), {2, 1}, config, {&trace});
-  EXPECT_EQ(lab::sha256_hex(text.str()), "c78c12cf8896afb190ad879ac4d5dc4a4e808e28bfce97a1d801a306950f9cd5");
+  EXPECT_EQ(lab::sha256_hex(text.str()), "c97be3aaef5e85ba234368f1cec3ebd44fb1b1122cf05d0e797251e6df85229a");
 }
 
 // Room 2's parcel is gone: find-objects fetch searches under the light for its budget, then the

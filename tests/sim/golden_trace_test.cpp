@@ -18,7 +18,7 @@ TEST(GoldenTrace, ADeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(2, 1, 1, 1500);
   EXPECT_EQ(std::count(run.trace.begin(), run.trace.end(), '\n'), 1501);
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "c78c12cf8896afb190ad879ac4d5dc4a4e808e28bfce97a1d801a306950f9cd5")
+            "c97be3aaef5e85ba234368f1cec3ebd44fb1b1122cf05d0e797251e6df85229a")
       << "the 1,500-step trace of delivery 2 -> 1, seed 1 changed";
 }
 

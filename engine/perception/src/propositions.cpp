@@ -287,6 +287,17 @@ void Perceiver::update_place(const SensorInput& in) {
         }
       }
       if (s.room != place_) place_since_ = travelled_;
+      // Out of a room into the corridor: the doorway's wall is beside the robot, on both sides.
+      // The wall follower then curves to its side and follows that wall (issue 15, Fig. 4 (b):
+      // out of room 4 with room 3 on its left, the room's walls, far off, had been out of range
+      // for longer than follow_wall's `lost`, and the doorway it stood in counted as one beside
+      // it, to be crossed straight on; so it drove across the corridor and followed the far wall,
+      // east, away from room 3). That doorway is not "beside" until the robot is doorway_lateral
+      // out of it (update_doorways).
+      if (s.room == 0 && place_ > 0) {
+        wall_seen_at_ = {travelled_, travelled_};
+        left_room_ = place_;
+      }
       place_ = s.room;
       break;
     }
@@ -630,6 +641,8 @@ void Perceiver::update_doorways(const SensorInput& in) {
     // The wanted room's doorway is no wall: the robot may take it (go-to-room does, once it
     // has the door in view).
     if (!d || static_cast<int>(room) == target_.room) continue;
+    // The doorway just come out of is the one the robot stands in, not one beside it.
+    if (static_cast<int>(room) == left_room_ && place_ == 0 && travelled_ - place_since_ < t.doorway_lateral) continue;
     const Eigen::Vector2d rel = *d - Eigen::Vector2d(odo_.x, odo_.y);
     const double ahead = c * rel.x() + sn * rel.y(), lateral = -sn * rel.x() + c * rel.y();
     if (std::abs(ahead) <= t.doorway_alongside && std::abs(lateral) <= t.doorway_lateral) {

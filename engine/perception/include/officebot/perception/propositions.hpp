@@ -276,6 +276,7 @@ class Perceiver {
   /// the floor under both posts in view. The robot's learned map of doorways.
   std::vector<std::optional<Eigen::Vector2d>> doorways_;
   std::optional<int> search_side_;    ///< chosen for this target (none: not yet in the corridor)
+  int left_room_ = -1;                 ///< the room the robot last came out of into the corridor
   std::array<double, 2> wall_seen_at_{0, 0};  ///< travelled when a wall was last in following range, left / right
   void update_doorways(const SensorInput& in);
   std::size_t floor_next_ = 0;
