@@ -58,9 +58,10 @@ discussion: |
   - The paper shows the trajectories only. Ours are drawn over the top-down render of the built-in
     office, coloured by the active sub-goal, with the step counts in the tables above.
   - The robot learns where the doorways it has seen from the corridor are, and its search keeps to
-    the wall on the side of the wanted one when it has seen it before (docs/networks.md). In (a),
-    after the fetch in room 2, it now drives west straight to room 1's door, which it passed on
-    the way in (before issue 15 it first drove east, away from it). In (b), after the fetch in
-    room 4, it still drives east first: the search's side is towards room 3, but at the corridor's
-    north wall avoid-obstacles turns it right, and it goes round the corridor's east end. The
-    driven length over the oracle's is in the results (path_ratio): 1.65 and 1.75.
+    the wall on the side of the wanted one when it has seen it before (docs/networks.md). Out of a
+    room it follows the wall of the doorway it came out of (docs/episode.md). After the fetch, in
+    (a) it drives west straight to room 1's door, and in (b) west straight to room 3's: no leg
+    away from the destination (before issue 15 (a) first drove east; until 0db011c (b) crossed
+    the corridor and followed its north wall east). The driven length over the oracle's is in the
+    results (path_ratio): 1.36 and 1.34. Both runs begin with a detour into room 3's doorway,
+    before the first leg's wanted door has been seen.

@@ -85,10 +85,8 @@ discussion: |
     drives at most 0.15 m/s (docs/robot.md); the behaviours cruise at 0.04-0.05 m/s, so the 1.6 m
     corridor alone takes about 1,000 steps. The paper's Webots step length and speeds are not
     given, so only ratios compare.
-  - The paper reports every episode complete. Ours can give a task up (the planner's budgets,
-    docs/planner.md) or reach the step cap when the reactive level loses its door, now only when
-    leaving a room whose exit estimate is a few centimetres off the doorway (three near-identical
-    seeds without adjustment, docs/experiments.md); such runs count at their end step, which
-    raises that mean. The outcomes table gives the counts.
+  - The paper reports every episode complete; ours now finish all seven tasks in 30 of 30 seeds
+    in both variants (docs/experiments.md). A run that gives a task up (the planner's budgets,
+    docs/planner.md) counts at its end step; the outcomes table gives the counts.
   - The reduction is a paired comparison over 30 seeds (start jitter and sensor noise); the paper
     gives one run per variant and no interval.
