@@ -68,6 +68,8 @@ tables:
     metric: steps_ratio
     decimals: 2
 discussion: |
-  - **The reactive level is not yet general.** Issue 15 asks for at least 97 % delivered here;
-    docs/experiments.md ("Generated offices") gives what this run measured, pooled by corridor
-    shape and by room count, and where the failures come from.
+  - **Offices the robot has never seen.** Issue 15 asks for at least 97 % delivered here and a
+    median driven length within 2x the oracle's; at 0db011c the study delivered 307 of 312
+    (98.4 %), median 1.52x. docs/experiments.md ("Offices the robot has never seen") gives the
+    figures pooled by corridor shape and by room count, and where the failures come from (exits
+    estimated a few centimetres off a doorway's centre).
