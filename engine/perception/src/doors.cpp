@@ -364,8 +364,9 @@ Findings DoorDetector::detect(const Image& frame) const {
     }
   }
   // A lamp body: its class's largest blob in the top lamp_strip of the image (no floor there).
+  // (Not sought when the class has fewer pixels than the smallest blob, as for the doors.)
   // The lamps are the last class, so s.bits still holds their table's bits.
-  if (lamp_class_) {
+  if (lamp_class_ && count[(rooms + 1) % 8] >= min_area) {
     const std::size_t k = rooms + 1;
     const int rows = std::clamp(static_cast<int>(config_.lamp_strip * h), 1, frame.height);
     s.bits.rowRange(rows, frame.height).setTo(0);
