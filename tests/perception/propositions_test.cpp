@@ -68,6 +68,20 @@ TEST(PerceptionFile, ShippedFileLoadsAndBadKeysAreRefusedWithTheirLine) {
   }
   EXPECT_THROW((void)parse_perception_config("format: officebot-perception/1\npropositions: {wall: 500, obstacle: 450}\n", "p.yaml"),
                LoadError);
+  // The floor strip's averaging and the lamp's thresholds (issue 15) are read in their ranges.
+  EXPECT_EQ(c.detector.floor_cell, 5);
+  EXPECT_DOUBLE_EQ(c.detector.lamp_lit, 0.75);
+  EXPECT_DOUBLE_EQ(c.thresholds.lamp_under, 0.015);
+  EXPECT_DOUBLE_EQ(c.thresholds.door_nudge, 0.02);
+  for (const char* bad : {"detector: {floor_cell: 0}", "detector: {lamp_strip: 0}", "propositions: {lamp_range: -1}",
+                          "propositions: {door_nudge: 2}"}) {
+    try {
+      (void)parse_perception_config(std::string("format: officebot-perception/1\n") + bad + "\n", "p.yaml");
+      ADD_FAILURE() << "no error for " << bad;
+    } catch (const LoadError& e) {
+      EXPECT_EQ(e.mark().line, 2) << bad;
+    }
+  }
 }
 
 TEST(Perceiver, RefusesAVocabularyWithAPropositionItCannotCompute) {
