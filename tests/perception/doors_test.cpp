@@ -14,6 +14,7 @@
 #include "officebot/render/camera.hpp"
 #include "officebot/render/camera_effects.hpp"
 #include "officebot/robot/robot.hpp"
+#include "officebot/world/generate.hpp"
 #include "officebot/world/world.hpp"
 #include "support/paths.hpp"
 
@@ -152,6 +153,40 @@ TEST(Doors, ALampIsSeenLitOrDarkWithItsBearing) {
   r.world.set_light_on(0, true);
   // Room 4's floor is yellow like the lamps; looking down at it from the corridor, no lamp.
   EXPECT_FALSE(r.look(1.20, 0.45, -kPi / 2).lamp.has_value());
+}
+
+// The same in a generated T office (its lamp colour, heights and room layout from its own files):
+// every room's dark lamp is seen from 0.22 m towards the room's middle, with its bearing, and the
+// lamps' underside and half size come from its mesh.
+TEST(Doors, ADarkLampIsSeenInAGeneratedOffice) {
+  const world::OfficeModel office = world::load_office(world::generate_office(
+      world::OfficeSpec{5, world::CorridorShape::T, 3}, test::scratch("doors-generated-lamp") / "office"));
+  const robot::RobotModel khepera = robot::load_robot(test::asset("robots/khepera2.yaml"));
+  world::World w(office);
+  render::OsmesaCamera camera(office);
+  const DoorDetector detector(office, khepera.camera);
+  int seen = 0;
+  for (std::size_t l = 0; l < office.lights.size(); ++l) {
+    w.set_light_on(static_cast<int>(l), false);
+    const world::Light& light = office.lights[l];
+    const auto& region = office.rooms[static_cast<std::size_t>(office.room_index(light.room))].region;
+    const Eigen::Vector2d lamp = light.position.head<2>();
+    const Eigen::Vector2d to_middle = (region.center() - lamp).normalized();
+    const Eigen::Vector2d at = lamp + 0.22 * to_middle;
+    if (!region.contains(at)) continue;
+    const double heading = std::atan2(-to_middle.y(), -to_middle.x());
+    const Eigen::Isometry3d base =
+        Eigen::Translation3d(at.x(), at.y(), 0.0) * Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ());
+    const Findings f = detector.detect(camera.capture(w.scene(), base * khepera.camera_mount, khepera.camera));
+    ASSERT_TRUE(f.lamp.has_value()) << "room " << light.room;
+    EXPECT_FALSE(f.lamp->lit) << "room " << light.room;
+    const Eigen::Vector2d cam = at + 0.02 * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    const Eigen::Vector2d to = lamp - cam;
+    EXPECT_NEAR(f.lamp->bearing, std::remainder(std::atan2(to.y(), to.x()) - heading, 2 * kPi), 0.03) << light.room;
+    EXPECT_NEAR(f.lamp->underside, light.position.z() - f.lamp->half_depth, 1e-4) << light.room;  // a cube about the light
+    ++seen;
+  }
+  EXPECT_GE(seen, 4);
 }
 
 // --- the look-up tables against cv::inRange -----------------------------------------------------

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "delivery_support.hpp"
 #include "officebot/lab/files.hpp"
@@ -300,20 +302,29 @@ TEST(Faults, NoiseAndSlipOverrideOnlyWhatIsGiven) {
 
 // --- episodes -------------------------------------------------------------------------------
 
+// Delivery 2 -> 1 with seed 1 under `faults`, to `max_steps`: its result and its trace.csv.
+struct FaultRun {
+  DeliveryResult result;
+  std::string trace;
+};
+FaultRun deliver_2_to_1(test::Rig& rig, Faults& faults, FixedSubGoals& goals, long max_steps) {
+  std::ostringstream text;
+  DeliveryCsvTrace trace(text);
+  DeliveryConfig config;
+  config.seed = 1;
+  config.max_steps = max_steps;
+  config.faults = &faults;
+  DeliveryResult result = run_delivery(rig.parts(goals), {2, 1}, config, {&trace});
+  return {std::move(result), text.str()};
+}
+
 // With an empty set of faults the episode is the golden one, byte for byte
 // (tests/sim/golden_trace_test.cpp holds the same hash).
 TEST(FaultsEpisode, NoFaultsLeaveTheGoldenTraceUnchanged) {
   test::Rig rig;
   Faults faults(FaultConfig{}, rig.world, 1, 1500);
   FixedSubGoals goals = FixedSubGoals::delivery(2, 1);
-  std::ostringstream text;
-  DeliveryCsvTrace trace(text);
-  DeliveryConfig config;
-  config.seed = 1;
-  config.max_steps = 1500;
-  config.faults = &faults;
-  (void)run_delivery(rig.parts(goals), {2, 1}, config, {&trace});
-  EXPECT_EQ(lab::sha256_hex(text.str()), "c97be3aaef5e85ba234368f1cec3ebd44fb1b1122cf05d0e797251e6df85229a");
+  EXPECT_EQ(lab::sha256_hex(deliver_2_to_1(rig, faults, goals, 1500).trace), "c97be3aaef5e85ba234368f1cec3ebd44fb1b1122cf05d0e797251e6df85229a");
 }
 
 // Room 2's parcel is gone: find-objects fetch searches under the light for its budget, then the
@@ -325,13 +336,8 @@ TEST(FaultsEpisode, ARemovedObjectEndsTheDeliveryFailedWithItsReasonBeforeTheCap
   Faults faults(config, rig.world, 1, 12000);
   EXPECT_EQ(faults.removed_object(), 1);
   FixedSubGoals goals = FixedSubGoals::delivery(2, 1, SubGoalBudgets{6000, 600});
-  std::ostringstream text;
-  DeliveryCsvTrace trace(text);
-  DeliveryConfig dc;
-  dc.seed = 1;
-  dc.max_steps = 12000;
-  dc.faults = &faults;
-  const DeliveryResult r = run_delivery(rig.parts(goals), {2, 1}, dc, {&trace});
+  const FaultRun run = deliver_2_to_1(rig, faults, goals, 12000);
+  const DeliveryResult& r = run.result;
   EXPECT_TRUE(r.finished);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.failure, "object not found in room 2 within 600 steps");
@@ -340,7 +346,7 @@ TEST(FaultsEpisode, ARemovedObjectEndsTheDeliveryFailedWithItsReasonBeforeTheCap
   EXPECT_EQ(r.modules[1].label, "find-objects fetch 2");
   EXPECT_EQ(r.steps, r.modules[1].step + 600);  // the budget's step ends it
   EXPECT_LT(r.steps, 12000);
-  const std::string csv = text.str();
+  const std::string& csv = run.trace;
   EXPECT_NE(csv.find("fault: parcel2 is taken out of room 2"), std::string::npos);
   EXPECT_NE(csv.find("gave up: object not found in room 2 within 600 steps"), std::string::npos);
 }
@@ -356,15 +362,10 @@ TEST(FaultsEpisode, UnderADarkLampTheCameraFindsThePlaceAndTheObject) {
     config.light = LightFailure{dark, 1};
     Faults faults(config, rig.world, 1, 12000);
     FixedSubGoals goals = FixedSubGoals::delivery(2, 1, SubGoalBudgets{6000, 1500});
-    std::ostringstream text;
-    DeliveryCsvTrace trace(text);
-    DeliveryConfig dc;
-    dc.seed = 1;
-    dc.max_steps = 12000;
-    dc.faults = &faults;
-    const DeliveryResult r = run_delivery(rig.parts(goals), {2, 1}, dc, {&trace});
+    const FaultRun run = deliver_2_to_1(rig, faults, goals, 12000);
+    const DeliveryResult& r = run.result;
     EXPECT_FALSE(rig.world.light_on(dark - 1)) << dark;
-    EXPECT_NE(text.str().find("fault: light " + std::to_string(dark) + " fails"), std::string::npos) << dark;
+    EXPECT_NE(run.trace.find("fault: light " + std::to_string(dark) + " fails"), std::string::npos) << dark;
     EXPECT_TRUE(r.success) << dark << ": " << r.outcome;
     EXPECT_LT(r.object_distance, 0.05) << dark;  // the place's radius
     // Under the dark lamp the camera's estimate puts it down closer than the light sensors do

@@ -766,9 +766,7 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   percept_.light_by_camera = false;
   if (!light_seen && lamp_ && target_.kind == Target::Kind::FindObjects) {
     const auto [b, r] = bearing_range(*lamp_);
-    const double c = std::cos(odo_.theta), sn = std::sin(odo_.theta);
-    const Eigen::Vector2d grip(odo_.x + c * robot_.grip_point.x() - sn * robot_.grip_point.y(),
-                               odo_.y + sn * robot_.grip_point.x() + c * robot_.grip_point.y());
+    const Eigen::Vector2d grip = Eigen::Vector2d(odo_.x, odo_.y) + Eigen::Rotation2Dd(odo_.theta) * robot_.grip_point;
     const double below = (grip - *lamp_).norm();
     percept_.light = b;
     percept_.light_side = b >= 0 ? 1 : -1;
