@@ -134,7 +134,7 @@ void add_lab_commands(CLI::App& app) {
   merge->add_option("dirs", args->dirs, "Shard folders")->required()->check(CLI::ExistingDirectory);
   merge->callback([args] { run_merge(*args); });
 
-  auto* report = app.add_subcommand("report", "Rebuild report.md, report.html and the figures from results.json");
+  auto* report = app.add_subcommand("report", "Rebuild report.md, report.html, trials.csv and the figures from results.json");
   report->add_option("dir", args->dir, "A results folder")->required()->check(CLI::ExistingDirectory);
   report->callback([args] { run_report(*args); });
 }

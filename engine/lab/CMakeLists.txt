@@ -15,6 +15,7 @@ add_library(officebot_lab
   src/charts.cpp
   src/figures.cpp
   src/report.cpp
+  src/trials_csv.cpp
   src/provenance.cpp
   src/cluster.cpp
   src/runner.cpp

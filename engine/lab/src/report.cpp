@@ -8,6 +8,7 @@
 #include "figures.hpp"
 #include "officebot/lab/files.hpp"
 #include "officebot/lab/tables.hpp"
+#include "officebot/lab/trials_csv.hpp"
 
 namespace officebot::lab {
 namespace {
@@ -266,6 +267,8 @@ void write_report(const fs::path& dir, const Registry& registry) {
   const Plan plan = Plan::from_json(results.at("plan"));
   std::vector<const json*> all;
   for (const auto& t : results.at("trials")) all.push_back(&t);
+  // The flat per-trial table beside results.json, rebuilt with the report.
+  write_atomically(dir / "trials.csv", trials_csv(results.at("trials")));
 
   fs::create_directories(dir / "figures");
   std::ostringstream md, ht;

@@ -114,7 +114,7 @@ void claim(const fs::path& out, const std::string& plan_text, bool resume, const
   }
   fs::create_directories(out / "runs");
   write_atomically(out / kIncomplete, incomplete_text(how));
-  for (const char* stale : {"results.json", "provenance.json", "report.md", "report.html"}) fs::remove(out / stale, ec);
+  for (const char* stale : {"results.json", "trials.csv", "provenance.json", "report.md", "report.html"}) fs::remove(out / stale, ec);
   fs::remove_all(out / "figures", ec);
   write_atomically(plan_file, plan_text);
 }

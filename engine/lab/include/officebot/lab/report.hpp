@@ -28,7 +28,7 @@ struct AppInfo {
 [[nodiscard]] nlohmann::json collect_provenance(const Plan& plan, const std::filesystem::path& experiment_file,
                                                 const AppInfo& app);
 
-/// Draws the figures and writes report.md and report.html in `dir` (each atomically), from
+/// Draws the figures and writes report.md, report.html and trials.csv in `dir` (each atomically), from
 /// dir/results.json and dir/provenance.json. Throws std::runtime_error when results.json is
 /// missing or not complete. A figure that cannot be drawn is reported in place (not fatal).
 void write_report(const std::filesystem::path& dir, const Registry& registry);
