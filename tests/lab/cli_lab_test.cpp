@@ -1,6 +1,7 @@
 // officebot validate / run / merge / report as a user runs them: exit codes, messages, files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -88,8 +89,24 @@ TEST(LabCli, RunThenReportRebuildsTheSameReport) {
   const auto r = officebot("run " + file.string() + " --out " + out.string() + " --jobs 2");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("8 of 8 trial(s) run, 0 kept from before"), std::string::npos) << r.output;
-  // stderr is not a terminal here: no progress bar.
+  // stderr is not a terminal here: no progress bar, but a plain line each time another tenth of
+  // the trials is done (trials done together share a line), for a Slurm or CI log: counts rising,
+  // the last one all 8.
   EXPECT_EQ(r.output.find("trials  "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\r'), std::string::npos) << r.output;
+  std::vector<int> counts;
+  for (std::size_t at = r.output.find("progress: "); at != std::string::npos; at = r.output.find("progress: ", at + 1)) {
+    counts.push_back(std::stoi(r.output.substr(at + 10)));
+  }
+  ASSERT_FALSE(counts.empty()) << r.output;
+  EXPECT_LE(counts.size(), 8u) << r.output;
+  EXPECT_TRUE(std::is_sorted(counts.begin(), counts.end()) &&
+              std::adjacent_find(counts.begin(), counts.end()) == counts.end()) << r.output;
+  EXPECT_EQ(counts.back(), 8) << r.output;
+  EXPECT_NE(r.output.find("progress: 8 of 8 trials (100 %), "), std::string::npos) << r.output;
+  const auto quiet = officebot("run " + file.string() + " -q --out " + (dir / "quiet").string());
+  ASSERT_EQ(quiet.code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("progress: "), std::string::npos) << quiet.output;
   const std::string md = read_file(out / "report.md");
   EXPECT_NE(md.find("Bullet "), std::string::npos);  // the app's versions in the provenance
   // A second run into the same folder needs --resume.
