@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "cli_common.hpp"
+#include "officebot/core/progress.hpp"
 #include "officebot/render/dataset.hpp"
 
 namespace officebot::app {
@@ -61,6 +62,9 @@ void run_frames(const FramesArgs& a) {
   }
   const std::vector<render::DatasetPose> list = render::make_poses(office, poses);
   prepare_out_dir(spec.out);
+  // A line on stderr per tenth of the frames, so that a long dataset's log shows how far it got.
+  ProgressLines lines(list.size(), "frames");
+  spec.progress = [&lines](std::size_t done) { lines.update(done, done); };
   const render::DatasetSummary s = render::write_dataset(office, list, spec);
   std::printf("wrote %d frames x %zu levels (%d images, %d door annotations) to %s in %.2f s: %.0f frames/s, %.0f images/s\n",
               s.frames, spec.levels.size(), s.images, s.annotations, a.out.c_str(), s.seconds,

@@ -412,6 +412,7 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
       }
     }
     ++summary.frames;
+    if (spec.progress) spec.progress(i + 1);
   }
   doc["frames"] = std::move(frames_json);
   doc["images"] = std::move(images_json);

@@ -1,6 +1,6 @@
 # engine/lab: statistics, experiment files, seeding, the runner (jobs, shards, resume), the report.
 officebot_add_test(officebot_lab_test
-  SOURCES stats_test.cpp spec_test.cpp runner_test.cpp trials_csv_test.cpp
+  SOURCES stats_test.cpp spec_test.cpp runner_test.cpp trials_csv_test.cpp progress_test.cpp
   LIBS officebot::lab)
 target_include_directories(officebot_lab_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 

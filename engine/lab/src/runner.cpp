@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "officebot/core/error.hpp"
+#include "officebot/core/progress.hpp"
 #include "officebot/lab/files.hpp"
 #include "officebot/lab/tables.hpp"
 
@@ -160,7 +161,7 @@ void finish(const fs::path& out, const json& plan_json, const Registry& registry
 class Progress {
  public:
   Progress(std::size_t total, std::size_t done, bool enabled)
-      : total_(total), done_(done), enabled_(enabled), tty_(::isatty(2) == 1), start_(Clock::now()) {}
+      : total_(total), done_(done), enabled_(enabled), tty_(::isatty(2) == 1), lines_(total, "trials"), start_(Clock::now()) {}
   void add(double steps) {
     ++done_;
     ++ran_;
@@ -168,8 +169,9 @@ class Progress {
   }
   void draw(bool last = false) {
     if (!enabled_) return;
+    // Not a terminal (a Slurm or CI log, a pipe): a plain line per tenth of the trials.
     if (!tty_) {
-      line();
+      lines_.update(done_, ran_);
       return;
     }
     const auto now = Clock::now();
@@ -194,26 +196,10 @@ class Progress {
   }
 
  private:
-  // Not a terminal (a Slurm or CI log, a pipe): a plain line each time another tenth of the trials
-  // is done, so a long run's log shows how far it got, without carriage returns or escapes.
-  void line() {
-    if (total_ == 0) return;
-    bool due = false;
-    while (decile_ < 10 && done_ * 10 >= total_ * (decile_ + 1)) {
-      ++decile_;
-      due = true;
-    }
-    if (!due || ran_ == 0) return;
-    const double t = std::chrono::duration<double>(Clock::now() - start_).count();
-    const double left = t / static_cast<double>(ran_) * static_cast<double>(total_ - done_);
-    std::fprintf(stderr, "progress: %zu of %zu trials (%zu %%), %.0f s, about %.0f s left\n", done_, total_,
-                 done_ * 100 / total_, t, left);
-    std::fflush(stderr);
-  }
-
-  std::size_t total_, done_, ran_ = 0, decile_ = 0;
+  std::size_t total_, done_, ran_ = 0;
   double steps_ = 0;
   bool enabled_, tty_;
+  ProgressLines lines_;
   Clock::time_point start_, drawn_{};
 };
 

@@ -4,6 +4,7 @@
 /// annotations (docs/perception-datasets.md).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,8 @@ struct DatasetSpec {
   std::uint64_t seed = 1;                   ///< noise streams (and recorded)
   double closed_probability = 0.25;         ///< recorded
   bool previews = false;                    ///< also write previews/NNNNNN.png (false-colour labels)
+  /// Called after each pose's files are written, with the number of poses done (none: silent).
+  std::function<void(std::size_t done)> progress;
 };
 
 struct DatasetSummary {
