@@ -1,6 +1,7 @@
 // officebot episode: one delivery from room --from to room --to, driven by the behaviour networks
 // (the fixed sub-goal list of a delivery sequences the task modules); writes trace.csv,
 // trajectory.png and summary.json, and with --video FILE a video of the run (episode_video.hpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -14,6 +15,7 @@
 #include "episode_setup.hpp"
 #include "episode_video.hpp"
 #include "officebot/behaviour/loader.hpp"
+#include "officebot/core/progress.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/perception/propositions.hpp"
 #include "officebot/render/camera.hpp"
@@ -43,6 +45,20 @@ struct EpisodeArgs {
   std::string video;
   int video_every = 4;
   double video_fps = 30.0;
+};
+
+// A line on stderr per tenth of the step cap, so that a long episode's log shows how far it got
+// (an episode that finishes early stops short of 100 %; its outcome is the summary line).
+class ProgressObserver final : public sim::DeliveryObserver {
+ public:
+  explicit ProgressObserver(long max_steps) : lines_(static_cast<std::size_t>(std::max(0L, max_steps)), "steps") {}
+  void on_step(const sim::DeliveryRecord& record) override {
+    const auto step = static_cast<std::size_t>(record.step);
+    lines_.update(step, step);
+  }
+
+ private:
+  ProgressLines lines_;
 };
 
 // --video: the path is checked with the other input (exit 2, nothing written).
@@ -137,6 +153,8 @@ void run_episode_command(const EpisodeArgs& a) {
   if (video) observers.push_back(&*video);
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps > 0 ? a.max_steps : sim::delivery_step_cap(office, model, world.config().step);
+  ProgressObserver progress(config.max_steps);
+  observers.push_back(&progress);
   config.seed = a.seed;
   config.camera_every = a.camera_every;
   const sim::DeliveryResult result = sim::run_delivery(
@@ -229,6 +247,8 @@ void run_tasks_command(const EpisodeArgs& a) {
   if (video) observers.push_back(&*video);
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps > 0 ? a.max_steps : planner::task_file_step_cap(tasks, library, settings);
+  ProgressObserver progress(config.max_steps);
+  observers.push_back(&progress);
   config.seed = a.seed;
   config.camera_every = a.camera_every;
   const sim::TasksResult result =
