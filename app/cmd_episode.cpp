@@ -45,16 +45,19 @@ struct EpisodeArgs {
   std::string video;
   int video_every = 4;
   double video_fps = 30.0;
+  bool quiet = false;
+  double progress_every = 10;
 };
 
-// A line on stderr per tenth of the step cap, so that a long episode's log shows how far it got
-// (an episode that finishes early stops short of 100 %; its outcome is the summary line).
+// A line on stderr every few seconds of the run, so that a long episode's log shows how far it
+// got (out of its step cap), and one at its last step (short of 100 % when it finished early).
 class ProgressObserver final : public sim::DeliveryObserver {
  public:
-  explicit ProgressObserver(long max_steps) : lines_(static_cast<std::size_t>(std::max(0L, max_steps)), "steps") {}
+  ProgressObserver(long max_steps, double every)
+      : lines_(static_cast<std::size_t>(std::max(0L, max_steps)), "steps", every) {}
   void on_step(const sim::DeliveryRecord& record) override {
     const auto step = static_cast<std::size_t>(record.step);
-    lines_.update(step, step);
+    lines_.update(step, step, -1, record.last);
   }
 
  private:
@@ -153,8 +156,8 @@ void run_episode_command(const EpisodeArgs& a) {
   if (video) observers.push_back(&*video);
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps > 0 ? a.max_steps : sim::delivery_step_cap(office, model, world.config().step);
-  ProgressObserver progress(config.max_steps);
-  observers.push_back(&progress);
+  ProgressObserver progress(config.max_steps, a.progress_every);
+  if (!a.quiet) observers.push_back(&progress);
   config.seed = a.seed;
   config.camera_every = a.camera_every;
   const sim::DeliveryResult result = sim::run_delivery(
@@ -247,8 +250,8 @@ void run_tasks_command(const EpisodeArgs& a) {
   if (video) observers.push_back(&*video);
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps > 0 ? a.max_steps : planner::task_file_step_cap(tasks, library, settings);
-  ProgressObserver progress(config.max_steps);
-  observers.push_back(&progress);
+  ProgressObserver progress(config.max_steps, a.progress_every);
+  if (!a.quiet) observers.push_back(&progress);
   config.seed = a.seed;
   config.camera_every = a.camera_every;
   const sim::TasksResult result =
@@ -326,6 +329,10 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--library", args->library, "Behaviour library file")->check(CLI::ExistingFile)->capture_default_str();
   cmd->add_option("--start", args->start, "Start pose: x,y,heading (m, m, degrees) or a start pose name (corridor, room-k, ...)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of every random stream (sensor noise)")->capture_default_str();
+  cmd->add_flag("--quiet,-q", args->quiet, "No progress lines on stderr");
+  cmd->add_option("--progress-every", args->progress_every, "Seconds between progress lines on stderr; one more at the step cap")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
   cmd->add_option("--max-steps", args->max_steps,
                   "Step cap (32 ms each). Default: derived. One delivery: 5 crossings of the office's floor (its width + "

@@ -18,6 +18,8 @@ struct FramesArgs {
   double closed_probability = 0.25;
   std::vector<std::string> effects;
   bool previews = false;
+  bool quiet = false;
+  double progress_every = 10;
 };
 
 void run_frames(const FramesArgs& a) {
@@ -62,9 +64,9 @@ void run_frames(const FramesArgs& a) {
   }
   const std::vector<render::DatasetPose> list = render::make_poses(office, poses);
   prepare_out_dir(spec.out);
-  // A line on stderr per tenth of the frames, so that a long dataset's log shows how far it got.
-  ProgressLines lines(list.size(), "frames");
-  spec.progress = [&lines](std::size_t done) { lines.update(done, done); };
+  // A line on stderr every few seconds and at the end, so that a long dataset's log shows how far it got.
+  ProgressLines lines(list.size(), "frames", a.progress_every);
+  if (!a.quiet) spec.progress = [&lines](std::size_t done) { lines.update(done, done); };
   const render::DatasetSummary s = render::write_dataset(office, list, spec);
   std::printf("wrote %d frames x %zu levels (%d images, %d door annotations) to %s in %.2f s: %.0f frames/s, %.0f images/s\n",
               s.frames, spec.levels.size(), s.images, s.annotations, a.out.c_str(), s.seconds,
@@ -94,6 +96,10 @@ void add_frames_command(CLI::App& app) {
                   "A camera-effect level NAME[:key=value,...] (repeatable; keys gaussian_sigma, shot_gain, blur_sigma, "
                   "exposure, vignetting, colour_cast=R/G/B); default: one level 'clean'");
   cmd->add_flag("--previews", args->previews, "Also write previews/: false-colour label images to look at");
+  cmd->add_flag("--quiet,-q", args->quiet, "No progress lines on stderr");
+  cmd->add_option("--progress-every", args->progress_every, "Seconds between progress lines on stderr; one more at the end")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->callback([args] { run_frames(*args); });
 }
 

@@ -20,6 +20,7 @@ struct LabArgs {
   std::vector<std::string> dirs;
   int jobs = 0;
   bool resume = false, quiet = false;
+  double progress_every = 10;
 };
 
 std::string command_line(const std::string& name, const LabArgs& a) {
@@ -68,6 +69,7 @@ void run_run(const LabArgs& a) {
   options.jobs = a.jobs;
   options.resume = a.resume;
   options.progress = !a.quiet;
+  options.progress_every = a.progress_every;
   options.experiment_file = a.file;
   options.app = lab_app_info(command_line("run", a));
 
@@ -126,7 +128,11 @@ void add_lab_commands(CLI::App& app) {
   run->add_option("--jobs,-j", args->jobs, "Worker threads (default: all hardware threads)")->check(CLI::Range(1, 4096));
   run->add_flag("--resume", args->resume, "Continue a run in this folder: keep the trials already stored");
   run->add_option("--shard", args->shard, "Run only trials with index = i mod N (e.g. a Slurm array task), as i/N");
-  run->add_flag("--quiet,-q", args->quiet, "No progress bar and no summary line");
+  run->add_flag("--quiet,-q", args->quiet, "No progress and no summary line");
+  run->add_option("--progress-every", args->progress_every,
+                  "Seconds between progress lines when stderr is not a terminal (a log); one more at the end")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   run->callback([args] { run_run(*args); });
 
   auto* merge = app.add_subcommand("merge", "Join shard folders into one results folder with results.json and the report");

@@ -118,11 +118,8 @@ TEST(Cli, EpisodeCameraEveryTakesAFrameEveryKthStep) {
     const Outcome r = officebot("episode --from 2 --to 1 --max-steps 400 --camera-every " + std::to_string(every) +
                                 " --out " + (dir / name).string());
     EXPECT_EQ(r.code, 0) << r.output;
-    // A progress line per tenth of the 400-step cap, for a long episode's log.
-    for (const char* line : {"progress: 40 of 400 steps (10 %)", "progress: 200 of 400 steps (50 %)",
-                             "progress: 400 of 400 steps (100 %)"}) {
-      EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
-    }
+    // Progress on stderr for a long episode's log: every 10 s (this one is shorter) and at the cap.
+    EXPECT_NE(r.output.find("progress: 400/400 steps (100 %), "), std::string::npos) << r.output;
     return test::read_file(dir / name / "trace.csv");
   };
   const std::string a = run("a", 4), b = run("b", 4), every = run("every", 1);

@@ -40,12 +40,12 @@ TEST(FramesCli, TheSameSeedWritesTheSameBytes) {
   const auto a = test::scratch("frames_a"), b = test::scratch("frames_b"), c = test::scratch("frames_c");
   std::string out;
   ASSERT_EQ(officebot(std::string("frames") + kArgs + a.string(), &out), 0);
-  // A progress line per tenth of the 30 frames (3, 6, ... 30), for a long dataset's log.
-  for (int k = 1; k <= 10; ++k) {
-    const std::string line = "progress: " + std::to_string(3 * k) + " of 30 frames (" + std::to_string(10 * k) + " %)";
-    EXPECT_NE(out.find(line), std::string::npos) << line << "\n" << out;
-  }
-  EXPECT_EQ(out.find("progress: 1 of 30"), std::string::npos) << out;
+  // Progress on stderr for a long dataset's log: every 10 s (this one is shorter) and at the end.
+  EXPECT_NE(out.find("progress: 30/30 frames (100 %), "), std::string::npos) << out;
+  EXPECT_EQ(out.find("progress: 1/30"), std::string::npos) << out;
+  std::string quiet;
+  ASSERT_EQ(officebot("frames --count 3 --seed 4 -q --out " + test::scratch("frames_quiet").string(), &quiet), 0);
+  EXPECT_EQ(quiet.find("progress: "), std::string::npos) << quiet;
   ASSERT_EQ(officebot(std::string("frames") + kArgs + b.string()), 0);
   const auto ta = tree(a), tb = tree(b);
   // 30 frames: 2 levels of images, labels, depth, and annotations.json.

@@ -89,21 +89,27 @@ TEST(LabCli, RunThenReportRebuildsTheSameReport) {
   const auto r = officebot("run " + file.string() + " --out " + out.string() + " --jobs 2");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("8 of 8 trial(s) run, 0 kept from before"), std::string::npos) << r.output;
-  // stderr is not a terminal here: no progress bar, but a plain line each time another tenth of
-  // the trials is done (trials done together share a line), for a Slurm or CI log: counts rising,
-  // the last one all 8.
+  // stderr is not a terminal here: no progress bar, but plain lines for a Slurm or CI log, every
+  // 10 s by default (this run is shorter: the end's line only), every trial with --progress-every 0.
   EXPECT_EQ(r.output.find("trials  "), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find('\r'), std::string::npos) << r.output;
-  std::vector<int> counts;
-  for (std::size_t at = r.output.find("progress: "); at != std::string::npos; at = r.output.find("progress: ", at + 1)) {
-    counts.push_back(std::stoi(r.output.substr(at + 10)));
-  }
-  ASSERT_FALSE(counts.empty()) << r.output;
-  EXPECT_LE(counts.size(), 8u) << r.output;
+  const auto progress_counts = [](const std::string& output) {
+    std::vector<int> counts;
+    for (std::size_t at = output.find("progress: "); at != std::string::npos; at = output.find("progress: ", at + 1)) {
+      counts.push_back(std::stoi(output.substr(at + 10)));
+    }
+    return counts;
+  };
+  EXPECT_EQ(progress_counts(r.output), std::vector<int>{8}) << r.output;
+  EXPECT_NE(r.output.find("progress: 8/8 trials (100 %), "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" steps/s, ETA 0:00\n"), std::string::npos) << r.output;
+  const auto often = officebot("run " + file.string() + " --progress-every 0 --out " + (dir / "often").string());
+  ASSERT_EQ(often.code, 0) << often.output;
+  const std::vector<int> counts = progress_counts(often.output);
+  ASSERT_FALSE(counts.empty()) << often.output;
   EXPECT_TRUE(std::is_sorted(counts.begin(), counts.end()) &&
-              std::adjacent_find(counts.begin(), counts.end()) == counts.end()) << r.output;
-  EXPECT_EQ(counts.back(), 8) << r.output;
-  EXPECT_NE(r.output.find("progress: 8 of 8 trials (100 %), "), std::string::npos) << r.output;
+              std::adjacent_find(counts.begin(), counts.end()) == counts.end()) << often.output;
+  EXPECT_EQ(counts.back(), 8) << often.output;
   const auto quiet = officebot("run " + file.string() + " -q --out " + (dir / "quiet").string());
   ASSERT_EQ(quiet.code, 0) << quiet.output;
   EXPECT_EQ(quiet.output.find("progress: "), std::string::npos) << quiet.output;

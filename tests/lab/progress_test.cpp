@@ -1,4 +1,4 @@
-// ProgressLines (engine/core): a line per tenth of the work, for logs.
+// ProgressLines (engine/core): progress as plain lines, for logs.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -9,7 +9,7 @@
 namespace officebot {
 namespace {
 
-// What `write` printed through a ProgressLines on a temporary file.
+// What `write` printed through a ProgressLines on a temporary file (stderr redirected to a file).
 template <class F>
 std::string printed(F write) {
   std::FILE* f = std::tmpfile();
@@ -29,33 +29,47 @@ std::size_t count_lines(const std::string& s) {
   return n;
 }
 
-TEST(ProgressLines, ALinePerTenthOfTheWork) {
-  // 25 units one by one: the tenths fall at 3, 5, 8, 10, 13, 15, 18, 20, 23, 25.
-  const std::string out = printed([](std::FILE* f) {
-    ProgressLines p(25, "frames", f);
-    for (std::size_t i = 1; i <= 25; ++i) p.update(i, i);
-  });
-  EXPECT_EQ(count_lines(out), 10u) << out;
-  EXPECT_EQ(out.find("progress: 3 of 25 frames (12 %), "), 0u) << out;
-  EXPECT_NE(out.find("progress: 13 of 25 frames (52 %), "), std::string::npos) << out;
-  EXPECT_NE(out.find("progress: 25 of 25 frames (100 %), "), std::string::npos) << out;
-  EXPECT_NE(out.find("about 0 s left\n"), std::string::npos) << out;
-  EXPECT_EQ(out.find('\r'), std::string::npos);
+TEST(ProgressLines, TheLineSaysDoneOfTotalTheRatesAndTheTimeLeft) {
+  const ProgressLines p(60, "trials", 10.0, stderr);
+  // 36 of 60 in 90 s, all run here: 0.4 trials/s, 1.2e6 steps in 90 s, 24 more at 2.5 s each.
+  EXPECT_EQ(p.line(36, 36, 1.2e6, 90), "progress: 36/60 trials (60 %), 0.4 trials/s, 1.33e+04 steps/s, ETA 1:00");
+  // 30 of them kept from before: the rate is of the 6 run in 90 s, 15 s each, 24 to go.
+  EXPECT_EQ(p.line(36, 6, -1, 90), "progress: 36/60 trials (60 %), 0.0667 trials/s, ETA 6:00");
+  EXPECT_EQ(p.line(60, 60, -1, 150), "progress: 60/60 trials (100 %), 0.4 trials/s, ETA 0:00");
+  EXPECT_EQ(p.line(0, 0, -1, 0), "progress: 0/60 trials (0 %), 0 trials/s, ETA --:--");
+  // Counting steps, the steps/s are the unit's own rate.
+  EXPECT_EQ(ProgressLines(12000, "steps").line(2400, 2400, 2400, 3), "progress: 2400/12000 steps (20 %), 800 steps/s, ETA 0:12");
 }
 
-TEST(ProgressLines, UnitsDoneTogetherShareALineAndKeptOnesPrintNothing) {
-  const std::string out = printed([](std::FILE* f) {
-    ProgressLines p(100, "trials", f);
-    EXPECT_FALSE(p.update(40, 0));   // 40 kept from before: nothing ran yet, no line
-    EXPECT_FALSE(p.update(45, 5));   // no new tenth
-    EXPECT_TRUE(p.update(50, 10));   // the fifth
-    EXPECT_TRUE(p.update(100, 60));  // the last five tenths at once: one line
-    EXPECT_FALSE(p.update(100, 60));
+TEST(ProgressLines, EveryUpdateThatMovesAtIntervalZeroAndOnlyTheEndOtherwise) {
+  const std::string every = printed([](std::FILE* f) {
+    ProgressLines p(5, "frames", 0.0, f);
+    for (std::size_t i = 1; i <= 5; ++i) {
+      EXPECT_TRUE(p.update(i, i));
+      EXPECT_FALSE(p.update(i, i));  // nothing moved
+    }
+    EXPECT_FALSE(p.update(5, 5));
   });
-  EXPECT_EQ(count_lines(out), 2u) << out;
-  EXPECT_EQ(out.find("progress: 50 of 100 trials (50 %), "), 0u) << out;
-  EXPECT_NE(out.find("progress: 100 of 100 trials (100 %), "), std::string::npos) << out;
-  EXPECT_EQ(printed([](std::FILE* f) { EXPECT_FALSE(ProgressLines(0, "frames", f).update(0, 0)); }), "");
+  EXPECT_EQ(count_lines(every), 5u) << every;
+  EXPECT_EQ(every.find("progress: 1/5 frames (20 %), "), 0u) << every;
+  EXPECT_EQ(every.find('\r'), std::string::npos);
+  // A long interval: the end's line only, once.
+  const std::string end = printed([](std::FILE* f) {
+    ProgressLines p(5, "frames", 1000.0, f);
+    for (std::size_t i = 1; i <= 5; ++i) p.update(i, i);
+    EXPECT_FALSE(p.update(5, 5));
+  });
+  EXPECT_EQ(count_lines(end), 1u) << end;
+  EXPECT_EQ(end.find("progress: 5/5 frames (100 %), "), 0u) << end;
+  EXPECT_NE(end.find(", ETA 0:00\n"), std::string::npos) << end;
+  // Work that ends early (an episode done before its cap) says where it ended.
+  const std::string early = printed([](std::FILE* f) {
+    ProgressLines p(12000, "steps", 1000.0, f);
+    for (std::size_t i = 1; i <= 4543; ++i) p.update(i, i, -1, i == 4543);
+  });
+  EXPECT_EQ(count_lines(early), 1u) << early;
+  EXPECT_EQ(early.find("progress: 4543/12000 steps (37 %), "), 0u) << early;
+  EXPECT_EQ(printed([](std::FILE* f) { EXPECT_FALSE(ProgressLines(0, "frames", 0.0, f).update(0, 0)); }), "");
 }
 
 }  // namespace

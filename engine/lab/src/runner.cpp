@@ -160,8 +160,9 @@ void finish(const fs::path& out, const json& plan_json, const Registry& registry
 
 class Progress {
  public:
-  Progress(std::size_t total, std::size_t done, bool enabled)
-      : total_(total), done_(done), enabled_(enabled), tty_(::isatty(2) == 1), lines_(total, "trials"), start_(Clock::now()) {}
+  Progress(std::size_t total, std::size_t done, bool enabled, double every)
+      : total_(total), done_(done), enabled_(enabled), tty_(::isatty(2) == 1), lines_(total, "trials", every),
+        start_(Clock::now()) {}
   void add(double steps) {
     ++done_;
     ++ran_;
@@ -169,9 +170,9 @@ class Progress {
   }
   void draw(bool last = false) {
     if (!enabled_) return;
-    // Not a terminal (a Slurm or CI log, a pipe): a plain line per tenth of the trials.
+    // Not a terminal (a Slurm or CI log, a pipe): a plain line every few seconds and at the end.
     if (!tty_) {
-      lines_.update(done_, ran_);
+      lines_.update(done_, ran_, steps_);
       return;
     }
     const auto now = Clock::now();
@@ -360,7 +361,7 @@ RunSummary run_plan(const Plan& plan, const Registry& registry, const RunOptions
     wake.notify_all();
   };
 
-  Progress progress(root ? summary.mine : 0, summary.kept, root && options.progress);
+  Progress progress(root ? summary.mine : 0, summary.kept, root && options.progress, options.progress_every);
   std::vector<std::thread> threads;
   for (int i = 0; i < jobs && !work.empty(); ++i) threads.emplace_back(worker);
   if (work.empty()) running = 0;

@@ -1,8 +1,10 @@
 #pragma once
-/// \file Progress of a long loop as plain lines, for logs (a Slurm or CI log, a pipe): one line
-/// each time another tenth of the work is done, with the time so far and an estimate of the time
-/// left, e.g. "progress: 36 of 60 trials (60 %), 95 s, about 63 s left". No carriage returns or
-/// escapes. Used by `officebot run` when stderr is not a terminal and by `officebot frames`.
+/// \file Progress of a long loop as plain lines, for logs (a Slurm or CI log, a pipe): a line at
+/// most every `interval` seconds while the work goes on, and one when it is all done, with the
+/// count, the rates and the time left, e.g.
+///   progress: 36/60 trials (60 %), 0.4 trials/s, 1.2e+06 steps/s, ETA 1:03
+/// No carriage returns or escapes. Used by `officebot run` when stderr is not a terminal, and by
+/// `officebot frames` and `officebot episode` (docs/experiments.md, "Running").
 #include <chrono>
 #include <cstddef>
 #include <cstdio>
@@ -12,19 +14,26 @@ namespace officebot {
 
 class ProgressLines {
  public:
-  /// `total` units of work, called `unit` in the lines ("trials", "frames"), written to `out`.
-  ProgressLines(std::size_t total, std::string unit, std::FILE* out = stderr);
+  /// `total` units of work, called `unit` in the lines ("trials", "frames", "steps"), a line at
+  /// most every `interval` seconds (0: at every update that moved), written to `out`.
+  ProgressLines(std::size_t total, std::string unit, double interval = 10.0, std::FILE* out = stderr);
   /// `done` of the total are done now, `ran` of them by this process since it started (the rest
-  /// were kept from before: they do not count towards the rate). Writes a line when `done`
-  /// reaches another tenth of the total; units done together share a line. Returns whether it wrote.
-  bool update(std::size_t done, std::size_t ran);
+  /// were kept from before: they do not count towards the rate), `steps` simulated steps so far
+  /// (negative: no steps/s in the line). Writes a line when `done` moved since the last one and
+  /// `interval` has passed, or when all are done, or when `force`d (the work ends early: an
+  /// episode finished before its step cap). Returns whether it wrote.
+  bool update(std::size_t done, std::size_t ran, double steps = -1, bool force = false);
+  /// The line update() would write now (for tests and for the terminal's bar).
+  [[nodiscard]] std::string line(std::size_t done, std::size_t ran, double steps, double seconds) const;
 
  private:
   std::size_t total_;
   std::string unit_;
+  double interval_;
   std::FILE* out_;
-  std::size_t tenths_ = 0;
-  std::chrono::steady_clock::time_point start_;
+  std::size_t last_done_ = 0;
+  bool wrote_final_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
 };
 
 }  // namespace officebot

@@ -37,8 +37,10 @@ struct RunOptions {
   /// Keep trials whose result.json exists and matches (same experiment, variant, index, seed, params).
   bool resume = false;
   Shard shard;
-  /// Draw the progress bar (it is drawn only when stderr is a terminal anyway).
+  /// Show progress on stderr: the bar on a terminal, else a line every progress_every seconds and
+  /// one at the end (a Slurm or CI log).
   bool progress = true;
+  double progress_every = 10.0;
   /// The top experiment file (its folder is asked for the git commit) and the app's provenance.
   std::filesystem::path experiment_file;
   AppInfo app;
