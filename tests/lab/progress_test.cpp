@@ -37,8 +37,8 @@ TEST(ProgressLines, TheLineSaysDoneOfTotalTheRatesAndTheTimeLeft) {
   EXPECT_EQ(p.line(36, 6, -1, 90), "progress: 36/60 trials (60 %), 0.0667 trials/s, ETA 6:00");
   EXPECT_EQ(p.line(60, 60, -1, 150), "progress: 60/60 trials (100 %), 0.4 trials/s, ETA 0:00");
   EXPECT_EQ(p.line(0, 0, -1, 0), "progress: 0/60 trials (0 %), 0 trials/s, ETA --:--");
-  // Counting steps, the steps/s are the unit's own rate.
-  EXPECT_EQ(ProgressLines(12000, "steps").line(2400, 2400, 2400, 3), "progress: 2400/12000 steps (20 %), 800 steps/s, ETA 0:12");
+  // Counting steps, the unit's own rate is the steps/s (no second steps/s).
+  EXPECT_EQ(ProgressLines(12000, "steps").line(2400, 2400, -1, 3), "progress: 2400/12000 steps (20 %), 800 steps/s, ETA 0:12");
 }
 
 TEST(ProgressLines, EveryUpdateThatMovesAtIntervalZeroAndOnlyTheEndOtherwise) {

@@ -24,7 +24,7 @@ std::string ProgressLines::line(std::size_t done, std::size_t ran, double steps,
   std::snprintf(buf, sizeof buf, "progress: %zu/%zu %s (%zu %%), %.3g %s/s", done, total_, unit_.c_str(), percent, rate,
                 unit_.c_str());
   out = buf;
-  if (steps >= 0 && unit_ != "steps") {
+  if (steps >= 0) {
     std::snprintf(buf, sizeof buf, ", %.3g steps/s", seconds > 0 ? steps / seconds : 0.0);
     out += buf;
   }

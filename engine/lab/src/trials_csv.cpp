@@ -45,25 +45,23 @@ std::string trials_csv(const json& trials) {
   std::vector<std::string> columns(std::begin(kIdentity), std::end(kIdentity));
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < columns.size(); ++i) index[columns[i]] = i;
-  std::vector<std::vector<std::pair<std::string, const json*>>> rows;
-  rows.reserve(trials.size());
+  // A row's cells by column name: the trial's own keys, then its params' and metrics' leaves.
+  std::vector<std::vector<std::pair<std::string, const json*>>> rows(trials.size());
+  for (std::size_t t = 0; t < trials.size(); ++t) {
+    const json& trial = trials[t];
+    if (!trial.is_object()) throw std::invalid_argument("trials.csv: trial " + std::to_string(t) + " is not an object");
+    for (const char* key : kIdentity) {
+      if (trial.contains(key)) rows[t].emplace_back(key, &trial.at(key));
+    }
+  }
   // Params first, then metrics: the columns of each block in the order first met.
   for (const char* block : {"params", "metrics"}) {
     for (std::size_t t = 0; t < trials.size(); ++t) {
-      const json& trial = trials[t];
-      if (!trial.is_object()) throw std::invalid_argument("trials.csv: trial " + std::to_string(t) + " is not an object");
-      if (rows.size() <= t) {
-        rows.emplace_back();
-        for (const char* key : kIdentity) {
-          if (trial.contains(key)) rows[t].emplace_back(key, &trial.at(key));
-        }
-      }
-      if (!trial.contains(block)) continue;
-      std::vector<std::pair<std::string, const json*>> found;
-      leaves(trial.at(block), block, found);
-      for (const auto& [name, value] : found) {
-        if (index.emplace(name, columns.size()).second) columns.push_back(name);
-        rows[t].emplace_back(name, value);
+      if (!trials[t].contains(block)) continue;
+      const std::size_t first = rows[t].size();
+      leaves(trials[t].at(block), block, rows[t]);
+      for (std::size_t k = first; k < rows[t].size(); ++k) {
+        if (index.emplace(rows[t][k].first, columns.size()).second) columns.push_back(rows[t][k].first);
       }
     }
   }

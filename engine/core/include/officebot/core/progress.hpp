@@ -19,11 +19,11 @@ class ProgressLines {
   ProgressLines(std::size_t total, std::string unit, double interval = 10.0, std::FILE* out = stderr);
   /// `done` of the total are done now, `ran` of them by this process since it started (the rest
   /// were kept from before: they do not count towards the rate), `steps` simulated steps so far
-  /// (negative: no steps/s in the line). Writes a line when `done` moved since the last one and
+  /// (negative: no steps/s in the line, as when the unit is steps). Writes a line when `done` moved since the last one and
   /// `interval` has passed, or when all are done, or when `force`d (the work ends early: an
   /// episode finished before its step cap). Returns whether it wrote.
   bool update(std::size_t done, std::size_t ran, double steps = -1, bool force = false);
-  /// The line update() would write now (for tests and for the terminal's bar).
+  /// The line update() writes for these counts after `seconds` (for tests).
   [[nodiscard]] std::string line(std::size_t done, std::size_t ran, double steps, double seconds) const;
 
  private:
