@@ -155,16 +155,18 @@ void check_faults(const YamlDoc& doc, const YAML::Node& f, const world::OfficeMo
       const auto v = number_scalar(pn);
       if (!v || *v != std::floor(*v) || *v < 0 || *v > kMaxPeople) {
         doc.fail(pn, "people: expected a count in 0.." + std::to_string(kMaxPeople) +
-                         " or {count, speed, radius, height, max_pause_steps}, got '" + pn.Scalar() + "'");
+                         " or {count, speed, radius, height, max_pause_steps, give_way_steps, give_way_distance}, got '" + pn.Scalar() + "'");
       }
     } else {
-      doc.expect_map(pn, {"count", "speed", "radius", "height", "max_pause_steps"});
+      doc.expect_map(pn, {"count", "speed", "radius", "height", "max_pause_steps", "give_way_steps", "give_way_distance"});
       if (!pn["count"]) doc.fail(pn, "people: needs 'count'");
       check_integer(doc, pn, "count", 0, kMaxPeople);
       (void)doc.number_in_or(pn, "speed", 0, 0.5, 0.05);
       (void)doc.number_in_or(pn, "radius", 0.005, 0.1, 0.02);
       (void)doc.number_in_or(pn, "height", 0.01, 0.5, 0.12);
       check_integer(doc, pn, "max_pause_steps", 0, 1000000);
+      check_integer(doc, pn, "give_way_steps", 0, 1000000);
+      (void)doc.number_in_or(pn, "give_way_distance", 0, 1, 0.20);
     }
   }
   if (const YAML::Node o = f["object_removed"]) {
@@ -245,6 +247,8 @@ sim::FaultConfig fault_config(const json& f, const world::OfficeModel& office, c
       people.radius = p.value("radius", people.radius);
       people.height = p.value("height", people.height);
       people.max_pause_steps = static_cast<long>(p.value("max_pause_steps", static_cast<double>(people.max_pause_steps)));
+      people.give_way_steps = static_cast<long>(p.value("give_way_steps", static_cast<double>(people.give_way_steps)));
+      people.give_way_distance = p.value("give_way_distance", people.give_way_distance);
     }
     if (people.count > 0) c.people = people;
   }

@@ -188,6 +188,53 @@ TEST(Faults, APersonDoesNotWalkIntoTheRobot) {
   }
 }
 
+// A person kept waiting give_way_steps (60) by the robot in its way gives way: it walks back along
+// the way it came, give_way_distance (0.2 m) or to where its walk began, stands there 60 steps,
+// and walks on. With give_way_steps 0 it waits for as long as the robot stays.
+TEST(Faults, APersonKeptWaitingGivesWayAlongTheWayItCame) {
+  const auto run = [](long give_way_steps) {
+    world::World world(office());
+    robot::Robot robot(assets().khepera, world, {0.10, 0.60, 0});
+    FaultConfig config;
+    config.people = PeopleFaults{1, 0.05, 0.02, 0.12, 0};
+    config.people->give_way_steps = give_way_steps;
+    Faults faults(config, world, 11, 10000);
+    std::vector<std::string> records;
+    // It walks 200 steps (0.32 m), then a robot stands 66.5 mm ahead of it, on its way.
+    for (long step = 1; step <= 200; ++step) faults.before_step(step, robot, records);
+    const Eigen::Vector2d a = faults.person_position(0);
+    faults.before_step(201, robot, records);
+    const Eigen::Vector2d stop = faults.person_position(0);
+    const Eigen::Vector2d heading = (stop - a).normalized();
+    world::World world2(office());
+    const Eigen::Vector2d ahead = stop + heading * (0.02 + 0.035 + 0.0105);
+    robot::Robot blocker(assets().khepera, world2, {ahead.x(), ahead.y(), 0});
+    std::vector<double> from_stop;  // the person's distance from where it stopped, per step
+    for (long step = 202; step <= 700; ++step) {
+      faults.before_step(step, blocker, records);
+      from_stop.push_back((faults.person_position(0) - stop).norm());
+    }
+    return std::pair{from_stop, faults.person_walked(0)};
+  };
+  const double dt = 0.032, per_step = 0.05 * dt;
+  {
+    const auto [from_stop, walked] = run(0);
+    EXPECT_NEAR(*std::max_element(from_stop.begin(), from_stop.end()), 0, 1e-12);  // never moves
+    EXPECT_NEAR(walked, 201 * per_step, 1e-9);  // steps 1..201
+  }
+  const auto [from_stop, walked] = run(60);
+  // Waits 60 steps (202..261), walks back 0.2 m in 125 steps, stands 60, walks forward again.
+  for (std::size_t i = 0; i < 60; ++i) EXPECT_NEAR(from_stop[i], 0, 1e-12) << i;
+  const auto far = std::max_element(from_stop.begin(), from_stop.end());
+  EXPECT_NEAR(*far, 0.20, 2 * per_step);
+  const auto stood = std::count_if(from_stop.begin(), from_stop.end(), [&](double d) { return d > *far - 1e-9; });
+  EXPECT_GE(stood, 60);
+  EXPECT_LE(stood, 62);
+  // Then on its way again: back towards where it stopped, which the robot still blocks.
+  EXPECT_LT(from_stop.back(), *far - 0.1);
+  EXPECT_GT(walked, 201 * per_step + 0.2 + 0.1);
+}
+
 // --- the corridor box ---------------------------------------------------------------------
 
 // A box across the corridor is a sensed collider: the front IR sensors facing it from 5 mm past the

@@ -665,7 +665,9 @@ void Perceiver::update_stuck(const SensorInput& in) {
   last_heading_ = odo_.theta;
   // An escape ends after escape_distance of odometry, or after stuck_steps updates whatever happened.
   if (escape_ && (travelled_ >= escape_->until || --escape_->updates_left <= 0)) escape_.reset();
-  if (!escape_ && target_.kind != Target::Kind::None && !door_.passing && !exit_.passing) {
+  // Also during a doorway's passage: one latched with a person in the doorway never ends by the
+  // distance driven (issue 15: 5,000 steps face to face, the passage latched, never stuck).
+  if (!escape_ && target_.kind != Target::Kind::None) {
     // Heading unwrapped, so that a robot scanning on the spot (turning on and on) is not stuck.
     const Eigen::Vector3d now(here.x(), here.y(), turned_);
     if (recent_.size() < n) {
@@ -681,6 +683,9 @@ void Perceiver::update_stuck(const SensorInput& in) {
         turn = std::max(turn, std::abs(q.z() - turned_));
       }
       if (spread < t.stuck_distance && turn < t.stuck_turn) {
+        // A passage in progress ends: the approach starts again from the stand-off point.
+        door_.passing = false;
+        exit_.passing = false;
         // Away from what the IR sees (the readings' vector sum, reversed), fixed in the odometry
         // frame for the whole escape; nothing in range: back the way it came.
         Eigen::Vector2d push(0, 0);

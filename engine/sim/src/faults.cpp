@@ -19,6 +19,7 @@ constexpr double kDoorStep = 0.08;         // waypoints this far either side of 
 constexpr double kRobotClearance = 0.01;   // a person stops when its next position is this close to the robot's rim
 constexpr double kStartClearance = 0.15;   // people start this far from the robot's centre
 constexpr int kDraws = 100;                // redraws of a point before the last one is kept
+constexpr std::size_t kBehind = 4;         // waypoints a person remembers passing (to give way along)
 
 // The people's colour: a pale, unsaturated beige, far from every door colour and from black
 // (a black blob is a closed door to perception), like the walls to the detector.
@@ -196,6 +197,7 @@ void Faults::place_people(const robot::Robot& robot) {
     spec.colour = kPersonColour;
     spec.kinematic = true;
     p.obstacle = world_->add_obstacle(spec);
+    p.behind = {p.at};
     plan_trip(p);
     people_.push_back(std::move(p));
   }
@@ -221,6 +223,12 @@ void Faults::walk(Person& p, const robot::Robot& robot) {
       budget -= d;
       moved += d;
       ++reached;
+      if (!p.giving_way) {
+        p.behind.push_back(to);
+        if (p.behind.size() > kBehind) p.behind.erase(p.behind.begin());
+      } else if (static_cast<long>(reached) == p.give_way_left) {
+        break;  // the farthest point back: it stands there
+      }
     } else {
       at += (to - at) / d * budget;
       moved += budget;
@@ -232,11 +240,49 @@ void Faults::walk(Person& p, const robot::Robot& robot) {
   const robot::Pose2 r = robot.pose();
   const Eigen::Vector2d centre(r.x, r.y);
   const double keep = cfg.radius + robot.model().radius + kRobotClearance;
-  if ((at - centre).norm() < keep && (at - centre).norm() < (p.at - centre).norm()) return;
+  if ((at - centre).norm() < keep && (at - centre).norm() < (p.at - centre).norm()) {
+    // Kept waiting long enough: the person gives way, a step back along the way it came (never
+    // off its path, so never into a wall), and stands there before trying again (two who wait
+    // for each other would wait for ever: the robot waits for nothing it cannot see move).
+    if (cfg.give_way_steps > 0 && !p.giving_way && ++p.waited >= cfg.give_way_steps) {
+      // Back through the waypoints it passed, latest first, until give_way_distance is walked.
+      std::vector<Eigen::Vector2d> back;
+      Eigen::Vector2d from = p.at;
+      double left = cfg.give_way_distance;
+      for (auto b = p.behind.rbegin(); b != p.behind.rend() && left > 1e-9; ++b) {
+        const double d = (*b - from).norm();
+        if (d < 1e-9) continue;
+        const double go = std::min(left, d);
+        from += go / d * (*b - from);
+        back.push_back(from);
+        left -= go;
+      }
+      if (!back.empty()) {
+        // The way forward again starts where it turned back.
+        const std::vector<Eigen::Vector2d> out(back.rbegin() + 1, back.rend());
+        back.insert(back.end(), out.begin(), out.end());
+        back.push_back(p.at);
+        p.path.insert(p.path.begin(), back.begin(), back.end());
+        p.giving_way = true;
+        p.give_way_left = static_cast<long>(back.size() / 2);
+      }
+      p.waited = 0;
+    }
+    return;
+  }
+  p.waited = 0;
+  if (p.giving_way && reached > 0) {
+    // At the farthest point back: it stands as long as it waited, then goes on its way.
+    p.give_way_left -= static_cast<long>(reached);
+    if (p.give_way_left <= 0) {
+      p.giving_way = false;
+      p.pause = cfg.give_way_steps;
+    }
+  }
   p.at = at;
   p.walked += moved;
   p.path.erase(p.path.begin(), p.path.begin() + static_cast<long>(reached));
-  if (p.path.empty()) p.pause = static_cast<long>(people_rng_.uniform() * static_cast<double>(cfg.max_pause_steps + 1));
+  if (p.path.empty() && p.pause == 0) p.pause = static_cast<long>(people_rng_.uniform() * static_cast<double>(cfg.max_pause_steps + 1));
   Eigen::Isometry3d pose = world_->obstacle_pose(p.obstacle);
   pose.translation().head<2>() = p.at;
   world_->set_obstacle_pose(p.obstacle, pose);

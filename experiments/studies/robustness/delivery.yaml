@@ -35,8 +35,13 @@ variants:
     description: a box 4 cm long fills the corridor at its middle (x 0.80 m)
     params: {faults: {blocked_corridor: true}}
   - name: people
-    description: three people (cylinders 4 cm across, 12 cm tall) walk between the rooms at 0.05 m/s
+    description: >-
+      three people (cylinders 4 cm across, 12 cm tall) walk between the rooms at 0.05 m/s; one
+      kept waiting 60 steps by the robot steps 0.2 m back along its way and stands there 60 steps
     params: {faults: {people: 3}}
+  - name: people-patient
+    description: the same three people, who wait for as long as the robot stays in their way
+    params: {faults: {people: {count: 3, give_way_steps: 0}}}
   - name: object-removed
     description: the departure room's parcel is not there
     params: {faults: {object_removed: true}}
@@ -89,7 +94,9 @@ discussion: |
     succeed; the others give up on go-to-room, the right reason.
   - **People.** They walk the same 0.28 m corridor and doorways as the robot: avoid-obstacles wins
     about half the steps of a traced failing run, each dodge restarts the door approach, and people
-    hide doors from the camera. In a room, a person between the robot and the lamp makes
+    hide doors from the camera. A person kept waiting by the robot gives way (steps back along its
+    way); the patient variant's people never do, and a robot and a person then wait for each
+    other face to face in a doorway (docs/reliability.md, "Where the people runs fail"). In a room, a person between the robot and the lamp makes
     avoid-obstacles turn it away and face-light turn it back, for the whole fetch budget in a traced
     run (people wait while the robot is in their way), so find-objects can give up "object not
     found" with the parcel in its place.

@@ -44,6 +44,11 @@ struct PeopleFaults {
   double radius = 0.02;                ///< m
   double height = 0.12;                ///< m
   long max_pause_steps = 300;          ///< at each destination a person stands still a uniform 0..this many steps
+  /// A person kept waiting this many steps in a row by the robot in its way gives way: it steps
+  /// back along the way it came (give_way_distance, never beyond where its walk began) and stands
+  /// there as long again before going on. 0: it waits for as long as the robot stays.
+  long give_way_steps = 60;
+  double give_way_distance = 0.20;     ///< m
 };
 
 /// A light goes out at a step (and stays out).
@@ -125,6 +130,10 @@ class Faults {
     std::vector<Eigen::Vector2d> path; ///< waypoints still ahead
     long pause = 0;                    ///< steps still to stand
     double walked = 0;
+    std::vector<Eigen::Vector2d> behind;  ///< the last waypoints reached (or where it started), latest last
+    long waited = 0;                   ///< steps in a row kept waiting by the robot
+    bool giving_way = false;           ///< stepping back along the way it came, to stand there
+    long give_way_left = 0;            ///< waypoints still to reach back to the farthest point
   };
   void place_people(const robot::Robot& robot);
   void plan_trip(Person& p);
