@@ -14,7 +14,7 @@ target_link_libraries(officebot_app_lib PUBLIC officebot::lab officebot::sim off
 target_compile_definitions(officebot_app_lib PRIVATE OFFICEBOT_DEFAULT_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 
 add_executable(officebot main.cpp cmd_render.cpp cmd_drive.cpp cmd_episode.cpp cmd_lab.cpp cmd_frames.cpp cmd_perceive.cpp
-  cmd_bench.cpp cmd_office.cpp)
+  cmd_bench.cpp cmd_office.cpp cmd_networks.cpp)
 target_link_libraries(officebot PRIVATE officebot_app_lib officebot::lab officebot::perception_eval officebot::sim officebot::perception officebot::behaviour officebot::render officebot::robot officebot::world
   CLI11::CLI11 nlohmann_json::nlohmann_json officebot_options)
 target_compile_definitions(officebot PRIVATE OFFICEBOT_VERSION="${PROJECT_VERSION}")

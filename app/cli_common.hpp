@@ -32,5 +32,7 @@ void add_perceive_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 /// office generate (cmd_office.cpp).
 void add_office_command(CLI::App& app);
+/// networks [--dot] (cmd_networks.cpp).
+void add_networks_command(CLI::App& app);
 
 }  // namespace officebot::app

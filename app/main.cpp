@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   officebot::app::add_perceive_command(app);
   officebot::app::add_bench_command(app);
   officebot::app::add_office_command(app);
+  officebot::app::add_networks_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

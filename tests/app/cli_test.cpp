@@ -109,6 +109,31 @@ TEST(Cli, BadPoseAndUnknownOptionExitTwo) {
   EXPECT_NE(r.output.find("--top-down"), std::string::npos);
 }
 
+// officebot networks: the shipped set's modules and links listed; --dot writes the Graphviz graph
+// (one cluster per module, one box per behaviour: 18); an unknown module is refused.
+TEST(Cli, NetworksListsTheSetAndWritesItsDotGraph) {
+  Outcome r = officebot("networks");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("paper: 5 modules, 25 propositions"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("go-to-room       task    5 behaviours,  6 successor,  6 predecessor,  1 conflictor links"),
+            std::string::npos)
+      << r.output;
+  const auto dir = test::scratch("networks_cli");
+  const auto file = dir / "paper.dot";
+  r = officebot("networks --dot " + file.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string dot = test::read_file(file);
+  EXPECT_NE(dot.find("digraph \"paper\" {"), std::string::npos);
+  std::size_t boxes = 0, clusters = 0;
+  for (std::size_t at = dot.find("shape=box"); at != std::string::npos; at = dot.find("shape=box", at + 1)) ++boxes;
+  for (std::size_t at = dot.find("subgraph \"cluster_"); at != std::string::npos; at = dot.find("subgraph \"cluster_", at + 1)) ++clusters;
+  EXPECT_EQ(boxes, 18u);
+  EXPECT_EQ(clusters, 5u);
+  r = officebot("networks --dot - --module fly");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no module 'fly' in paper"), std::string::npos) << r.output;
+}
+
 // --camera-every K: a frame every K-th step, as the paper's experiments take them (K = 4). The
 // run is reproducible, differs from one with a frame every step, says its rate in summary.json,
 // and K outside 1..1000 is refused with exit 2.
