@@ -2,7 +2,6 @@
 // networks as a Graphviz graph (engine/behaviour/dot.hpp; docs/networks.md, "Drawing the networks").
 #include <cstdio>
 #include <memory>
-#include <stdexcept>
 
 #include "cli_common.hpp"
 #include "officebot/behaviour/dot.hpp"
@@ -19,13 +18,13 @@ struct NetworksArgs {
 
 void run_networks(const NetworksArgs& a) {
   const behaviour::ModuleSet set = behaviour::load_module_set(a.modules);
+  if (!a.module.empty() && !set.find(a.module)) {
+    std::string known;
+    for (const behaviour::Module& m : set.modules()) known += (known.empty() ? "" : ", ") + m.name();
+    throw CLI::ValidationError("--module", "no module '" + a.module + "' in " + set.name() + " (its modules: " + known + ")");
+  }
   if (!a.dot.empty()) {
-    std::string text;
-    try {
-      text = behaviour::to_dot(set, a.module);
-    } catch (const std::invalid_argument& e) {
-      throw CLI::ValidationError("--module", e.what());
-    }
+    const std::string text = behaviour::to_dot(set, a.module);
     if (a.dot == "-") {
       std::fputs(text.c_str(), stdout);
     } else {

@@ -129,9 +129,11 @@ TEST(Cli, NetworksListsTheSetAndWritesItsDotGraph) {
   for (std::size_t at = dot.find("subgraph \"cluster_"); at != std::string::npos; at = dot.find("subgraph \"cluster_", at + 1)) ++clusters;
   EXPECT_EQ(boxes, 18u);
   EXPECT_EQ(clusters, 5u);
-  r = officebot("networks --dot - --module fly");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("no module 'fly' in paper"), std::string::npos) << r.output;
+  for (const char* args : {"networks --dot - --module fly", "networks --module fly"}) {
+    r = officebot(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.output.find("no module 'fly' in paper (its modules: go-to-room,"), std::string::npos) << r.output;
+  }
 }
 
 // --camera-every K: a frame every K-th step, as the paper's experiments take them (K = 4). The

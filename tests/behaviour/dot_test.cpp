@@ -23,7 +23,7 @@ TEST(Dot, ThePaperSetHasANodePerBehaviourAndAnEdgePerLink) {
   const ModuleSet set = load_module_set(test::networks_dir() / "paper.yaml");
   const std::string dot = to_dot(set);
   EXPECT_EQ(dot, to_dot(load_module_set(test::networks_dir() / "paper.yaml")));
-  EXPECT_EQ(dot.rfind("digraph \"paper\" {", dot.find('\n') + 1), dot.find('\n') + 1);
+  EXPECT_EQ(dot.substr(dot.find('\n') + 1, 17), "digraph \"paper\" {");  // after the comment line
   EXPECT_EQ(dot.back(), '\n');
   std::size_t behaviours = 0, successors = 0, conflictors = 0, goal_edges = 0, delegations = 0;
   for (const Module& m : set.modules()) {

@@ -282,7 +282,7 @@ void Faults::walk(Person& p, const robot::Robot& robot) {
   p.at = at;
   p.walked += moved;
   p.path.erase(p.path.begin(), p.path.begin() + static_cast<long>(reached));
-  if (p.path.empty() && p.pause == 0) p.pause = static_cast<long>(people_rng_.uniform() * static_cast<double>(cfg.max_pause_steps + 1));
+  if (p.path.empty()) p.pause = static_cast<long>(people_rng_.uniform() * static_cast<double>(cfg.max_pause_steps + 1));
   Eigen::Isometry3d pose = world_->obstacle_pose(p.obstacle);
   pose.translation().head<2>() = p.at;
   world_->set_obstacle_pose(p.obstacle, pose);
