@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 option(OFFICEBOT_WERROR "Treat warnings as errors" OFF)
 option(OFFICEBOT_BUILD_TESTS "Build the test suite" ON)
@@ -14,6 +15,7 @@ option(OFFICEBOT_BUILD_BENCH "Build the benchmarks" ON)
 option(OFFICEBOT_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 # Warnings and reproducible floating point (no fused multiply-add contraction), for every target.
+# Build-tree only: targets link it as $<BUILD_INTERFACE:officebot_options>, so it is never exported.
 add_library(officebot_options INTERFACE)
 target_compile_options(officebot_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off
   $<$<BOOL:${OFFICEBOT_WERROR}>:-Werror>
@@ -38,12 +40,13 @@ if(NOT EXISTS "${Boost_INCLUDE_DIRS}/boost/graph/astar_search.hpp")
   message(FATAL_ERROR "Boost.Graph's headers are missing (boost/graph/astar_search.hpp): install libboost-graph-dev")
 endif()
 
-# Bullet as an imported target, so that its include path and libraries travel together.
+# Bullet as one target, so that its include path and libraries travel together. Build-tree only:
+# the libraries link it as $<BUILD_INTERFACE:officebot_bullet>, and officebotConfig.cmake makes the
+# installed side, officebot::bullet, from FindBullet on the consumer's machine (cmake/).
 add_library(officebot_bullet INTERFACE)
 target_include_directories(officebot_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(officebot_bullet INTERFACE ${BULLET_LIBRARIES})
 target_compile_definitions(officebot_bullet INTERFACE ${BULLET_DEFINITIONS})
-add_library(officebot::bullet ALIAS officebot_bullet)
 
 add_subdirectory(engine)
 foreach(dir render app)
@@ -51,6 +54,11 @@ foreach(dir render app)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# cmake --install: libraries, headers, the binary, assets/ and experiments/, officebotConfig.cmake;
+# cpack: the .deb (docs/install.md).
+include(cmake/officebot-install.cmake)
+include(cmake/officebot-package.cmake)
 
 if(OFFICEBOT_BUILD_TESTS)
   find_package(GTest REQUIRED)

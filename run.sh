@@ -1,21 +1,29 @@
 #!/usr/bin/env bash
-# officebot's one entry point for a fresh Debian 12 machine: installs what is missing
-# (the packages listed in debian-packages.txt), configures, builds, then runs a job.
+# officebot's one entry point for a fresh Debian 12 machine: installs what is missing (the
+# packages of the job's lists, below), configures, builds, then runs a job.
 #
 #   ./run.sh main [ARGS...]   the main job: the paper's experiments (report in out/paper/)
 #   ./run.sh test             builds the whole test suite and runs it with ctest
 #   ./run.sh asan             the whole suite under the address/undefined/leak sanitizers
-#   ./run.sh build PRESET     only configure and build (dev, release, asan, ci)
+#   ./run.sh build PRESET     only configure and build (dev, release, asan, ci, main, package, fuzz)
+#   ./run.sh package          builds the .deb (CPack, dependencies from dpkg-shlibdeps) into
+#                             build/package/officebot_VERSION_ARCH.deb
 #   ./run.sh fuzz [SECONDS]   builds the fuzz preset (clang, libFuzzer) and fuzzes every loader for
 #                             SECONDS each (default 60); exits 1 when a target found a crash
+#
+# Package lists (docs/install.md): debian-packages.txt for building and the main job, and what the
+# other jobs add: -test.txt (test, asan, build dev|release|ci|asan; with -package.txt),
+# -package.txt (package), -fuzz.txt (fuzz, build fuzz).
 set -euo pipefail
 cd "$(dirname "$0")"
 
 die() { echo "run.sh: $*" >&2; exit 2; }
 
+# install_packages [LIST...]: debian-packages.txt and debian-packages-LIST.txt for each LIST.
 install_packages() {
-  local wanted=() missing=()
-  mapfile -t wanted < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' debian-packages.txt | grep -v '^$')
+  local wanted=() missing=() files=(debian-packages.txt) l
+  for l in "$@"; do files+=("debian-packages-$l.txt"); done
+  mapfile -t wanted < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "${files[@]}" | grep -v '^$')
   for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
   done
@@ -36,6 +44,17 @@ build() {
   shift
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset" -j "$(nproc)" "$@"
+}
+
+# The package lists a preset's build needs beyond debian-packages.txt: the presets that build the
+# tests need GoogleTest and Benchmark (and the suite's package and MPI tests); `main` builds no tests.
+preset_lists() {
+  case "$1" in
+    main) ;;
+    package) echo package ;;
+    fuzz) echo fuzz ;;
+    *) echo test package ;;
+  esac
 }
 
 # The fuzz targets (tests/fuzz/inputs.hpp), in the order they run.
@@ -96,19 +115,21 @@ fuzz() {
 }
 
 job=${1:-}
-[ -n "$job" ] || die "usage: ./run.sh main|test|asan|build PRESET|fuzz [SECONDS]"
+[ -n "$job" ] || die "usage: ./run.sh main|test|asan|build PRESET|package|fuzz [SECONDS]"
 shift
 case "$job" in
   main)
+    # Only debian-packages.txt: the main preset is the release build without the tests and
+    # benchmarks (no GoogleTest, Benchmark or Chromium on the machine), in build/main.
     install_packages
-    build release --target officebot
+    build main --target officebot
     # A fresh run goes to out/paper.next and replaces out/paper only once it is complete, so an
     # interrupted run never damages the last report (--resume continues out/paper itself).
     case " $* " in
-      *" --resume "*) exec build/release/app/officebot run experiments/paper.yaml --out out/paper "$@" ;;
+      *" --resume "*) exec build/main/app/officebot run experiments/paper.yaml --out out/paper "$@" ;;
     esac
     rm -rf out/paper.next
-    build/release/app/officebot run experiments/paper.yaml --out out/paper.next "$@"
+    build/main/app/officebot run experiments/paper.yaml --out out/paper.next "$@"
     rm -rf out/paper.prev
     [ ! -e out/paper ] || mv out/paper out/paper.prev
     mv out/paper.next out/paper
@@ -116,27 +137,44 @@ case "$job" in
     echo "run.sh: report in out/paper/report.html" >&2
     ;;
   test)
-    install_packages
+    install_packages test package
     build ci
     exec ctest --preset ci -j "$(nproc)" "$@"
     ;;
   asan)
     # The whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer (LeakSanitizer on,
     # tests/sanitizers/lsan.supp), with the 100-episode leak check that only this preset has.
-    install_packages
+    install_packages test package
     build asan
     exec ctest --preset asan -j "$(nproc)" "$@"
     ;;
   build)
-    install_packages
-    build "${1:-release}"
+    preset=${1:-release}
+    case "$preset" in
+      dev|release|asan|ci|main|package|fuzz) ;;
+      *) die "unknown preset '$preset' (expected dev, release, asan, ci, main, package or fuzz)" ;;
+    esac
+    # shellcheck disable=SC2046 # the lists are single words
+    install_packages $(preset_lists "$preset")
+    build "$preset"
+    ;;
+  package)
+    # The release build without tests, every installed file, then cpack's DEB generator.
+    [ $# -eq 0 ] || die "usage: ./run.sh package (no arguments)"
+    install_packages package
+    build package
+    rm -f build/package/officebot_*.deb
+    (cd build/package && cpack --config CPackConfig.cmake >/dev/null)
+    deb=$(ls build/package/officebot_*.deb)
+    echo "run.sh: $deb ($(du -k "$deb" | cut -f1) kB)" >&2
+    dpkg-deb -f "$deb" Package Version Architecture Depends
     ;;
   fuzz)
     seconds=${1:-60}
     [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || die "usage: ./run.sh fuzz [SECONDS] (seconds per target)"
-    install_packages
+    install_packages fuzz
     build fuzz
     fuzz "$seconds"
     ;;
-  *) die "unknown job '$job' (expected main, test, asan, build or fuzz)" ;;
+  *) die "unknown job '$job' (expected main, test, asan, build, package or fuzz)" ;;
 esac

@@ -9,9 +9,18 @@ target_include_directories(officebot_app_lib SYSTEM PRIVATE ${OpenCV_INCLUDE_DIR
 # OpenCV's videoio (FFmpeg) encodes --video (episode_video.cpp); drawing is imgproc.
 target_link_libraries(officebot_app_lib PUBLIC officebot::lab officebot::sim officebot::perception officebot::behaviour
   officebot::render officebot::robot officebot::world CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE opencv_videoio opencv_imgproc opencv_core officebot_options)
-# Where the shipped assets are when no --office/--robot is given (overridden by OFFICEBOT_ASSETS).
-target_compile_definitions(officebot_app_lib PRIVATE OFFICEBOT_DEFAULT_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+  PRIVATE opencv_videoio opencv_imgproc opencv_core $<BUILD_INTERFACE:officebot_options>)
+# Where the shipped assets are when no --office/--robot is given: OFFICEBOT_ASSETS, else
+# share/officebot/assets of the binary's own prefix, as a path relative to the binary's folder
+# ("../share/officebot"); no path of the build machine is compiled in (docs/install.md).
+file(RELATIVE_PATH officebot_data_from_bindir "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_DATADIR}/officebot")
+target_compile_definitions(officebot_app_lib PRIVATE OFFICEBOT_DATA_FROM_BINDIR="${officebot_data_from_bindir}")
+# The build tree keeps the same layout: the binary is app/officebot, and
+# app/../share/officebot/assets links to the source tree's assets/, so a build finds them as an
+# install does (and an edit to assets/ needs no rebuild).
+set(officebot_build_data "${CMAKE_CURRENT_BINARY_DIR}/${officebot_data_from_bindir}")
+file(MAKE_DIRECTORY "${officebot_build_data}")
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/assets" "${officebot_build_data}/assets" SYMBOLIC)
 
 add_executable(officebot main.cpp cmd_render.cpp cmd_drive.cpp cmd_episode.cpp cmd_lab.cpp cmd_frames.cpp cmd_perceive.cpp
   cmd_bench.cpp cmd_office.cpp cmd_networks.cpp)

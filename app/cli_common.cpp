@@ -10,10 +10,18 @@
 
 namespace officebot::app {
 
+// The lookup order is written down in docs/install.md ("Where officebot finds its data"). Nothing
+// of the build machine is compiled in: the build tree holds the same relative layout as an install
+// (app/CMakeLists.txt links <build>/share/officebot/assets to the source tree's assets/).
 std::filesystem::path assets_dir() {
   if (const char* env = std::getenv("OFFICEBOT_ASSETS"); env != nullptr && *env != '\0') return env;
-  return OFFICEBOT_DEFAULT_ASSETS;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return std::filesystem::path(OFFICEBOT_DATA_FROM_BINDIR) / "assets";
+  return (exe.parent_path() / OFFICEBOT_DATA_FROM_BINDIR / "assets").lexically_normal();
 }
+
+std::string asset_label(const std::string& relative) { return "<assets>/" + relative; }
 
 robot::Pose2 parse_pose(const std::string& text, const world::OfficeModel& office) {
   if (const auto* start = office.start(text)) return {start->pose.x(), start->pose.y(), start->pose.z()};

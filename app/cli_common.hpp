@@ -10,8 +10,13 @@
 
 namespace officebot::app {
 
-/// The folder of the shipped assets: $OFFICEBOT_ASSETS, else the source tree's assets/.
+/// The folder of the shipped assets: $OFFICEBOT_ASSETS when set and not empty, else
+/// share/officebot/assets of the prefix the running binary sits in (/proc/self/exe/../../share/...);
+/// in the build tree that path links to the source tree's assets/ (docs/install.md).
 std::filesystem::path assets_dir();
+
+/// How --help shows a default under assets_dir(): "<assets>/RELATIVE", never this machine's path.
+std::string asset_label(const std::string& relative);
 
 /// "x,y,deg" (metres, degrees) or the name of one of the office's start poses.
 robot::Pose2 parse_pose(const std::string& text, const world::OfficeModel& office);

@@ -589,10 +589,10 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::Range(0, 1000000));
   cmd->add_option("--json", args->json, "Also write the table as JSON to this file");
   cmd->add_option("--out", args->out, "Folder for bench.json and the network-scaling chart");
-  cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->add_option("--robot", args->robot, "Robot YAML file")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->add_option("--modules", args->modules, "Module-set file")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->add_option("--perception", args->perception, "Perception thresholds file")->check(CLI::ExistingFile)->capture_default_str();
+  cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->default_str(asset_label("office/office.yaml"));
+  cmd->add_option("--robot", args->robot, "Robot YAML file")->check(CLI::ExistingFile)->default_str(asset_label("robots/khepera2.yaml"));
+  cmd->add_option("--modules", args->modules, "Module-set file")->check(CLI::ExistingFile)->default_str(asset_label("networks/paper.yaml"));
+  cmd->add_option("--perception", args->perception, "Perception thresholds file")->check(CLI::ExistingFile)->default_str(asset_label("networks/perception.yaml"));
   cmd->callback([args] { run_bench(*args); });
 }
 

@@ -93,8 +93,8 @@ void add_drive_command(CLI::App& app) {
   args->office = (assets_dir() / "office/office.yaml").string();
   args->robot = (assets_dir() / "robots/khepera2.yaml").string();
   CLI::App* cmd = app.add_subcommand("drive", "Drive the robot with a reflex wall follower; write a trace, a trajectory figure and camera frames");
-  cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->add_option("--robot", args->robot, "Robot YAML file")->check(CLI::ExistingFile)->capture_default_str();
+  cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->default_str(asset_label("office/office.yaml"));
+  cmd->add_option("--robot", args->robot, "Robot YAML file")->check(CLI::ExistingFile)->default_str(asset_label("robots/khepera2.yaml"));
   cmd->add_option("--steps", args->steps, "Control steps to run (32 ms each)")->check(CLI::Range(1L, 100000000L))->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of every random stream (sensor noise)")->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();

@@ -325,8 +325,8 @@ void add_episode_command(CLI::App& app) {
                     ->check(CLI::ExistingFile);
   tasks->excludes(from)->excludes(to);
   cmd->add_flag("--no-adjustment", args->no_adjustment, "With --tasks: plain priority order (the paper's baseline)");
-  cmd->add_option("--planner", args->planner, "Planner settings file")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->add_option("--library", args->library, "Behaviour library file")->check(CLI::ExistingFile)->capture_default_str();
+  cmd->add_option("--planner", args->planner, "Planner settings file")->check(CLI::ExistingFile)->default_str(asset_label("library/planner.yaml"));
+  cmd->add_option("--library", args->library, "Behaviour library file")->check(CLI::ExistingFile)->default_str(asset_label("library/library.yaml"));
   cmd->add_option("--start", args->start, "Start pose: x,y,heading (m, m, degrees) or a start pose name (corridor, room-k, ...)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of every random stream (sensor noise)")->capture_default_str();
   cmd->add_flag("--quiet,-q", args->quiet, "No progress lines on stderr");
@@ -344,10 +344,10 @@ void add_episode_command(CLI::App& app) {
                   "findings (the paper's experiments use 4: docs/performance.md, \"The camera rate\")")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->add_option("--robot", args->robot, "Robot YAML file")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->add_option("--modules", args->modules, "Module-set file (behaviour networks)")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->add_option("--perception", args->perception, "Perception thresholds file")->check(CLI::ExistingFile)->capture_default_str();
+  cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->default_str(asset_label("office/office.yaml"));
+  cmd->add_option("--robot", args->robot, "Robot YAML file")->check(CLI::ExistingFile)->default_str(asset_label("robots/khepera2.yaml"));
+  cmd->add_option("--modules", args->modules, "Module-set file (behaviour networks)")->check(CLI::ExistingFile)->default_str(asset_label("networks/paper.yaml"));
+  cmd->add_option("--perception", args->perception, "Perception thresholds file")->check(CLI::ExistingFile)->default_str(asset_label("networks/perception.yaml"));
   std::string formats;
   for (const auto& f : video_formats()) formats += (formats.empty() ? "" : ", ") + f.extension + ": " + f.description;
   auto* video = cmd->add_option("--video", args->video,

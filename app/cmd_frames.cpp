@@ -81,8 +81,8 @@ void add_frames_command(CLI::App& app) {
   args->robot = (assets_dir() / "robots/khepera2.yaml").string();
   CLI::App* cmd = app.add_subcommand(
       "frames", "Write a labelled dataset of camera frames: PNG frames per camera-effect level, label and depth PNGs, COCO-style annotations");
-  cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->add_option("--robot", args->robot, "Robot YAML file (camera mount and intrinsics)")->check(CLI::ExistingFile)->capture_default_str();
+  cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->default_str(asset_label("office/office.yaml"));
+  cmd->add_option("--robot", args->robot, "Robot YAML file (camera mount and intrinsics)")->check(CLI::ExistingFile)->default_str(asset_label("robots/khepera2.yaml"));
   cmd->add_option("--poses", args->poses, "random | grid | trajectory:TRACE.csv (a trace of officebot drive)")->capture_default_str();
   cmd->add_option("--count", args->count, "Frames (poses)")->check(CLI::Range(1, 10000000))->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of the poses, door states and camera noise")->capture_default_str();

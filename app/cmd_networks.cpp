@@ -50,7 +50,9 @@ void add_networks_command(CLI::App& app) {
   auto args = std::make_shared<NetworksArgs>();
   CLI::App* cmd = app.add_subcommand(
       "networks", "List a module set's modules, behaviours and links; with --dot, write its networks as a Graphviz graph");
-  cmd->add_option("--modules", args->modules, "Module-set file (behaviour networks)")->check(CLI::ExistingFile);
+  cmd->add_option("--modules", args->modules, "Module-set file (behaviour networks)")
+      ->check(CLI::ExistingFile)
+      ->default_str(asset_label("networks/paper.yaml"));
   cmd->add_option("--module", args->module, "Only this module");
   cmd->add_option("--dot", args->dot, "Write the Graphviz DOT graph to this file ('-': standard output)");
   cmd->callback([args] { run_networks(*args); });

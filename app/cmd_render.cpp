@@ -54,7 +54,7 @@ void add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   args->office = (assets_dir() / "office/office.yaml").string();
   CLI::App* cmd = app.add_subcommand("render", "Render the robot camera's view at a pose, or the top-down view, to PNG");
-  cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->capture_default_str();
+  cmd->add_option("--office", args->office, "Office YAML file")->check(CLI::ExistingFile)->default_str(asset_label("office/office.yaml"));
   cmd->add_option("--out", args->out, "PNG file to write")->required();
   cmd->add_option("--pose", args->pose, "Robot pose: x,y,heading (m, m, degrees) or a start pose name")->capture_default_str();
   cmd->add_flag("--top-down", args->top_down, "Render the top-down view of the whole office instead");

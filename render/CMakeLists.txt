@@ -15,7 +15,7 @@ add_library(officebot_render
   src/dataset.cpp
   src/bare_frame.cpp)
 add_library(officebot::render ALIAS officebot_render)
-target_include_directories(officebot_render PUBLIC include)
+target_include_directories(officebot_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # The camera port's header: from the robot target when the lead's engine/robot defines one,
 # otherwise straight from its include folder (camera.hpp is header-only).
@@ -28,5 +28,5 @@ endif()
 
 target_link_libraries(officebot_render
   PUBLIC officebot::world ${officebot_render_robot} Eigen3::Eigen PkgConfig::OSMESA
-  PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json officebot_options)
+  PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json $<BUILD_INTERFACE:officebot_options>)
 target_include_directories(officebot_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

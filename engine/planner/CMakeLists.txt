@@ -12,5 +12,5 @@ add_library(officebot_planner
   src/abstract_episode.cpp
   src/step_cap.cpp)
 add_library(officebot::planner ALIAS officebot_planner)
-target_include_directories(officebot_planner PUBLIC include PRIVATE src)
-target_link_libraries(officebot_planner PUBLIC officebot::core PRIVATE officebot_options)
+target_include_directories(officebot_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE src)
+target_link_libraries(officebot_planner PUBLIC officebot::core PRIVATE $<BUILD_INTERFACE:officebot_options>)

@@ -1,0 +1,13 @@
+# A project outside officebot that uses its installed package the ordinary way: find_package, link
+# the officebot:: targets, nothing else (tests/CMakeLists.txt builds and runs it against a staged
+# install; docs/install.md).
+cmake_minimum_required(VERSION 3.25)
+project(officebot_downstream LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(officebot 0.1 REQUIRED)
+
+add_executable(deliver deliver.cpp)
+target_link_libraries(deliver PRIVATE officebot::sim officebot::render)
