@@ -37,7 +37,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR
 
 # What officebotConfig.cmake must find again on the consumer's machine: the dependencies the
 # exported targets name (PUBLIC ones, and the PRIVATE ones a static library still links).
-if(TARGET MPI::MPI_CXX)
+# MPI::MPI_CXX is visible only in engine/lab's folder: ask the lab target what it links.
+get_target_property(officebot_lab_links officebot_lab LINK_LIBRARIES)
+if("MPI::MPI_CXX" IN_LIST officebot_lab_links)
   set(OFFICEBOT_CONFIG_WITH_MPI ON)
 else()
   set(OFFICEBOT_CONFIG_WITH_MPI OFF)

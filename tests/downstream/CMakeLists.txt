@@ -10,4 +10,4 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(officebot 0.1 REQUIRED)
 
 add_executable(deliver deliver.cpp)
-target_link_libraries(deliver PRIVATE officebot::sim officebot::render)
+target_link_libraries(deliver PRIVATE officebot::sim officebot::render officebot::lab)

@@ -1,6 +1,8 @@
 // A downstream program: loads the installed built-in office, robot and networks, runs a short
-// delivery (room 2 -> room 1 from the corridor) with the OSMesa camera and checks its numbers.
+// delivery (room 2 -> room 1 from the corridor) with the OSMesa camera and checks its numbers;
+// links officebot::lab too (its private dependencies: PLplot, Threads, MPI when built with it).
 // Usage: deliver ASSETS_DIR STEPS. Exit 0 when every check holds, 1 when one fails, 2 on bad input.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -8,6 +10,7 @@
 #include <string>
 
 #include "officebot/behaviour/loader.hpp"
+#include "officebot/lab/stats.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/perception/propositions.hpp"
 #include "officebot/render/camera.hpp"
@@ -61,6 +64,10 @@ int main(int argc, char** argv) {
     if (r.steps != steps && !r.finished) ok = false, std::fprintf(stderr, "deliver: expected %ld steps\n", steps);
     if (!(r.path_length > 0.05)) ok = false, std::fprintf(stderr, "deliver: the robot drove less than 5 cm\n");
     if (r.modules.empty()) ok = false, std::fprintf(stderr, "deliver: no module ran\n");
+    // The lab's statistics: t_{0.975, 9} = 2.2622 (its header's example).
+    const double t = ob::lab::student_t_quantile(0.975, 9);
+    std::printf("t_0.975_9 %.4f\n", t);
+    if (!(std::abs(t - 2.2622) < 1e-4)) ok = false, std::fprintf(stderr, "deliver: officebot::lab's t quantile is off\n");
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "deliver: error: %s\n", e.what());
