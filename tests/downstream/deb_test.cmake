@@ -2,7 +2,8 @@
 # Depends line (dpkg-shlibdeps), then the package unpacked with `dpkg -x` into a scratch root
 # outside the source and build trees and run from there: --version, a short episode with
 # OFFICEBOT_ASSETS unset and the scratch folder as working directory, and the same binary refusing
-# to start once the root's share/officebot/assets is moved away (so it read the root's data).
+# to start once the root's share/officebot/assets is moved away (so it read the root's data), and
+# starting again with OFFICEBOT_ASSETS naming the folder it was moved to.
 # cmake -DBUILD=<build tree> -DSOURCE=<source tree> -DOUT=<folder for the .deb> -DROOT=<scratch>
 #       -DVERSION=<x.y.z> -P deb_test.cmake
 foreach(v BUILD SOURCE OUT ROOT VERSION)
@@ -80,4 +81,11 @@ execute_process(COMMAND ${clean} "${bin}" networks RESULT_VARIABLE rc OUTPUT_VAR
   WORKING_DIRECTORY "${ROOT}")
 if(rc EQUAL 0 OR NOT err MATCHES "usr/share/officebot/assets/networks/paper.yaml")
   message(FATAL_ERROR "with the root's assets moved away, officebot networks gave ${rc}:\n${out}${err}")
+endif()
+
+# OFFICEBOT_ASSETS overrides the prefix's folder.
+run("officebot networks with OFFICEBOT_ASSETS" ${CMAKE_COMMAND} -E env "OFFICEBOT_ASSETS=${root}/usr/share/officebot/assets.away"
+  "${bin}" networks)
+if(NOT run_out MATCHES "^paper: 5 modules, 25 propositions\n")
+  message(FATAL_ERROR "officebot networks with OFFICEBOT_ASSETS printed:\n${run_out}")
 endif()
