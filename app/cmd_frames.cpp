@@ -39,7 +39,8 @@ void run_frames(const FramesArgs& a) {
   poses.closed_probability = a.closed_probability;
   render::DatasetSpec spec;
   spec.out = a.out;
-  spec.office_file = a.office;
+  // The default office is recorded as <assets>/office/office.yaml, not as this machine's path.
+  spec.office_file = a.office == (assets_dir() / "office/office.yaml").string() ? asset_label("office/office.yaml") : a.office;
   spec.poses = a.poses;
   spec.intrinsics = model.camera;
   if (a.width > 0) spec.intrinsics.width = a.width;

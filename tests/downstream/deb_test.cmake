@@ -1,6 +1,7 @@
 # ctest Package.Deb (tests/CMakeLists.txt): cpack's DEB generator over the current build tree, its
 # Depends line (dpkg-shlibdeps), then the package unpacked with `dpkg -x` into a scratch root
-# outside the source and build trees and run from there: --version, a short episode with
+# outside the source and build trees and run from there: --version, a short episode and a small
+# frame dataset (which records its default office as <assets>/...) with
 # OFFICEBOT_ASSETS unset and the scratch folder as working directory, and the same binary refusing
 # to start once the root's share/officebot/assets is moved away (so it read the root's data), and
 # starting again with OFFICEBOT_ASSETS naming the folder it was moved to.
@@ -73,6 +74,14 @@ file(READ "${ROOT}/ep/summary.json" summary)
 string(JSON steps GET "${summary}" steps)
 if(NOT steps EQUAL 200)
   message(FATAL_ERROR "summary.json: steps ${steps}, expected 200")
+endif()
+
+# A dataset records its default office as <assets>/..., not as the path the binary found it at.
+run("officebot frames" ${clean} "${bin}" frames --count 2 --quiet --out frames)
+file(READ "${ROOT}/frames/annotations.json" annotations)
+string(JSON office_file GET "${annotations}" info office_file)
+if(NOT office_file STREQUAL "<assets>/office/office.yaml")
+  message(FATAL_ERROR "annotations.json: office_file '${office_file}', expected <assets>/office/office.yaml")
 endif()
 
 # Without the root's data the same binary stops with the path it looked in.
