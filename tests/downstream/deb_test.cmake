@@ -98,3 +98,6 @@ run("officebot networks with OFFICEBOT_ASSETS" ${CMAKE_COMMAND} -E env "OFFICEBO
 if(NOT run_out MATCHES "^paper: 5 modules, 25 propositions\n")
   message(FATAL_ERROR "officebot networks with OFFICEBOT_ASSETS printed:\n${run_out}")
 endif()
+
+# Passed: the scratch root goes (a failed run leaves it for a look).
+file(REMOVE_RECURSE "${ROOT}")
