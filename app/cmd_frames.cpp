@@ -5,6 +5,7 @@
 #include "cli_common.hpp"
 #include "officebot/core/progress.hpp"
 #include "officebot/render/dataset.hpp"
+#include "officebot/render/lighting.hpp"
 
 namespace officebot::app {
 namespace {
@@ -17,6 +18,7 @@ struct FramesArgs {
   double fov = 0;
   double closed_probability = 0.25;
   std::vector<std::string> effects;
+  std::string lighting, background;
   bool previews = false;
   bool quiet = false;
   double progress_every = 10;
@@ -49,6 +51,17 @@ void run_frames(const FramesArgs& a) {
   spec.seed = a.seed;
   spec.closed_probability = a.closed_probability;
   spec.previews = a.previews;
+  try {
+    if (!a.lighting.empty()) (void)render::lighting_preset(a.lighting);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--lighting", e.what());
+  }
+  try {
+    if (!a.background.empty()) (void)render::parse_background(a.background);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--background", e.what());
+  }
+  spec.lighting = render::choose_lighting(office, a.lighting, a.background);
   if (!a.effects.empty()) {
     spec.levels.clear();
     for (const auto& text : a.effects) {
@@ -68,8 +81,8 @@ void run_frames(const FramesArgs& a) {
   ProgressLines lines(list.size(), "frames", a.progress_every);
   if (!a.quiet) spec.progress = [&lines](std::size_t done) { lines.update(done, done); };
   const render::DatasetSummary s = render::write_dataset(office, list, spec);
-  std::printf("wrote %d frames x %zu levels (%d images, %d door annotations) to %s in %.2f s: %.0f frames/s, %.0f images/s\n",
-              s.frames, spec.levels.size(), s.images, s.annotations, a.out.c_str(), s.seconds,
+  std::printf("wrote %d frames x %zu levels (%d images, %d door annotations, lighting %s) to %s in %.2f s: %.0f frames/s, %.0f images/s\n",
+              s.frames, spec.levels.size(), s.images, s.annotations, spec.lighting->preset.c_str(), a.out.c_str(), s.seconds,
               s.frames / std::max(s.seconds, 1e-9), s.images / std::max(s.seconds, 1e-9));
 }
 
@@ -95,6 +108,11 @@ void add_frames_command(CLI::App& app) {
   cmd->add_option("--effects", args->effects,
                   "A camera-effect level NAME[:key=value,...] (repeatable; keys gaussian_sigma, shot_gain, blur_sigma, "
                   "exposure, vignetting, colour_cast=R/G/B); default: one level 'clean'");
+  cmd->add_option("--lighting", args->lighting,
+                  "Lighting preset: default, flat, lambert, headlight, shadows, specular, dim (default: the office's "
+                  "'lighting:', else default; docs/rendering.md)");
+  cmd->add_option("--background", args->background,
+                  "Colour seen above the walls: black, white, default (the preset's) or R,G,B in [0, 1] (default: the office's)");
   cmd->add_flag("--previews", args->previews, "Also write previews/: false-colour label images to look at");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress lines on stderr");
   cmd->add_option("--progress-every", args->progress_every, "Seconds between progress lines on stderr; one more at the end")

@@ -1,5 +1,5 @@
 // officebot perceive: runs a door detector on every frame of a dataset of `officebot frames` and
-// compares it to the ground truth; writes perception.json, perception.md and figures
+// compares it to the ground truth; writes perception.json, perception.md, detections.jsonl and figures
 // (docs/perception-datasets.md).
 #include <chrono>
 #include <cmath>
@@ -19,6 +19,7 @@ namespace ev = perception::eval;
 struct PerceiveArgs {
   std::string dataset, out, detector = "builtin";
   double min_pixels_fraction = 0.002, column_margin = 2.0;
+  int worst_frames = 24;
 };
 
 // One line per category (colours, then closed) of a value over the distance or angle bins.
@@ -104,15 +105,24 @@ void run_perceive(const PerceiveArgs& a) {
   config.min_pixels_fraction = a.min_pixels_fraction;
   config.column_margin = a.column_margin;
   const auto started = std::chrono::steady_clock::now();
-  const ev::Evaluation e = ev::evaluate_dataset(dataset, ev::builtin_detector(detector, dataset.camera), config, a.detector);
+  const ev::Detector detect = ev::builtin_detector(detector, dataset.camera);
+  std::vector<std::vector<ev::Detection>> detections;
+  detections.reserve(dataset.images.size());
+  for (const auto& im : dataset.images) detections.push_back(detect(ev::load_image(dataset, im)));
+  const ev::Evaluation e = ev::evaluate(dataset, detections, config, a.detector);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   write_atomically(out / "perception.json", ev::to_json(e, dataset));
+  // Per image: every detection with its match, every missed door; and the worst frames drawn.
+  write_atomically(out / "detections.jsonl", ev::detections_jsonl(dataset, detections, config));
   std::filesystem::create_directories(out / "figures");
-  const std::vector<std::string> figures = write_figures(e, out / "figures");
+  const int worst = ev::write_contact_sheet(dataset, detections, config, out / "figures" / "worst_frames.png", a.worst_frames);
+  std::vector<std::string> figures = write_figures(e, out / "figures");
+  figures.push_back("figures/worst_frames.png");
   write_atomically(out / "perception.md", ev::report_markdown(e, dataset, figures));
-  std::printf("evaluated detector '%s' on %zu images in %.2f s (%.0f images/s); wrote %s/{perception.json,perception.md,figures/}\n",
-              a.detector.c_str(), dataset.images.size(), seconds, dataset.images.size() / std::max(seconds, 1e-9),
-              out.string().c_str());
+  std::printf("evaluated detector '%s' on %zu images (lighting %s) in %.2f s (%.0f images/s); wrote "
+              "%s/{perception.json,perception.md,detections.jsonl,figures/} (worst_frames.png: %d frames)\n",
+              a.detector.c_str(), dataset.images.size(), dataset.lighting.preset.c_str(), seconds,
+              dataset.images.size() / std::max(seconds, 1e-9), out.string().c_str(), worst);
   for (const auto& lr : e.levels) {
     std::printf("  %-10s", lr.level.name.c_str());
     for (const auto& c : lr.categories)
@@ -134,6 +144,8 @@ void add_perceive_command(CLI::App& app) {
                   "Doors smaller than this share of the image are optional")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--column-margin", args->column_margin, "Matching tolerance around a door's box, pixels")
       ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
+  cmd->add_option("--worst-frames", args->worst_frames, "Frames on the contact sheet of the worst frames (figures/worst_frames.png)")
+      ->check(CLI::Range(0, 1000))->capture_default_str();
   cmd->callback([args] { run_perceive(*args); });
 }
 

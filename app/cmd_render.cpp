@@ -3,6 +3,7 @@
 
 #include "cli_common.hpp"
 #include "officebot/render/camera.hpp"
+#include "officebot/render/lighting.hpp"
 #include "officebot/render/png.hpp"
 #include "officebot/render/top_down.hpp"
 #include "officebot/world/world.hpp"
@@ -18,6 +19,7 @@ struct RenderArgs {
   int width = 160, height = 120;
   double fov = 60;
   std::vector<int> closed;
+  std::string lighting, background;
 };
 
 void run_render(const RenderArgs& a) {
@@ -41,7 +43,19 @@ void run_render(const RenderArgs& a) {
     intr.horizontal_fov = a.fov * std::numbers::pi / 180.0;
     const Eigen::Isometry3d base =
         Eigen::Translation3d(p.x, p.y, 0.0) * Eigen::AngleAxisd(p.theta, Eigen::Vector3d::UnitZ());
-    render::OsmesaCamera camera(office);
+    render::Lighting lighting;
+    try {
+      if (!a.lighting.empty()) (void)render::lighting_preset(a.lighting);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--lighting", e.what());
+    }
+    try {
+      if (!a.background.empty()) (void)render::parse_background(a.background);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--background", e.what());
+    }
+    lighting = render::choose_lighting(office, a.lighting, a.background);
+    render::OsmesaCamera camera(office, lighting);
     image = camera.capture(world.scene(), base * khepera.camera_mount, intr);
   }
   render::write_png(image, a.out);
@@ -62,6 +76,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--height", args->height, "Camera image height, pixels")->check(CLI::Range(8, 4096))->capture_default_str();
   cmd->add_option("--fov", args->fov, "Horizontal field of view, degrees")->check(CLI::Range(1.0, 170.0))->capture_default_str();
   cmd->add_option("--closed", args->closed, "Close the doors of these rooms (ids)");
+  cmd->add_option("--lighting", args->lighting,
+                  "Lighting preset (default, flat, lambert, headlight, shadows, specular, dim; default: the office's)");
+  cmd->add_option("--background", args->background, "Colour above the walls: black, white, default or R,G,B in [0, 1]");
   cmd->callback([args] { run_render(*args); });
 }
 

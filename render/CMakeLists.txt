@@ -6,6 +6,7 @@ add_library(officebot_render
   src/context.cpp
   src/gl_objects.cpp
   src/scene_renderer.cpp
+  src/lighting.cpp
   src/camera.cpp
   src/glyphs.cpp
   src/top_down.cpp

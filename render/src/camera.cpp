@@ -6,6 +6,7 @@
 
 #include "officebot/render/gl_api.hpp"
 #include "officebot/render/gl_objects.hpp"
+#include "officebot/render/lighting.hpp"
 
 namespace officebot::render {
 namespace {
@@ -84,6 +85,7 @@ struct OsmesaCamera::Impl {
   }
 };
 
+OsmesaCamera::OsmesaCamera(const world::OfficeModel& office) : OsmesaCamera(office, office_lighting(office)) {}
 OsmesaCamera::OsmesaCamera(const world::OfficeModel& office, const Lighting& lighting)
     : impl_(std::make_unique<Impl>(office, lighting)) {}
 OsmesaCamera::~OsmesaCamera() = default;

@@ -15,6 +15,7 @@
 #include "officebot/core/rng.hpp"
 #include "officebot/render/camera.hpp"
 #include "officebot/render/ground_truth.hpp"
+#include "officebot/render/lighting.hpp"
 #include "officebot/render/png.hpp"
 #include "officebot/world/floor.hpp"
 #include "officebot/world/world.hpp"
@@ -81,6 +82,26 @@ nlohmann::ordered_json effects_json(const CameraEffects& e) {
   j["exposure"] = e.exposure;
   j["vignetting"] = e.vignetting;
   j["colour_cast"] = {e.colour_cast[0], e.colour_cast[1], e.colour_cast[2]};
+  return j;
+}
+
+const char* model_name(ShadingModel m) { return m == ShadingModel::Pixel ? "pixel" : "vertex"; }
+
+// What lit the frames: the preset's name, the background and every term (docs/perception-datasets.md).
+nlohmann::ordered_json lighting_json(const Lighting& l) {
+  auto f = [](float v) { return std::round(static_cast<double>(v) * 1e6) / 1e6; };
+  nlohmann::ordered_json j;
+  j["preset"] = l.preset;
+  j["background"] = {f(l.background.r), f(l.background.g), f(l.background.b)};
+  j["model"] = model_name(l.model);
+  j["ambient"] = f(l.ambient);
+  j["overhead"] = f(l.overhead);
+  j["lamp_gain"] = f(l.lamp_gain);
+  j["lamp_radius_m"] = f(l.lamp_radius);
+  j["lamp_emission"] = f(l.lamp_emission);
+  j["headlight"] = f(l.headlight);
+  j["shadows"] = l.shadows;
+  j["specular"] = f(l.specular);
   return j;
 }
 
@@ -258,7 +279,7 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
   nlohmann::ordered_json doc;
   {
     auto& info = doc["info"];
-    info["format"] = "officebot-frames/1";
+    info["format"] = "officebot-frames/2";
     info["description"] = "officebot camera frames with labels, depth and door annotations";
     info["office"] = office.name;
     info["office_file"] = spec.office_file;
@@ -267,6 +288,8 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
     info["seed"] = spec.seed;
     info["closed_probability"] = spec.closed_probability;
   }
+  const Lighting lighting = spec.lighting ? *spec.lighting : office_lighting(office);
+  doc["lighting"] = lighting_json(lighting);
   {
     auto& cam = doc["camera"];
     cam["width"] = intr.width;
@@ -328,7 +351,22 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
                     {"room", 0}, {"room_name", ""}, {"colour", {0.0, 0.0, 0.0}}, {"hue_deg", 0.0}, {"closed", true}});
   }
 
-  OsmesaCamera camera(office);
+  OsmesaCamera camera(office, lighting);
+  // Each door's geometry, written with every annotation of it: the doorway's centre (on the plan,
+  // at half the frame's height), its normal (into the room) and its frame's height and width.
+  struct DoorGeometry {
+    Eigen::Vector3d centre;
+    double frame_height = 0;
+  };
+  std::vector<DoorGeometry> door_geometry_of;
+  for (std::size_t d = 0; d < office.doors.size(); ++d) {
+    DoorGeometry g{door_centre(office, static_cast<int>(d)), 0.0};
+    if (const int p = office.part_index(office.doors[d].frame_node); p >= 0) {
+      const auto& b = office.parts[static_cast<std::size_t>(p)].bounds;
+      g.frame_height = static_cast<double>(b.max().z()) - static_cast<double>(b.min().z());
+    }
+    door_geometry_of.push_back(g);
+  }
   world::SceneState scene;
   scene.light_on.assign(office.lights.size(), true);
   scene.object_motion.assign(office.objects.size(), Eigen::Isometry3d::Identity());
@@ -407,6 +445,12 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
         a["bearing_rad"] = round6(d.bearing);
         a["viewing_angle_rad"] = round6(d.viewing_angle);
         a["from_room"] = d.from_room;
+        const world::Door& door = office.doors[static_cast<std::size_t>(d.door)];
+        const DoorGeometry& g = door_geometry_of[static_cast<std::size_t>(d.door)];
+        a["door_position_m"] = {round6(g.centre.x()), round6(g.centre.y()), round6(g.centre.z())};
+        a["door_normal"] = {round6(door.into_room.x()), round6(door.into_room.y()), 0.0};
+        a["frame_height_m"] = round6(g.frame_height);
+        a["door_width_m"] = round6(door.width);
         annotations_json.push_back(std::move(a));
         ++summary.annotations;
       }

@@ -60,6 +60,125 @@ out vec4 o_colour;
 void main() { o_colour = vec4(v_colour, 1.0); }
 )";
 
+// The per-pixel path (ShadingModel::Pixel, docs/rendering.md): the colour attribute carries the
+// surface's albedo as the scene state makes it (closed doors black, a dark lamp dimmed; alpha 0 for
+// a lit lamp's body, drawn as is), a second attribute its normal; the fragment shader lights it.
+constexpr const char* kPixelVertexShader = R"(#version 400 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec4 a_albedo;
+layout(location = 2) in vec3 a_normal;
+uniform mat4 u_view_projection;
+out vec3 v_position;
+out vec3 v_normal;
+out vec4 v_albedo;
+void main() {
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+  v_position = a_position;
+  v_normal = a_normal;
+  v_albedo = a_albedo;
+}
+)";
+
+constexpr int kMaxPixelLamps = 32;
+
+// Compiled with "#define SHADOWS" for shadow-mapped lamps (the sampler exists only then).
+constexpr const char* kPixelFragmentShader = R"(
+in vec3 v_position;
+in vec3 v_normal;
+in vec4 v_albedo;
+uniform float u_ambient, u_overhead, u_ceiling_height, u_ceiling_radius;
+uniform vec3 u_overhead_direction;
+uniform int u_lamp_count;
+uniform vec4 u_lamps[32];  // position, lamp_gain * intensity (0 while off)
+uniform float u_lamp_radius;
+uniform vec4 u_eye;        // w = 1: the eye's position; w = 0: no eye (orthographic), xyz towards the viewer
+uniform vec3 u_forward;    // the optical axis
+uniform float u_headlight, u_headlight_radius, u_spot_inner, u_spot_outer;  // spot: cosines
+uniform float u_specular, u_shininess;
+#ifdef SHADOWS
+uniform samplerCubeArrayShadow u_shadow_map;
+uniform float u_shadow_far, u_shadow_texel;
+#endif
+out vec4 o_colour;
+void main() {
+  if (v_albedo.a < 0.5) {  // a lit lamp's body: emissive
+    o_colour = vec4(v_albedo.rgb, 1.0);
+    return;
+  }
+  vec3 n = normalize(v_normal);
+  vec3 view = u_eye.w > 0.5 ? normalize(u_eye.xyz - v_position) : normalize(u_eye.xyz);
+  float diffuse = u_ambient;
+  float highlight = 0.0;
+  // The ceiling: Lambert from overhead_direction, falling off below the ceiling.
+  float below = max(u_ceiling_height - v_position.z, 0.0) / u_ceiling_radius;
+  float ceiling = u_overhead / (1.0 + below * below);
+  float nd = max(dot(n, u_overhead_direction), 0.0);
+  diffuse += ceiling * nd;
+  highlight += ceiling * float(nd > 0.0) * pow(max(dot(n, normalize(u_overhead_direction + view)), 0.0), u_shininess);
+  float inv_r2 = 1.0 / (u_lamp_radius * u_lamp_radius);
+  for (int i = 0; i < u_lamp_count; ++i) {
+    vec3 d = u_lamps[i].xyz - v_position;
+    float d2 = max(dot(d, d), 1e-8);
+    vec3 l = d * inversesqrt(d2);
+    float nl = max(dot(n, l), 0.0);
+    float e = u_lamps[i].w / (1.0 + d2 * inv_r2);
+#ifdef SHADOWS
+    // Normal offset (1.5 texels at this distance) against acne; 2x2 PCF from the linear filter.
+    vec3 q = v_position + n * (1.5 * u_shadow_texel * sqrt(d2)) - u_lamps[i].xyz;
+    e *= texture(u_shadow_map, vec4(q, float(i)), length(q) / u_shadow_far - 0.0005);
+#endif
+    diffuse += e * nl;
+    highlight += e * float(nl > 0.0) * pow(max(dot(n, normalize(l + view)), 0.0), u_shininess);
+  }
+  if (u_headlight > 0.0 && u_eye.w > 0.5) {
+    vec3 d = u_eye.xyz - v_position;
+    float d2 = max(dot(d, d), 1e-8);
+    vec3 l = d * inversesqrt(d2);
+    float spot = smoothstep(u_spot_outer, u_spot_inner, dot(-l, u_forward));
+    float e = u_headlight * spot / (1.0 + d2 / (u_headlight_radius * u_headlight_radius));
+    float nl = max(dot(n, l), 0.0);
+    diffuse += e * nl;
+    highlight += e * float(nl > 0.0) * pow(nl, u_shininess);
+  }
+  vec3 c = v_albedo.rgb * diffuse + vec3(u_specular * highlight);
+  float peak = max(max(c.r, c.g), max(c.b, 1.0));
+  o_colour = vec4(c / peak, 1.0);
+}
+)";
+
+// The shadow pass: each lamp's distance to the nearest caster into six faces of a depth cube map.
+constexpr const char* kShadowVertexShader = R"(#version 400 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_light_view_projection;
+out vec3 v_position;
+void main() {
+  gl_Position = u_light_view_projection * vec4(a_position, 1.0);
+  v_position = a_position;
+}
+)";
+
+constexpr const char* kShadowFragmentShader = R"(#version 400 core
+in vec3 v_position;
+uniform vec3 u_light;
+uniform float u_far;
+void main() { gl_FragDepth = length(v_position - u_light) / u_far; }
+)";
+
+// A GL-convention look-at (eye at `eye`, looking at `eye + forward`).
+Eigen::Matrix4f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& forward, const Eigen::Vector3f& up) {
+  const Eigen::Vector3f f = forward.normalized();
+  const Eigen::Vector3f side = f.cross(up).normalized();
+  const Eigen::Vector3f u = side.cross(f);
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = side.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -side.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
 // The label pass: position from the scene's vertex buffer, a 16-bit label per vertex (flat),
 // written as bytes (r = low, g = high) so that an RGBA8 target and its read-back carry it.
 constexpr const char* kLabelVertexShader = R"(#version 330 core
@@ -151,6 +270,7 @@ struct DrawnState {
 
 Lighting Lighting::flat() {
   Lighting l;
+  l.preset = "flat";
   l.ambient = 1.0f;
   l.overhead = 0.0f;
   l.lamp_gain = 0.0f;
@@ -202,6 +322,34 @@ struct SceneRenderer::Impl {
   Buffer vertex_buffer, index_buffer;
   GLsizei draw_count = 0;
 
+  // The per-pixel path (made when a Pixel lighting is first set): the same vertex buffer (its
+  // colour then the surface's albedo), a normal per vertex, the program of the lighting's variant.
+  bool pixel = false;
+  std::vector<Eigen::Vector3f> normal_now;  // per vertex, objects' turned with them
+  std::vector<Eigen::Vector3f> obstacle_normals;
+  Program pixel_program;
+  bool pixel_program_shadows = false;
+  struct {
+    GLint view_projection, ambient, overhead, ceiling_height, ceiling_radius, overhead_direction, lamp_count, lamps,
+        lamp_radius, eye, forward, headlight, headlight_radius, spot_inner, spot_outer, specular, shininess, shadow_map,
+        shadow_far, shadow_texel;
+  } pu{};
+  VertexArray pixel_vao, obstacle_pixel_vao;
+  Buffer normal_buffer, obstacle_normal_buffer;
+
+  // Shadow maps (Lighting::shadows): a depth cube map per lamp in one cube-map array, redrawn
+  // only when what casts shadows changed (doors, objects, lights, run-time bodies).
+  Program shadow_program;
+  GLint su_view_projection = -1, su_light = -1, su_far = -1;
+  VertexArray shadow_vao;
+  Buffer shadow_index_buffer;
+  std::vector<std::uint32_t> caster_fixed, shadow_indices;  // every part but lamps and panels; + closed panels
+  Texture shadow_map;
+  Framebuffer shadow_fbo;
+  int shadow_size = 0;
+  float shadow_far = 1.0f;
+  bool shadows_dirty = true;
+
   // Eq.: albedo * (ambient + overhead (0.5 + 0.5 n.d) + sum lamp_gain I max(n.l, 0) / (1 + d^2/r^2)),
   // hue-preserving clamp (docs/rendering.md).
   [[nodiscard]] world::Rgb shade(const Range& r, const Eigen::Vector3f& p, const Eigen::Vector3f& n) const {
@@ -232,9 +380,42 @@ struct SceneRenderer::Impl {
     return {c.r / peak, c.g / peak, c.b / peak};
   }
 
+  // The per-pixel path's vertex colour: the surface's albedo as the scene state makes it, alpha 0
+  // for a lit lamp's body (emissive: drawn as is).
+  [[nodiscard]] std::array<std::uint8_t, 4> surface(const Range& r, const Eigen::Vector3f& p) const {
+    world::Rgb albedo = r.albedo;
+    if (r.kind == Kind::Static && lighting.raised_height >= 0.0f && p.z() > lighting.raised_height)
+      albedo = lighting.raised_colour;
+    if ((r.kind == Kind::DoorFrame || r.kind == Kind::DoorPanel) && !drawn.door_open[static_cast<std::size_t>(r.owner)])
+      return {0, 0, 0, 255};  // closed doors are black
+    if (r.kind == Kind::Lamp) {
+      const bool on = drawn.light_on[static_cast<std::size_t>(r.owner)] != 0;
+      const float k = on ? lighting.lamp_emission : lighting.lamp_off;
+      world::Rgb c{albedo.r * k, albedo.g * k, albedo.b * k};
+      const float peak = std::max({c.r, c.g, c.b, 1.0f});
+      return {to_byte(c.r / peak), to_byte(c.g / peak), to_byte(c.b / peak), static_cast<std::uint8_t>(on ? 0 : 255)};
+    }
+    return {to_byte(albedo.r), to_byte(albedo.g), to_byte(albedo.b), 255};
+  }
+
+  // Colour of one vertex for the current model.
+  void colour_vertex(const Range& r, const Eigen::Vector3f& p, const Eigen::Vector3f& n, GpuVertex& g) const {
+    if (pixel) {
+      const auto c = surface(r, p);
+      for (int k = 0; k < 4; ++k) g.colour[k] = c[static_cast<std::size_t>(k)];
+      return;
+    }
+    const world::Rgb c = shade(r, p, n);
+    g.colour[0] = to_byte(c.r);
+    g.colour[1] = to_byte(c.g);
+    g.colour[2] = to_byte(c.b);
+    g.colour[3] = 255;
+  }
+
   // The obstacles' vertices, shaded like static geometry (after sync: the lights as drawn).
   void build_obstacles(const std::vector<world::SceneObstacle>& obstacles) {
     obstacle_vertices.clear();
+    obstacle_normals.clear();
     for (const auto& o : obstacles) {
       obstacle_p.clear();
       obstacle_n.clear();
@@ -243,15 +424,12 @@ struct SceneRenderer::Impl {
       r.kind = Kind::Obstacle;
       r.albedo = o.colour;
       for (std::size_t v = 0; v < obstacle_p.size(); ++v) {
-        const world::Rgb c = shade(r, obstacle_p[v], obstacle_n[v]);
         GpuVertex g{};
         for (int k = 0; k < 3; ++k) g.position[k] = obstacle_p[v][k];
-        g.colour[0] = to_byte(c.r);
-        g.colour[1] = to_byte(c.g);
-        g.colour[2] = to_byte(c.b);
-        g.colour[3] = 255;
+        colour_vertex(r, obstacle_p[v], obstacle_n[v], g);
         obstacle_vertices.push_back(g);
       }
+      if (pixel) obstacle_normals.insert(obstacle_normals.end(), obstacle_n.begin(), obstacle_n.end());
     }
     if (!obstacle_vao) {
       obstacle_vao = VertexArray::create();
@@ -264,6 +442,22 @@ struct SceneRenderer::Impl {
     glBindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(obstacle_vertices.size() * sizeof(GpuVertex)),
                  obstacle_vertices.data(), GL_STREAM_DRAW);
+    if (pixel) {
+      if (!obstacle_pixel_vao) {
+        obstacle_pixel_vao = VertexArray::create();
+        obstacle_normal_buffer = Buffer::create();
+        glBindVertexArray(obstacle_pixel_vao.id());
+        glBindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
+        point_attributes_at_gpu_vertices();
+        glBindBuffer(GL_ARRAY_BUFFER, obstacle_normal_buffer.id());
+        glEnableVertexAttribArray(2);
+        glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+        glBindVertexArray(0);
+      }
+      glBindBuffer(GL_ARRAY_BUFFER, obstacle_normal_buffer.id());
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(obstacle_normals.size() * sizeof(Eigen::Vector3f)),
+                   obstacle_normals.data(), GL_STREAM_DRAW);
+    }
   }
 
   // Recomputes one range's GL vertices (position moved by `motion`, colour shaded).
@@ -275,15 +469,12 @@ struct SceneRenderer::Impl {
     for (std::uint32_t v = r.first_vertex; v < r.first_vertex + r.vertex_count; ++v) {
       const Eigen::Vector3f p = motion ? Eigen::Vector3f(rot * rest_position[v] + shift) : rest_position[v];
       const Eigen::Vector3f n = motion ? Eigen::Vector3f(rot * rest_normal[v]) : rest_normal[v];
-      const world::Rgb c = shade(r, p, n);
       GpuVertex& g = vertices[v];
       g.position[0] = p.x();
       g.position[1] = p.y();
       g.position[2] = p.z();
-      g.colour[0] = to_byte(c.r);
-      g.colour[1] = to_byte(c.g);
-      g.colour[2] = to_byte(c.b);
-      g.colour[3] = 255;
+      colour_vertex(r, p, n, g);
+      if (pixel) normal_now[v] = n;
     }
   }
 
@@ -291,6 +482,11 @@ struct SceneRenderer::Impl {
     glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
     glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * sizeof(GpuVertex)),
                     static_cast<GLsizeiptr>(count * sizeof(GpuVertex)), vertices.data() + first);
+    if (pixel) {
+      glBindBuffer(GL_ARRAY_BUFFER, normal_buffer.id());
+      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * sizeof(Eigen::Vector3f)),
+                      static_cast<GLsizeiptr>(count * sizeof(Eigen::Vector3f)), normal_now.data() + first);
+    }
   }
 
   // Closed doors' panels after the always-drawn indices.
@@ -308,6 +504,178 @@ struct SceneRenderer::Impl {
                       static_cast<GLsizeiptr>(tail * sizeof(std::uint32_t)), indices.data() + fixed_index_count);
     }
     draw_count = static_cast<GLsizei>(indices.size());
+    if (pixel && lighting.shadows) {
+      shadow_indices = caster_fixed;
+      shadow_indices.insert(shadow_indices.end(), indices.begin() + static_cast<std::ptrdiff_t>(fixed_index_count), indices.end());
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, shadow_index_buffer.id());
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(shadow_indices.size() * sizeof(std::uint32_t)),
+                   shadow_indices.data(), GL_DYNAMIC_DRAW);
+    }
+    shadows_dirty = true;
+  }
+
+  // The per-pixel path's GL objects and the program of the lighting's variant (shadows or not).
+  void prepare_pixel() {
+    if (lights.size() > static_cast<std::size_t>(kMaxPixelLamps))
+      throw std::invalid_argument("lighting '" + lighting.preset + "': per-pixel lighting takes at most " +
+                                  std::to_string(kMaxPixelLamps) + " lights, the office has " + std::to_string(lights.size()));
+    if (!pixel_vao) {
+      normal_now.assign(vertices.size(), Eigen::Vector3f::UnitZ());
+      normal_buffer = Buffer::create();
+      glBindBuffer(GL_ARRAY_BUFFER, normal_buffer.id());
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(normal_now.size() * sizeof(Eigen::Vector3f)), nullptr, GL_DYNAMIC_DRAW);
+      pixel_vao = VertexArray::create();
+      glBindVertexArray(pixel_vao.id());
+      glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
+      point_attributes_at_gpu_vertices();
+      glBindBuffer(GL_ARRAY_BUFFER, normal_buffer.id());
+      glEnableVertexAttribArray(2);
+      glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer.id());
+      glBindVertexArray(0);
+    }
+    if (!pixel_program || pixel_program_shadows != lighting.shadows) {
+      const std::string source = std::string("#version 400 core\n") + (lighting.shadows ? "#define SHADOWS 1\n" : "") +
+                                 kPixelFragmentShader;
+      pixel_program = build_program(lighting.shadows ? "scene per pixel, shadows" : "scene per pixel", kPixelVertexShader,
+                                    source.c_str());
+      pixel_program_shadows = lighting.shadows;
+      const GLuint id = pixel_program.id();
+      const auto at = [id](const char* name) { return glGetUniformLocation(id, name); };
+      pu = {at("u_view_projection"), at("u_ambient"), at("u_overhead"), at("u_ceiling_height"), at("u_ceiling_radius"),
+            at("u_overhead_direction"), at("u_lamp_count"), at("u_lamps"), at("u_lamp_radius"), at("u_eye"),
+            at("u_forward"), at("u_headlight"), at("u_headlight_radius"), at("u_spot_inner"), at("u_spot_outer"),
+            at("u_specular"), at("u_shininess"), at("u_shadow_map"), at("u_shadow_far"), at("u_shadow_texel")};
+    }
+    if (lighting.shadows && !shadow_program) {
+      shadow_program = build_program("shadow map", kShadowVertexShader, kShadowFragmentShader);
+      su_view_projection = glGetUniformLocation(shadow_program.id(), "u_light_view_projection");
+      su_light = glGetUniformLocation(shadow_program.id(), "u_light");
+      su_far = glGetUniformLocation(shadow_program.id(), "u_far");
+      shadow_index_buffer = Buffer::create();
+      shadow_vao = VertexArray::create();
+      glBindVertexArray(shadow_vao.id());
+      glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
+      point_attributes_at_gpu_vertices();
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, shadow_index_buffer.id());
+      glBindVertexArray(0);
+      shadow_fbo = Framebuffer::create();
+    }
+    if (lighting.shadows && !lights.empty() && shadow_size != std::clamp(lighting.shadow_map_size, 16, 4096)) {
+      shadow_size = std::clamp(lighting.shadow_map_size, 16, 4096);
+      shadow_map = Texture::create();
+      glBindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadow_map.id());
+      glTexImage3D(GL_TEXTURE_CUBE_MAP_ARRAY, 0, GL_DEPTH_COMPONENT24, shadow_size, shadow_size,
+                   static_cast<GLsizei>(6 * lights.size()), 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+      glBindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, 0);
+      glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+      shadows_dirty = true;
+    }
+  }
+
+  // Each lamp's six cube faces: distance to the nearest caster / shadow_far, as depth. Restores
+  // the caller's framebuffer and viewport.
+  void draw_shadow_maps(std::size_t obstacle_vertex_count) {
+    GLint previous_fbo = 0;
+    GLint viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo.id());
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    glViewport(0, 0, shadow_size, shadow_size);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);  // thin parts cast from either side
+    glUseProgram(shadow_program.id());
+    glUniform1f(su_far, shadow_far);
+    // GL's cube-map faces: +x, -x, +y, -y, +z, -z, each with its conventional up vector.
+    const std::array<std::pair<Eigen::Vector3f, Eigen::Vector3f>, 6> faces{{{{1, 0, 0}, {0, -1, 0}},
+                                                                             {{-1, 0, 0}, {0, -1, 0}},
+                                                                             {{0, 1, 0}, {0, 0, 1}},
+                                                                             {{0, -1, 0}, {0, 0, -1}},
+                                                                             {{0, 0, 1}, {0, -1, 0}},
+                                                                             {{0, 0, -1}, {0, -1, 0}}}};
+    const float near = 0.002f, far = shadow_far;
+    Eigen::Matrix4f projection = Eigen::Matrix4f::Zero();
+    projection(0, 0) = 1.0f;
+    projection(1, 1) = 1.0f;
+    projection(2, 2) = (far + near) / (near - far);
+    projection(2, 3) = 2.0f * far * near / (near - far);
+    projection(3, 2) = -1.0f;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      const Eigen::Vector3f at = lights[i].head<3>();
+      glUniform3f(su_light, at.x(), at.y(), at.z());
+      for (std::size_t f = 0; f < faces.size(); ++f) {
+        glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, shadow_map.id(), 0, static_cast<GLint>(6 * i + f));
+        glClearDepth(1.0);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        const Eigen::Matrix4f vp = projection * look_at(at, faces[f].first, faces[f].second);
+        glUniformMatrix4fv(su_view_projection, 1, GL_FALSE, vp.data());
+        if (!shadow_indices.empty()) {
+          glBindVertexArray(shadow_vao.id());
+          glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(shadow_indices.size()), GL_UNSIGNED_INT, nullptr);
+        }
+        if (obstacle_vertex_count > 0) {
+          glBindVertexArray(obstacle_vao.id());
+          glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(obstacle_vertex_count));
+        }
+      }
+    }
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous_fbo));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    shadows_dirty = false;
+  }
+
+  // The per-pixel program's uniforms for this frame: the eye and the optical axis from the
+  // view-projection's inverse (the point mapped to clip w = 0; the image centre's ray).
+  void set_pixel_uniforms(const Eigen::Matrix4f& view_projection) const {
+    const Lighting& l = lighting;
+    const Eigen::Matrix4f inv = view_projection.inverse();
+    const Eigen::Vector4f eye = inv * Eigen::Vector4f(0, 0, 1, 0);
+    const Eigen::Vector4f near_h = inv * Eigen::Vector4f(0, 0, -1, 1), far_h = inv * Eigen::Vector4f(0, 0, 1, 1);
+    const Eigen::Vector3f forward = (far_h.head<3>() / far_h.w() - near_h.head<3>() / near_h.w()).normalized();
+    glUniformMatrix4fv(pu.view_projection, 1, GL_FALSE, view_projection.data());
+    if (std::fabs(eye.w()) > 1e-9f) {
+      const Eigen::Vector3f e = eye.head<3>() / eye.w();
+      glUniform4f(pu.eye, e.x(), e.y(), e.z(), 1.0f);
+    } else {
+      glUniform4f(pu.eye, -forward.x(), -forward.y(), -forward.z(), 0.0f);
+    }
+    glUniform3f(pu.forward, forward.x(), forward.y(), forward.z());
+    glUniform1f(pu.ambient, l.ambient);
+    glUniform1f(pu.overhead, l.overhead);
+    glUniform1f(pu.ceiling_height, l.ceiling_height);
+    glUniform1f(pu.ceiling_radius, std::max(l.ceiling_radius, 1e-4f));
+    glUniform3f(pu.overhead_direction, overhead_direction.x(), overhead_direction.y(), overhead_direction.z());
+    std::array<float, 4 * kMaxPixelLamps> lamps{};
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      for (int k = 0; k < 3; ++k) lamps[4 * i + static_cast<std::size_t>(k)] = lights[i][k];
+      lamps[4 * i + 3] = drawn.light_on[i] ? l.lamp_gain * lights[i].w() : 0.0f;
+    }
+    glUniform1i(pu.lamp_count, static_cast<GLint>(lights.size()));
+    glUniform4fv(pu.lamps, static_cast<GLsizei>(lights.size()), lamps.data());
+    glUniform1f(pu.lamp_radius, std::max(l.lamp_radius, 1e-4f));
+    constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
+    glUniform1f(pu.headlight, l.headlight);
+    glUniform1f(pu.headlight_radius, std::max(l.headlight_radius, 1e-4f));
+    glUniform1f(pu.spot_inner, std::cos(l.spot_inner_deg * kDeg));
+    glUniform1f(pu.spot_outer, std::cos(std::max(l.spot_outer_deg, l.spot_inner_deg + 0.01f) * kDeg));
+    glUniform1f(pu.specular, l.specular);
+    glUniform1f(pu.shininess, l.shininess);
+    if (l.shadows) {
+      glUniform1i(pu.shadow_map, 1);
+      glUniform1f(pu.shadow_far, shadow_far);
+      glUniform1f(pu.shadow_texel, 2.0f / static_cast<float>(std::max(shadow_size, 1)));
+    }
   }
 
   // Brings the GL buffers to `scene`, touching only what changed since the last draw.
@@ -331,6 +699,7 @@ struct SceneRenderer::Impl {
       if (!vertices.empty()) upload_vertices(0, static_cast<std::uint32_t>(vertices.size()));
       rebuild_panels();
       all_dirty = false;
+      shadows_dirty = true;
       return;
     }
     bool panels_changed = false;
@@ -347,6 +716,7 @@ struct SceneRenderer::Impl {
     for (std::size_t o = 0; o < objects; ++o) {
       if (want.object_motion[o] == drawn.object_motion[o]) continue;
       drawn.object_motion[o] = want.object_motion[o];
+      shadows_dirty = true;
       for (std::size_t r : object_ranges[o]) {
         update_range(ranges[r], &drawn.object_motion[o]);
         upload_vertices(ranges[r].first_vertex, ranges[r].vertex_count);
@@ -412,6 +782,9 @@ SceneRenderer::SceneRenderer(const world::OfficeModel& office, const Lighting& l
     if (r.kind != Kind::DoorPanel) m.indices.insert(m.indices.end(), r.indices.begin(), r.indices.end());
   }
   m.fixed_index_count = m.indices.size();
+  for (const auto& r : m.ranges)
+    if (r.kind != Kind::DoorPanel && r.kind != Kind::Lamp) m.caster_fixed.insert(m.caster_fixed.end(), r.indices.begin(), r.indices.end());
+  if (!office.parts.empty() && !office.bounds.isEmpty()) m.shadow_far = 1.5f * office.bounds.diagonal().norm() + 0.1f;
   m.triangles = all_indices / 3;
   m.vertices.resize(m.rest_position.size());
 
@@ -444,6 +817,8 @@ void SceneRenderer::set_lighting(const Lighting& lighting) {
   m.lighting = lighting;
   const Eigen::Vector3f d = lighting.overhead_direction;
   m.overhead_direction = d.norm() > 0 ? Eigen::Vector3f(d.normalized()) : Eigen::Vector3f::UnitZ();
+  m.pixel = lighting.model == ShadingModel::Pixel;
+  if (m.pixel) m.prepare_pixel();
   m.all_dirty = true;
 }
 
@@ -526,6 +901,13 @@ void SceneRenderer::draw(const world::SceneState& scene, const Eigen::Matrix4f& 
   Impl& m = *impl_;
   m.sync(scene);
   const Lighting& l = m.lighting;
+  // Per pixel: the run-time bodies first (they cast shadows too), then the shadow maps if what
+  // casts them changed; both before the caller's framebuffer is cleared.
+  if (m.pixel) {
+    if (!scene.obstacles.empty()) m.build_obstacles(scene.obstacles);
+    if (l.shadows && !m.lights.empty() && (m.shadows_dirty || !scene.obstacles.empty()))
+      m.draw_shadow_maps(scene.obstacles.empty() ? 0 : m.obstacle_vertices.size());
+  }
   glClearColor(l.background.r, l.background.g, l.background.b, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -538,6 +920,25 @@ void SceneRenderer::draw(const world::SceneState& scene, const Eigen::Matrix4f& 
     glFrontFace(mirrored ? GL_CW : GL_CCW);
   } else {
     glDisable(GL_CULL_FACE);
+  }
+  if (m.pixel) {
+    glUseProgram(m.pixel_program.id());
+    m.set_pixel_uniforms(view_projection);
+    if (l.shadows && m.shadow_map) {
+      glActiveTexture(GL_TEXTURE1);
+      glBindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, m.shadow_map.id());
+      glActiveTexture(GL_TEXTURE0);
+    }
+    if (m.draw_count > 0) {
+      glBindVertexArray(m.pixel_vao.id());
+      glDrawElements(GL_TRIANGLES, m.draw_count, GL_UNSIGNED_INT, nullptr);
+    }
+    if (!scene.obstacles.empty()) {
+      glBindVertexArray(m.obstacle_pixel_vao.id());
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.obstacle_vertices.size()));
+    }
+    glBindVertexArray(0);
+    return;
   }
   glUseProgram(m.program.id());
   glUniformMatrix4fv(m.u_view_projection, 1, GL_FALSE, view_projection.data());

@@ -8,5 +8,5 @@ target_include_directories(officebot_perception_test SYSTEM PRIVATE ${OpenCV_INC
 # Detector evaluation on labelled datasets (engine/perception/eval).
 officebot_add_test(officebot_perception_eval_test
   SOURCES eval_test.cpp
-  LIBS officebot::perception_eval officebot::render)
+  LIBS officebot::perception_eval officebot::render nlohmann_json::nlohmann_json)
 target_include_directories(officebot_perception_eval_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "officebot/perception/eval.hpp"
 #include "officebot/render/png.hpp"
@@ -173,6 +176,29 @@ TEST(Eval, JsonAndReportCarryTheNumbers) {
   EXPECT_NE(md.find("![pr_by_distance](figures/pr_by_distance.png)"), std::string::npos);
 }
 
+// A whole annotations.json of two frames (format officebot-frames/2, every required field).
+std::string disk_annotations() {
+  return R"({
+ "info": {"format": "officebot-frames/2", "office": "disk"},
+ "lighting": {"preset": "dim", "background": [0, 0, 0]},
+ "camera": {"width": 160, "height": 120, "horizontal_fov_deg": 60, "near_m": 0.005, "far_m": 5,
+            "mount": {"position_m": [0.02, 0, 0.045], "pitch_deg": -5}},
+ "levels": [{"name": "clean", "spec": "none"}],
+ "categories": [{"id": 1, "name": "red door", "room": 1, "colour": [0.85, 0.08, 0.08], "closed": false},
+                {"id": 2, "name": "closed door", "room": 0, "colour": [0, 0, 0], "closed": true}],
+ "images": [{"id": 1, "file_name": "images/clean/000001.png", "level": "clean"},
+            {"id": 2, "file_name": "images/clean/000002.png", "level": "clean"}],
+ "annotations": [{"id": 1, "image_id": 1, "category_id": 1, "door": 0, "room": 1, "open": true, "bbox": [40, 20, 20, 60],
+                  "pixels": 1200, "visible_fraction": 1, "truncation": 0, "distance_m": 0.3, "bearing_rad": 0.2,
+                  "viewing_angle_rad": 0.1, "door_position_m": [0.4, 0.75, 0.04], "door_normal": [0, 1, 0],
+                  "frame_height_m": 0.08},
+                 {"id": 2, "image_id": 2, "category_id": 2, "door": 1, "room": 2, "open": false, "bbox": [0, 0, 10, 10],
+                  "pixels": 100, "visible_fraction": 1, "truncation": 0, "distance_m": 0.3, "bearing_rad": 0.3,
+                  "viewing_angle_rad": 0.1, "door_position_m": [1.2, 0.75, 0.04], "door_normal": [0, 1, 0],
+                  "frame_height_m": 0.08}]
+})";
+}
+
 // On disk: annotations.json and two frames, read back; a user detector (a function that finds
 // red pixels) plugged in through the Detector interface.
 TEST(Eval, DatasetOnDiskThroughTheDetectorInterface) {
@@ -182,23 +208,15 @@ TEST(Eval, DatasetOnDiskThroughTheDetectorInterface) {
     for (int x = 40; x < 60; ++x) red.at(x, y)[0] = 220;
   render::write_png(red, dir / "images/clean/000001.png");
   render::write_png(grey, dir / "images/clean/000002.png");
-  test::write_file(dir / "annotations.json", R"({
- "info": {"format": "officebot-frames/1", "office": "disk"},
- "camera": {"width": 160, "height": 120, "horizontal_fov_deg": 60, "mount": {"position_m": [0.02, 0, 0.045], "pitch_deg": -5}},
- "levels": [{"name": "clean", "spec": "none"}],
- "categories": [{"id": 1, "name": "red door", "room": 1, "colour": [0.85, 0.08, 0.08], "closed": false},
-                {"id": 2, "name": "closed door", "room": 0, "colour": [0, 0, 0], "closed": true}],
- "images": [{"id": 1, "file_name": "images/clean/000001.png", "level": "clean"},
-            {"id": 2, "file_name": "images/clean/000002.png", "level": "clean"}],
- "annotations": [{"id": 1, "image_id": 1, "category_id": 1, "bbox": [40, 20, 20, 60], "pixels": 1200,
-                  "distance_m": 0.3, "bearing_rad": 0.2, "viewing_angle_rad": 0.1, "truncation": 0},
-                 {"id": 2, "image_id": 2, "category_id": 2, "bbox": [0, 0, 10, 10], "pixels": 100,
-                  "distance_m": 0.3, "bearing_rad": 0.3, "viewing_angle_rad": 0.1}]
-})");
+  test::write_file(dir / "annotations.json", disk_annotations());
   const Dataset d = load_dataset(dir);
   ASSERT_EQ(d.images.size(), 2u);
   EXPECT_EQ(d.images[0].doors.size(), 1u);
   EXPECT_NEAR(d.camera.pitch, -5 * kPi / 180, 1e-12);
+  EXPECT_EQ(d.lighting.preset, "dim");
+  EXPECT_NEAR(d.images[1].doors[0].position.x(), 1.2, 1e-12);
+  EXPECT_NEAR(d.images[1].doors[0].normal.y(), 1.0, 1e-12);
+  EXPECT_NEAR(d.images[1].doors[0].frame_height, 0.08, 1e-12);
   EXPECT_EQ(d.detector_office().rooms.size(), 1u);
   int calls = 0;
   const Detector finds_red = [&](const Image& im) {
@@ -224,6 +242,112 @@ TEST(Eval, DatasetOnDiskThroughTheDetectorInterface) {
   // Bearing error: column 50 has bearing atan(30 / 138.56) = 0.21357; truth 0.2.
   EXPECT_NEAR(cat(l, 1).bearing.median_abs, std::atan(30.0 / (80.0 / std::tan(kPi / 6))) - 0.2, 1e-9);
   EXPECT_THROW((void)load_dataset(dir / "nowhere"), std::runtime_error);
+}
+
+// The loader refuses a dataset with a required field missing, naming the file, the entry, the
+// field and what was expected (a missing bearing_rad used to become 0), and an old format.
+TEST(Eval, LoaderRefusesMissingFields) {
+  const auto dir = test::scratch("eval-missing");
+  const std::string whole = disk_annotations();
+  const auto without = [&](const std::string& field) {
+    std::string text = whole;
+    const auto at = text.find(field);
+    EXPECT_NE(at, std::string::npos) << field;
+    text.erase(at, field.size());
+    test::write_file(dir / "annotations.json", text);
+  };
+  const auto refusal = [&]() -> std::string {
+    try {
+      (void)load_dataset(dir);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  without(R"("bearing_rad": 0.3,)");
+  std::string what = refusal();
+  EXPECT_NE(what.find("annotations.json: annotation 2: missing 'bearing_rad' (expected radians from the optical axis"),
+            std::string::npos) << what;
+  without(R"(, "door_normal": [0, 1, 0])");
+  what = refusal();
+  EXPECT_NE(what.find("annotation 1: missing 'door_normal'"), std::string::npos) << what;
+  without(R"("lighting": {"preset": "dim", "background": [0, 0, 0]},)");
+  what = refusal();
+  EXPECT_NE(what.find("annotations.json: missing 'lighting'"), std::string::npos) << what;
+  without(R"(, "level": "clean")");
+  what = refusal();
+  EXPECT_NE(what.find("images[0]"), std::string::npos) << what;
+  std::string text = whole;
+  text.replace(text.find("officebot-frames/2"), 18, "officebot-frames/1");
+  test::write_file(dir / "annotations.json", text);
+  EXPECT_NE(refusal().find("write the dataset again"), std::string::npos);
+  test::write_file(dir / "annotations.json", whole);
+  EXPECT_EQ(refusal(), "");
+}
+
+// detections.jsonl: one "detection" row per detection (with its outcome, and the matched door's
+// truth and bearing error for a true positive), one "missed" row per required door not found;
+// the hand-made frames' counts: 7 detections (3 TP, 3 FP, 1 optional), 1 miss (the green door).
+TEST(Eval, DetectionsJsonlHasARowPerDetectionWithItsMatch) {
+  const Dataset d = hand_made();
+  const std::string text = detections_jsonl(d, hand_made_detections(), {});
+  std::vector<nlohmann::json> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) rows.push_back(nlohmann::json::parse(line));
+  long detections = 0, missed = 0, tp = 0, fp = 0, optional = 0;
+  for (const auto& r : rows) {
+    if (r["row"] == "detection") {
+      ++detections;
+      tp += r["outcome"] == "tp";
+      fp += r["outcome"] == "fp";
+      optional += r["outcome"] == "optional";
+      if (r["outcome"] == "tp") {
+        ASSERT_TRUE(r["truth"].is_object());
+        EXPECT_TRUE(r["bearing_error_deg"].is_number());
+      } else {
+        EXPECT_TRUE(r["truth"].is_null());
+      }
+    } else {
+      ++missed;
+      EXPECT_EQ(r["row"], "missed");
+    }
+  }
+  EXPECT_EQ(detections, 7);
+  EXPECT_EQ(tp, 3);
+  EXPECT_EQ(fp, 3);
+  EXPECT_EQ(optional, 1);
+  EXPECT_EQ(missed, 1);
+  // The first row: frame A's red detection at bearing 0.30 matched the red door at 0.25.
+  const auto& first = rows.at(0);
+  EXPECT_EQ(first["image_id"], 1);
+  EXPECT_EQ(first["class"], "open");
+  EXPECT_EQ(first["truth"]["category_id"], 1);
+  EXPECT_NEAR(first["bearing_deg"].get<double>(), 0.30 * 180 / kPi, 1e-3);
+  EXPECT_NEAR(first["truth"]["bearing_deg"].get<double>(), 0.25 * 180 / kPi, 1e-3);
+  EXPECT_NEAR(first["bearing_error_deg"].get<double>(), 0.05 * 180 / kPi, 1e-3);
+  // The miss is frame A's green door.
+  for (const auto& r : rows) {
+    if (r["row"] == "missed") {
+      EXPECT_EQ(r["truth"]["category_id"], 2);
+    }
+  }
+}
+
+// The contact sheet: the worst frames only (those with an error), worst first, as one PNG of
+// 4 columns of 2x tiles with a caption band.
+TEST(Eval, ContactSheetDrawsTheFramesWithErrors) {
+  const auto dir = test::scratch("eval-sheet");
+  Dataset d = hand_made();
+  d.dir = dir;
+  for (const auto& im : d.images) render::write_png(Image(160, 120), dir / im.file);
+  // Frame C's detections made perfect: only A and B have errors.
+  auto dets = hand_made_detections();
+  dets[2].pop_back();
+  EXPECT_EQ(write_contact_sheet(d, dets, {}, dir / "sheet.png", 24, 2), 2);
+  const Image sheet = render::read_png(dir / "sheet.png");
+  EXPECT_EQ(sheet.width, 2 * 320);
+  EXPECT_EQ(sheet.height, 240 + 34);
+  EXPECT_EQ(write_contact_sheet(d, dets, {}, dir / "one.png", 1, 1), 1);
 }
 
 }  // namespace

@@ -1,12 +1,15 @@
 // Labelled datasets (render/dataset.*): poses, the files written and their encodings.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <cmath>
 #include <set>
 
 #include "officebot/render/camera.hpp"
 #include "officebot/render/dataset.hpp"
+#include "officebot/render/lighting.hpp"
 #include "officebot/render/png.hpp"
 #include "officebot/world/floor.hpp"
 #include "officebot/world/world.hpp"
@@ -144,9 +147,53 @@ TEST(Dataset, FilesEncodeTheGroundTruth) {
   EXPECT_NE(read_png(dir / "images/noisy/000001.png").rgb, frame.colour.rgb);
   const std::string json = test::read_file(dir / "annotations.json");
   EXPECT_NE(json.find("\"file_name\": \"images/noisy/000004.png\""), std::string::npos);
-  EXPECT_NE(json.find("\"format\": \"officebot-frames/1\""), std::string::npos);
+  EXPECT_NE(json.find("\"format\": \"officebot-frames/2\""), std::string::npos);
+  // The lighting it was rendered under, and each door's geometry with every annotation of it.
+  const nlohmann::json doc = nlohmann::json::parse(json);
+  EXPECT_EQ(doc["lighting"]["preset"], "default");
+  EXPECT_NEAR(doc["lighting"]["background"][2].get<double>(), 0.32, 1e-6);
+  const auto& door0 = doc["annotations"][0];
+  const world::Door& d0 = office.doors[door0["door"].get<std::size_t>()];
+  EXPECT_NEAR(door0["door_position_m"][0].get<double>(), d0.centre.x(), 1e-6);
+  EXPECT_NEAR(door0["door_position_m"][1].get<double>(), d0.centre.y(), 1e-6);
+  EXPECT_NEAR(door0["door_normal"][0].get<double>(), d0.into_room.x(), 1e-6);
+  EXPECT_NEAR(door0["door_normal"][1].get<double>(), d0.into_room.y(), 1e-6);
+  const auto& frame_bounds = office.parts[static_cast<std::size_t>(office.part_index(d0.frame_node))].bounds;
+  EXPECT_NEAR(door0["frame_height_m"].get<double>(), frame_bounds.max().z() - frame_bounds.min().z(), 1e-6);
+  EXPECT_NEAR(door0["door_position_m"][2].get<double>(), 0.5 * (frame_bounds.max().z() + frame_bounds.min().z()), 1e-6);
   ASSERT_FALSE(frame.doors.empty());
   EXPECT_EQ(s.annotations % 2, 0);  // the same doors in both levels' images
+}
+
+// A dataset rendered under another preset: its frames are that preset's (a black background
+// above the walls), and annotations.json says so.
+TEST(Dataset, RecordsItsLighting) {
+  const auto& office = builtin_office();
+  const auto dir = test::scratch("dataset-lighting");
+  PoseSpec poses;
+  poses.count = 2;
+  DatasetSpec spec;
+  spec.out = dir;
+  spec.lighting = lighting_preset("headlight");
+  spec.lighting->background = {0, 0, 0};
+  (void)write_dataset(office, make_poses(office, poses), spec);
+  const nlohmann::json doc = nlohmann::json::parse(test::read_file(dir / "annotations.json"));
+  EXPECT_EQ(doc["lighting"]["preset"], "headlight");
+  EXPECT_EQ(doc["lighting"]["model"], "pixel");
+  EXPECT_EQ(doc["lighting"]["background"], nlohmann::json::array({0.0, 0.0, 0.0}));
+  EXPECT_NEAR(doc["lighting"]["headlight"].get<double>(), spec.lighting->headlight, 1e-6);
+  int w = 0, h = 0;
+  const std::vector<std::uint16_t> labels = read_png16(dir / "labels/000001.png", w, h);
+  const Image image = read_png(dir / "images/clean/000001.png");
+  long above = 0, black = 0;
+  for (int i = 0; i < w * h; ++i)
+    if (label_class(labels[static_cast<std::size_t>(i)]) == LabelClass::None) {
+      ++above;
+      const auto* p = image.rgb.data() + 3 * i;
+      black += (p[0] | p[1] | p[2]) == 0;
+    }
+  EXPECT_GT(above, 0);
+  EXPECT_EQ(black, above);
 }
 
 

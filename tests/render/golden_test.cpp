@@ -11,6 +11,7 @@
 #include <cstdlib>
 
 #include "officebot/render/camera.hpp"
+#include "officebot/render/lighting.hpp"
 #include "officebot/render/png.hpp"
 #include "officebot/render/top_down.hpp"
 #include "render/render_support.hpp"
@@ -78,6 +79,21 @@ TEST(Golden, CameraFrameInTheCorridor) {
   // llvmpipe renders the same bytes run after run; the thresholds leave room for another Mesa
   // or LLVM moving an edge pixel.
   expect_golden(frame, "camera-corridor", 32, 0.25);
+}
+
+// Each lighting preset's frame of the same view (docs/rendering.md shows them): golden images of
+// their own, so that a change of any preset's look is seen. The default's is camera-corridor above.
+TEST(Golden, CameraFrameInTheCorridorUnderEveryPreset) {
+  const double heading = 8.0 * M_PI / 180.0;
+  const Eigen::Isometry3d pose = test::camera_pose({0.35, 0.58, 0.03}, {std::cos(heading), std::sin(heading)});
+  for (const std::string& name : lighting_preset_names()) {
+    if (name == "default") continue;
+    OsmesaCamera camera(test::builtin_office(), lighting_preset(name));
+    world::SceneState scene = camera.renderer().start_state();
+    for (std::size_t i = 0; i < test::builtin_office().doors.size(); ++i)
+      if (test::builtin_office().doors[i].room == 4) scene.door_open[i] = false;
+    expect_golden(camera.capture(scene, pose, {}), "camera-corridor-" + name, 32, 0.25);
+  }
 }
 
 // The top-down figure with one trajectory, its markers, labels and legend.

@@ -137,7 +137,7 @@ TEST_F(BadOffice, NonFiniteNumber) {
 
 TEST_F(BadOffice, UnknownKeyAndWrongFormat) {
   EXPECT_EQ(load_error(replace(base(), "name: built-in office", "nme: built-in office")),
-            "unknown key 'nme' (expected one of: format, name, mesh, corridor, rooms, starts)");
+            "unknown key 'nme' (expected one of: format, name, mesh, corridor, rooms, starts, lighting)");
   EXPECT_EQ(load_error(replace(base(), "format: officebot-office/1", "format: officebot-office/7")),
             "format version 7 is not supported (this build reads version 1)");
 }

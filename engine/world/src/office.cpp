@@ -171,7 +171,7 @@ namespace {
 
 OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_file) {
   const YAML::Node& root = doc.root();
-  doc.expect_map(root, {"format", "name", "mesh", "corridor", "rooms", "starts"});
+  doc.expect_map(root, {"format", "name", "mesh", "corridor", "rooms", "starts", "lighting"});
   doc.expect_format("officebot-office", 1);
 
   OfficeModel office;
@@ -207,6 +207,26 @@ OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_fi
       }
     }
     if (corridor["colour"]) office.corridor_colour = parse_colour(doc, corridor["colour"], "colour");
+  }
+
+  // Optional: `lighting: NAME` or `lighting: {preset: NAME, background: [r, g, b]}`.
+  if (const YAML::Node ln = root["lighting"]) {
+    const auto check_preset = [&](const YAML::Node& node) -> std::string {
+      const std::string name = doc.as_string(node, "lighting preset");
+      std::string names;
+      for (const char* p : kLightingPresets) {
+        if (name == p) return name;
+        names += names.empty() ? std::string(p) : ", " + std::string(p);
+      }
+      doc.fail(node, "unknown lighting preset '" + name + "' (expected one of " + names + ")");
+    };
+    if (ln.IsMap()) {
+      doc.expect_map(ln, {"preset", "background"});
+      if (ln["preset"]) office.lighting.preset = check_preset(ln["preset"]);
+      if (ln["background"]) office.lighting.background = parse_colour(doc, ln["background"], "background");
+    } else {
+      office.lighting.preset = check_preset(ln);
+    }
   }
 
   const YAML::Node rooms = doc.child(root, "rooms");

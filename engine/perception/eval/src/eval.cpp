@@ -53,11 +53,55 @@ ErrorStats stats_of(std::vector<double> abs_errors) {
   return s;
 }
 
-template <class J>
-const J& need(const J& j, const char* key, const std::string& file) {
-  if (!j.contains(key)) throw std::runtime_error(file + ": missing '" + key + "'");
-  return j.at(key);
-}
+// Required fields of annotations.json: a missing one or one of the wrong type is an error naming
+// the file, the entry and what was expected; nothing is defaulted.
+struct Fields {
+  std::string file;
+  [[noreturn]] void fail(const std::string& where, const std::string& message) const {
+    throw std::runtime_error(file + ": " + (where.empty() ? "" : where + ": ") + message);
+  }
+  const nlohmann::json& get(const nlohmann::json& j, const char* key, const std::string& where, const char* expected) const {
+    if (!j.is_object()) fail(where, std::string("expected an object holding '") + key + "'");
+    const auto it = j.find(key);
+    if (it == j.end()) fail(where, std::string("missing '") + key + "' (expected " + expected + ")");
+    return *it;
+  }
+  double number(const nlohmann::json& j, const char* key, const std::string& where, const char* expected) const {
+    const auto& v = get(j, key, where, expected);
+    if (!v.is_number()) fail(where, std::string("'") + key + "' is " + v.dump() + " (expected " + expected + ")");
+    return v.get<double>();
+  }
+  int integer(const nlohmann::json& j, const char* key, const std::string& where, const char* expected) const {
+    const auto& v = get(j, key, where, expected);
+    if (!v.is_number_integer()) fail(where, std::string("'") + key + "' is " + v.dump() + " (expected " + expected + ")");
+    return v.get<int>();
+  }
+  bool boolean(const nlohmann::json& j, const char* key, const std::string& where, const char* expected) const {
+    const auto& v = get(j, key, where, expected);
+    if (!v.is_boolean()) fail(where, std::string("'") + key + "' is " + v.dump() + " (expected " + expected + ")");
+    return v.get<bool>();
+  }
+  std::string string(const nlohmann::json& j, const char* key, const std::string& where, const char* expected) const {
+    const auto& v = get(j, key, where, expected);
+    if (!v.is_string()) fail(where, std::string("'") + key + "' is " + v.dump() + " (expected " + expected + ")");
+    return v.get<std::string>();
+  }
+  std::vector<double> numbers(const nlohmann::json& j, const char* key, std::size_t n, const std::string& where,
+                              const char* expected) const {
+    const auto& v = get(j, key, where, expected);
+    bool ok = v.is_array() && v.size() == n;
+    for (std::size_t i = 0; ok && i < n; ++i) ok = v[i].is_number();
+    if (!ok) fail(where, std::string("'") + key + "' is " + v.dump() + " (expected " + expected + ")");
+    std::vector<double> out;
+    for (const auto& x : v) out.push_back(x.get<double>());
+    return out;
+  }
+  const nlohmann::json& array(const nlohmann::json& j, const char* key, const char* expected) const {
+    const auto& v = get(j, key, "", expected);
+    if (!v.is_array()) fail("", std::string("'") + key + "' is not an array (expected " + expected + ")");
+    return v;
+  }
+};
 
 }  // namespace
 
@@ -119,69 +163,89 @@ Dataset load_dataset(const std::filesystem::path& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file.string() + ": " + e.what());
   }
-  const std::string name = file.string();
+  const Fields f{file.string()};
   Dataset d;
   d.dir = dir;
-  try {
-    const auto& info = need(j, "info", name);
-    if (need(info, "format", name).get<std::string>().rfind("officebot-frames/1", 0) != 0)
-      throw std::runtime_error(name + ": format is not officebot-frames/1");
-    d.office = info.value("office", "");
-    const auto& cam = need(j, "camera", name);
-    d.camera.intrinsics.width = need(cam, "width", name).get<int>();
-    d.camera.intrinsics.height = need(cam, "height", name).get<int>();
-    d.camera.intrinsics.horizontal_fov = need(cam, "horizontal_fov_deg", name).get<double>() / kDeg;
-    d.camera.intrinsics.near_clip = cam.value("near_m", 0.005);
-    d.camera.intrinsics.far_clip = cam.value("far_m", 5.0);
-    if (cam.contains("mount")) {
-      d.camera.height = cam["mount"].at("position_m").at(2).get<double>();
-      d.camera.pitch = cam["mount"].at("pitch_deg").get<double>() / kDeg;
-    }
-    for (const auto& l : need(j, "levels", name)) d.levels.push_back({l.at("name").get<std::string>(), l.value("spec", "none")});
-    for (const auto& c : need(j, "categories", name)) {
-      Category k;
-      k.id = c.at("id").get<int>();
-      k.name = c.at("name").get<std::string>();
-      k.room = c.value("room", 0);
-      k.closed = c.value("closed", false);
-      const auto& rgb = c.at("colour");
-      k.colour = {rgb.at(0).get<float>(), rgb.at(1).get<float>(), rgb.at(2).get<float>()};
-      d.categories.push_back(k);
-    }
-    std::vector<std::size_t> index_of_id;
-    for (const auto& im : need(j, "images", name)) {
-      ImageTruth t;
-      t.id = im.at("id").get<int>();
-      t.file = im.at("file_name").get<std::string>();
-      t.level = im.value("level", "");
-      if (t.id <= 0) throw std::runtime_error(name + ": image id " + std::to_string(t.id) + " is not positive");
-      if (index_of_id.size() <= static_cast<std::size_t>(t.id)) index_of_id.resize(static_cast<std::size_t>(t.id) + 1, SIZE_MAX);
-      index_of_id[static_cast<std::size_t>(t.id)] = d.images.size();
-      d.images.push_back(std::move(t));
-    }
-    for (const auto& a : need(j, "annotations", name)) {
-      const int image_id = a.at("image_id").get<int>();
-      if (image_id <= 0 || static_cast<std::size_t>(image_id) >= index_of_id.size() ||
-          index_of_id[static_cast<std::size_t>(image_id)] == SIZE_MAX)
-        throw std::runtime_error(name + ": annotation " + a.value("id", nlohmann::json()).dump() + " names no image");
-      TruthDoor t;
-      t.category = a.at("category_id").get<int>();
-      t.door = a.value("door", -1);
-      t.room = a.value("room", 0);
-      t.open = a.value("open", true);
-      const auto& b = a.at("bbox");
-      t.box = {b.at(0).get<double>(), b.at(1).get<double>(), b.at(0).get<double>() + b.at(2).get<double>(),
-               b.at(1).get<double>() + b.at(3).get<double>()};
-      t.pixels = a.value("pixels", a.value("area", 0));
-      t.visible_fraction = a.value("visible_fraction", 1.0);
-      t.truncation = a.value("truncation", 0.0);
-      t.distance = a.value("distance_m", std::nan(""));
-      t.bearing = a.value("bearing_rad", 0.0);
-      t.viewing_angle = a.value("viewing_angle_rad", 0.0);
-      d.images[index_of_id[static_cast<std::size_t>(image_id)]].doors.push_back(t);
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(name + ": " + e.what());
+  const auto& info = f.get(j, "info", "", "the dataset's info object");
+  const std::string format = f.string(info, "format", "info", "\"officebot-frames/2\"");
+  if (format == "officebot-frames/1")
+    f.fail("info", "format officebot-frames/1 predates door geometry and lighting in the annotations: write the "
+                   "dataset again with officebot frames (expected officebot-frames/2)");
+  if (format != "officebot-frames/2") f.fail("info", "format is '" + format + "' (expected officebot-frames/2)");
+  d.office = f.string(info, "office", "info", "the office's name");
+
+  const auto& light = f.get(j, "lighting", "", "the lighting the frames were rendered under");
+  d.lighting.preset = f.string(light, "preset", "lighting", "a lighting preset's name");
+  const auto bg = f.numbers(light, "background", 3, "lighting", "[r, g, b] in [0, 1]");
+  d.lighting.background = {static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2])};
+
+  const auto& cam = f.get(j, "camera", "", "the camera's intrinsics and mount");
+  d.camera.intrinsics.width = f.integer(cam, "width", "camera", "pixels, an integer");
+  d.camera.intrinsics.height = f.integer(cam, "height", "camera", "pixels, an integer");
+  d.camera.intrinsics.horizontal_fov = f.number(cam, "horizontal_fov_deg", "camera", "degrees") / kDeg;
+  d.camera.intrinsics.near_clip = f.number(cam, "near_m", "camera", "metres");
+  d.camera.intrinsics.far_clip = f.number(cam, "far_m", "camera", "metres");
+  if (d.camera.intrinsics.width <= 0 || d.camera.intrinsics.height <= 0)
+    f.fail("camera", "width and height must be positive");
+  const auto& mount = f.get(cam, "mount", "camera", "the camera's mount: position_m and pitch_deg");
+  d.camera.height = f.numbers(mount, "position_m", 3, "camera.mount", "[x, y, z] in metres")[2];
+  d.camera.pitch = f.number(mount, "pitch_deg", "camera.mount", "degrees, positive up") / kDeg;
+
+  for (const auto& l : f.array(j, "levels", "the camera-effect levels")) {
+    d.levels.push_back({f.string(l, "name", "levels[" + std::to_string(d.levels.size()) + "]", "the level's name"),
+                        f.string(l, "spec", "levels[" + std::to_string(d.levels.size()) + "]", "the level's effects")});
+  }
+  for (const auto& c : f.array(j, "categories", "the door categories")) {
+    const std::string where = "categories[" + std::to_string(d.categories.size()) + "]";
+    Category k;
+    k.id = f.integer(c, "id", where, "an integer");
+    k.name = f.string(c, "name", where, "a name");
+    k.room = f.integer(c, "room", where, "a room id (0 for the closed category)");
+    k.closed = f.boolean(c, "closed", where, "true or false");
+    const auto rgb = f.numbers(c, "colour", 3, where, "[r, g, b] in [0, 1]");
+    k.colour = {static_cast<float>(rgb[0]), static_cast<float>(rgb[1]), static_cast<float>(rgb[2])};
+    d.categories.push_back(k);
+  }
+  std::vector<std::size_t> index_of_id;
+  for (const auto& im : f.array(j, "images", "the images")) {
+    const std::string where = "images[" + std::to_string(d.images.size()) + "]";
+    ImageTruth t;
+    t.id = f.integer(im, "id", where, "a positive integer");
+    t.file = f.string(im, "file_name", where, "a file relative to the dataset");
+    t.level = f.string(im, "level", where, "a camera-effect level's name");
+    if (t.id <= 0) f.fail(where, "image id " + std::to_string(t.id) + " is not positive");
+    if (index_of_id.size() <= static_cast<std::size_t>(t.id)) index_of_id.resize(static_cast<std::size_t>(t.id) + 1, SIZE_MAX);
+    index_of_id[static_cast<std::size_t>(t.id)] = d.images.size();
+    d.images.push_back(std::move(t));
+  }
+  std::size_t count = 0;
+  for (const auto& a : f.array(j, "annotations", "the doors in view")) {
+    std::string where = "annotations[" + std::to_string(count++) + "]";
+    TruthDoor t;
+    t.id = f.integer(a, "id", where, "an integer");
+    where = "annotation " + std::to_string(t.id);
+    const int image_id = f.integer(a, "image_id", where, "an image's id");
+    if (image_id <= 0 || static_cast<std::size_t>(image_id) >= index_of_id.size() ||
+        index_of_id[static_cast<std::size_t>(image_id)] == SIZE_MAX)
+      f.fail(where, "names no image (image_id " + std::to_string(image_id) + ")");
+    t.category = f.integer(a, "category_id", where, "a category's id");
+    t.door = f.integer(a, "door", where, "the door's index in the office");
+    t.room = f.integer(a, "room", where, "the door's room id");
+    t.open = f.boolean(a, "open", where, "true or false");
+    const auto b = f.numbers(a, "bbox", 4, where, "[x, y, width, height] in pixels");
+    t.box = {b[0], b[1], b[0] + b[2], b[1] + b[3]};
+    t.pixels = f.integer(a, "pixels", where, "visible pixels, an integer");
+    t.visible_fraction = f.number(a, "visible_fraction", where, "a share in [0, 1]");
+    t.truncation = f.number(a, "truncation", where, "a share in [0, 1]");
+    t.distance = f.number(a, "distance_m", where, "metres, horizontal, camera to doorway centre");
+    t.bearing = f.number(a, "bearing_rad", where, "radians from the optical axis, positive left");
+    t.viewing_angle = f.number(a, "viewing_angle_rad", where, "radians from the door's normal, [0, pi/2]");
+    const auto pos = f.numbers(a, "door_position_m", 3, where, "the doorway's centre [x, y, z] in metres");
+    const auto nrm = f.numbers(a, "door_normal", 3, where, "the door's unit normal [x, y, z], into the room");
+    t.position = {pos[0], pos[1], pos[2]};
+    t.normal = {nrm[0], nrm[1], nrm[2]};
+    t.frame_height = f.number(a, "frame_height_m", where, "the door frame's height in metres");
+    d.images[index_of_id[static_cast<std::size_t>(image_id)]].doors.push_back(t);
   }
   return d;
 }
@@ -419,11 +483,187 @@ std::string fmt(double v, const char* f = "%.3f") {
 
 }  // namespace
 
+
+namespace {
+
+double r6(double v) { return std::round(v * 1e6) / 1e6; }
+nlohmann::ordered_json deg_or_null(double rad) {
+  return std::isfinite(rad) ? nlohmann::ordered_json(std::round(rad * kDeg * 1e4) / 1e4) : nlohmann::ordered_json();
+}
+nlohmann::ordered_json num_or_null(double v) { return std::isfinite(v) ? nlohmann::ordered_json(r6(v)) : nlohmann::ordered_json(); }
+
+nlohmann::ordered_json truth_json(const Dataset& dataset, const TruthDoor& t) {
+  const Category* c = dataset.category(t.category);
+  nlohmann::ordered_json j;
+  j["annotation_id"] = t.id;
+  j["category_id"] = t.category;
+  j["category"] = c ? c->name : "";
+  j["door"] = t.door;
+  j["room"] = t.room;
+  j["open"] = t.open;
+  j["box"] = {r6(t.box.x0), r6(t.box.y0), r6(t.box.x1), r6(t.box.y1)};
+  j["pixels"] = t.pixels;
+  j["truncation"] = r6(t.truncation);
+  j["distance_m"] = num_or_null(t.distance);
+  j["bearing_deg"] = deg_or_null(t.bearing);
+  j["viewing_angle_deg"] = deg_or_null(t.viewing_angle);
+  j["door_position_m"] = {r6(t.position.x()), r6(t.position.y()), r6(t.position.z())};
+  j["door_normal"] = {r6(t.normal.x()), r6(t.normal.y()), r6(t.normal.z())};
+  return j;
+}
+
+// Per image: how bad it is (misses + false positives, then the largest |bearing error|).
+struct FrameScore {
+  std::size_t image = 0;
+  int errors = 0;
+  double worst_bearing = 0;
+};
+
+}  // namespace
+
+std::string detections_jsonl(const Dataset& dataset, const std::vector<std::vector<Detection>>& detections,
+                             const EvalConfig& config) {
+  if (detections.size() != dataset.images.size())
+    throw std::invalid_argument("detections_jsonl: " + std::to_string(detections.size()) + " detection lists for " +
+                                std::to_string(dataset.images.size()) + " images");
+  std::ostringstream out;
+  for (std::size_t i = 0; i < dataset.images.size(); ++i) {
+    const ImageTruth& im = dataset.images[i];
+    const std::vector<Detection>& dets = detections[i];
+    const FrameMatch m = match_frame(dataset, im, dets, config);
+    std::vector<int> truth_of(dets.size(), -1);
+    std::vector<double> error_of(dets.size(), std::nan(""));
+    std::vector<std::string> outcome(dets.size(), "fp");
+    for (const auto& p : m.matched) {
+      truth_of[static_cast<std::size_t>(p.detection)] = p.truth;
+      error_of[static_cast<std::size_t>(p.detection)] = p.bearing_error;
+      outcome[static_cast<std::size_t>(p.detection)] = "tp";
+    }
+    for (int d : m.optional_found) outcome[static_cast<std::size_t>(d)] = "optional";
+    for (std::size_t k = 0; k < dets.size(); ++k) {
+      const Detection& det = dets[k];
+      nlohmann::ordered_json row;
+      row["row"] = "detection";
+      row["image_id"] = im.id;
+      row["file"] = im.file;
+      row["level"] = im.level;
+      row["detection"] = k;
+      row["class"] = det.closed ? "closed" : "open";
+      row["room"] = det.closed ? nlohmann::ordered_json() : nlohmann::ordered_json(det.room);
+      const int category = category_of(dataset, det);
+      row["category_id"] = category;
+      const Category* c = dataset.category(category);
+      row["category"] = c ? c->name : "";
+      row["box"] = det.box ? nlohmann::ordered_json{r6(det.box->x0), r6(det.box->y0), r6(det.box->x1), r6(det.box->y1)}
+                           : nlohmann::ordered_json();
+      row["bearing_deg"] = deg_or_null(det.bearing);
+      row["distance_m"] = num_or_null(det.distance);
+      row["outcome"] = outcome[k];
+      row["truth"] = truth_of[k] >= 0 ? truth_json(dataset, im.doors[static_cast<std::size_t>(truth_of[k])]) : nlohmann::ordered_json();
+      row["bearing_error_deg"] = deg_or_null(error_of[k]);
+      out << row.dump() << "\n";
+    }
+    for (int t : m.missed) {
+      nlohmann::ordered_json row;
+      row["row"] = "missed";
+      row["image_id"] = im.id;
+      row["file"] = im.file;
+      row["level"] = im.level;
+      row["outcome"] = "fn";
+      row["truth"] = truth_json(dataset, im.doors[static_cast<std::size_t>(t)]);
+      out << row.dump() << "\n";
+    }
+  }
+  return out.str();
+}
+
+int write_contact_sheet(const Dataset& dataset, const std::vector<std::vector<Detection>>& detections,
+                        const EvalConfig& config, const std::filesystem::path& png, int max_frames, int scale) {
+  if (detections.size() != dataset.images.size())
+    throw std::invalid_argument("write_contact_sheet: " + std::to_string(detections.size()) + " detection lists for " +
+                                std::to_string(dataset.images.size()) + " images");
+  scale = std::max(scale, 1);
+  std::vector<FrameScore> scores;
+  std::vector<FrameMatch> matches;
+  for (std::size_t i = 0; i < dataset.images.size(); ++i) {
+    matches.push_back(match_frame(dataset, dataset.images[i], detections[i], config));
+    const FrameMatch& m = matches.back();
+    FrameScore s{i, static_cast<int>(m.missed.size() + m.false_positives.size()), 0.0};
+    for (const auto& p : m.matched) s.worst_bearing = std::max(s.worst_bearing, std::fabs(p.bearing_error));
+    if (s.errors > 0) scores.push_back(s);
+  }
+  // Worst first; equal ones in dataset order.
+  std::stable_sort(scores.begin(), scores.end(), [](const FrameScore& a, const FrameScore& b) {
+    if (a.errors != b.errors) return a.errors > b.errors;
+    return a.worst_bearing > b.worst_bearing;
+  });
+  if (static_cast<int>(scores.size()) > max_frames) scores.resize(static_cast<std::size_t>(std::max(max_frames, 0)));
+  const int w = dataset.camera.intrinsics.width * scale, h = dataset.camera.intrinsics.height * scale;
+  constexpr int kCaption = 34, kColumns = 4;
+  const int n = static_cast<int>(scores.size());
+  const int columns = std::clamp(n, 1, kColumns), rows = std::max(1, (n + kColumns - 1) / kColumns);
+  cv::Mat sheet(rows * (h + kCaption), columns * w, CV_8UC3, cv::Scalar(40, 40, 40));
+  if (n == 0)
+    cv::putText(sheet, "no errors", {8, h / 2}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  const auto rect = [&](const Box& b) {
+    return cv::Rect(cv::Point(static_cast<int>(std::lround(b.x0 * scale)), static_cast<int>(std::lround(b.y0 * scale))),
+                    cv::Point(static_cast<int>(std::lround(b.x1 * scale)) - 1, static_cast<int>(std::lround(b.y1 * scale)) - 1));
+  };
+  // BGR.
+  const cv::Scalar green(60, 220, 60), red(40, 40, 255), yellow(0, 230, 255), magenta(255, 60, 255);
+  for (int k = 0; k < n; ++k) {
+    const std::size_t i = scores[static_cast<std::size_t>(k)].image;
+    const ImageTruth& im = dataset.images[i];
+    const FrameMatch& m = matches[i];
+    const Image image = load_image(dataset, im);
+    cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+    cv::Mat tile;
+    cv::cvtColor(rgb, tile, cv::COLOR_RGB2BGR);
+    cv::resize(tile, tile, cv::Size(w, h), 0, 0, cv::INTER_NEAREST);
+    std::vector<char> found(im.doors.size(), 1);
+    for (int t : m.missed) found[static_cast<std::size_t>(t)] = 0;
+    for (std::size_t t = 0; t < im.doors.size(); ++t) {
+      const bool required = std::find(m.missed.begin(), m.missed.end(), static_cast<int>(t)) != m.missed.end() ||
+                            std::any_of(m.matched.begin(), m.matched.end(), [&](const auto& p) { return p.truth == static_cast<int>(t); });
+      if (!required) continue;  // optional (tiny) doors are not drawn
+      cv::rectangle(tile, rect(im.doors[t].box), found[t] ? green : red, 1);
+    }
+    const auto& dets = detections[i];
+    for (std::size_t d = 0; d < dets.size(); ++d) {
+      const bool fp = std::find(m.false_positives.begin(), m.false_positives.end(), static_cast<int>(d)) != m.false_positives.end();
+      const cv::Scalar colour = fp ? magenta : yellow;
+      if (dets[d].box) {
+        cv::Rect r = rect(*dets[d].box);
+        r.x += 1, r.y += 1, r.width = std::max(1, r.width - 2), r.height = std::max(1, r.height - 2);
+        cv::rectangle(tile, r, colour, 1);
+      } else {
+        const double u = 0.5 * dataset.camera.intrinsics.width - dataset.camera.focal() * std::tan(dets[d].bearing);
+        const int x = static_cast<int>(std::lround(u * scale));
+        cv::line(tile, {x, 0}, {x, h - 1}, colour, 1);
+        cv::putText(tile, dets[d].closed ? "closed" : "open", {x + 3, 14}, cv::FONT_HERSHEY_PLAIN, 0.9, colour, 1);
+      }
+    }
+    const int x0 = (k % kColumns) * w, y0 = (k / kColumns) * (h + kCaption);
+    tile.copyTo(sheet(cv::Rect(x0, y0, w, h)));
+    char line1[160], line2[160];
+    std::snprintf(line1, sizeof line1, "#%d %s", im.id, im.file.c_str());
+    std::snprintf(line2, sizeof line2, "missed %zu, false %zu, found %zu, worst bearing %.1f deg", m.missed.size(),
+                  m.false_positives.size(), m.matched.size(), scores[static_cast<std::size_t>(k)].worst_bearing * kDeg);
+    cv::putText(sheet, line1, {x0 + 4, y0 + h + 14}, cv::FONT_HERSHEY_PLAIN, 0.9, cv::Scalar(255, 255, 255), 1);
+    cv::putText(sheet, line2, {x0 + 4, y0 + h + 28}, cv::FONT_HERSHEY_PLAIN, 0.9, cv::Scalar(200, 200, 200), 1);
+  }
+  if (!png.parent_path().empty()) std::filesystem::create_directories(png.parent_path());
+  if (!cv::imwrite(png.string(), sheet)) throw std::runtime_error(png.string() + ": cannot write");
+  return n;
+}
+
 std::string to_json(const Evaluation& ev, const Dataset& dataset) {
   nlohmann::ordered_json j;
   j["format"] = "officebot-perception/1";
   j["dataset"] = dataset.dir.filename().empty() ? dataset.dir.parent_path().filename().string() : dataset.dir.filename().string();
   j["office"] = dataset.office;
+  j["lighting"] = {{"preset", dataset.lighting.preset},
+                   {"background", {r6(dataset.lighting.background.r), r6(dataset.lighting.background.g), r6(dataset.lighting.background.b)}}};
   j["detector"] = ev.detector;
   j["images"] = dataset.images.size();
   j["config"] = {{"min_pixels_fraction", ev.config.min_pixels_fraction},
@@ -451,7 +691,8 @@ std::string report_markdown(const Evaluation& ev, const Dataset& dataset, const 
   std::ostringstream md;
   md << "## Door detection on rendered frames\n\n";
   md << "Detector `" << ev.detector << "` on " << dataset.images.size() << " images of " << dataset.office << " ("
-     << dataset.camera.intrinsics.width << "x" << dataset.camera.intrinsics.height << ", "
+     << dataset.camera.intrinsics.width << "x" << dataset.camera.intrinsics.height << ", lighting `"
+     << dataset.lighting.preset << "`, "
      << fmt(dataset.camera.intrinsics.horizontal_fov * kDeg, "%.0f") << " degrees). A detection is a true positive when "
      << "its column falls inside a door of its colour's box (+-" << fmt(ev.config.column_margin, "%.0f")
      << " px); doors under " << fmt(ev.config.min_pixels_fraction * 100, "%.1f")

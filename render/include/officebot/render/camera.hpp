@@ -36,7 +36,9 @@ namespace officebot::render {
 /// reallocates the framebuffer once.
 class OsmesaCamera final : public robot::CameraPort {
  public:
-  explicit OsmesaCamera(const world::OfficeModel& office, const Lighting& lighting = {});
+  /// Lit as the office says (its `lighting:` key, render/lighting.hpp; the default preset without one).
+  explicit OsmesaCamera(const world::OfficeModel& office);
+  OsmesaCamera(const world::OfficeModel& office, const Lighting& lighting);
   ~OsmesaCamera() override;
   OsmesaCamera(OsmesaCamera&&) noexcept;
   OsmesaCamera& operator=(OsmesaCamera&&) noexcept;

@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "officebot/render/camera_effects.hpp"
+#include "officebot/render/scene_renderer.hpp"
 #include "officebot/robot/robot.hpp"
 #include "officebot/world/office.hpp"
 
@@ -68,6 +70,8 @@ struct DatasetSpec {
   std::uint64_t seed = 1;                   ///< noise streams (and recorded)
   double closed_probability = 0.25;         ///< recorded
   bool previews = false;                    ///< also write previews/NNNNNN.png (false-colour labels)
+  /// How the frames are lit (recorded in annotations.json's "lighting"); nullopt: the office's.
+  std::optional<Lighting> lighting;
   /// Called after each pose's files are written, with the number of poses done (none: silent).
   std::function<void(std::size_t done)> progress;
 };

@@ -3,6 +3,7 @@
 /// and the top-down figure.
 #include <cstddef>
 #include <memory>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -11,16 +12,36 @@
 
 namespace officebot::render {
 
-/// The lighting model (docs/rendering.md). Every term multiplies the material colour by a grey
-/// factor, so a surface keeps its hue; a colour brighter than 1 is scaled down as a whole
+/// How a frame is shaded (docs/rendering.md, "Lighting presets").
+enum class ShadingModel {
+  /// Today's model, evaluated per vertex on the CPU when the scene changes (the default; the
+  /// golden images are of it). Its terms: ambient, overhead, lamp_*.
+  Vertex,
+  /// Evaluated per pixel in a fragment shader every frame: every term below, true Lambert.
+  Pixel,
+};
+
+/// The lighting model (docs/rendering.md). Every diffuse term multiplies the material colour by a
+/// grey factor, so a surface keeps its hue; a colour brighter than 1 is scaled down as a whole
 /// (hue-preserving clamp) rather than clipped per channel.
 ///
+/// ShadingModel::Vertex (today's model, per vertex on the CPU):
 ///   colour = albedo * (ambient + overhead * (0.5 + 0.5 n.d)
 ///                      + sum_lights lamp_gain * intensity * max(n.l, 0) / (1 + (dist / lamp_radius)^2))
 ///
 /// Surfaces are faceted (one normal per face, as the mesh gives it); everything is evaluated per
 /// vertex, on the CPU when the scene state changes, and interpolated (per-fragment point lights
 /// cost 3x a frame under llvmpipe, and even per-vertex shading in a shader costs 1.4x).
+///
+/// ShadingModel::Pixel (per fragment, in a GLSL 4.00 shader):
+///   colour = albedo * (ambient + overhead * max(n.d, 0) * C(z)
+///                      + sum_lights E_i * S_i * max(n.l_i, 0) + H * max(n.v, 0))
+///            + specular * (overhead C(z) (n.h_d)^k + sum_lights E_i S_i (n.h_i)^k + H (n.v)^k)
+///   C(z) = 1 / (1 + ((ceiling_height - z) / ceiling_radius)^2)   the ceiling's falloff
+///   E_i  = lamp_gain * intensity / (1 + (dist / lamp_radius)^2)  a lamp's
+///   S_i  = 1, or the lamp's shadow-map test when `shadows`        (0 in shadow, 1 lit, PCF between)
+///   H    = headlight * spot(angle off the optical axis) / (1 + (eye distance / headlight_radius)^2)
+///   k = shininess; h = the half vector between the light and the eye; white highlights.
 struct Lighting {
   float ambient = 0.55f;   ///< light on every surface, whatever its facing
   float overhead = 0.45f;  ///< soft (half-Lambert) light from overhead_direction: floors get all
@@ -36,6 +57,21 @@ struct Lighting {
   /// so that walls read as dark outlines from above. Negative: off (the camera's default).
   float raised_height = -1.0f;
   world::Rgb raised_colour{0.30f, 0.30f, 0.30f};
+
+  /// The preset this lighting was made from (lighting_preset(), recorded in datasets).
+  std::string preset = "default";
+  ShadingModel model = ShadingModel::Vertex;
+  // Per-pixel terms (ShadingModel::Pixel only).
+  float ceiling_height = 0.10f;  ///< metres: where the overhead light comes from (the walls' top)
+  float ceiling_radius = 0.10f;  ///< metres below the ceiling at which its light is halved
+  float headlight = 0.0f;        ///< gain of a spot light at the camera along its optical axis (0: none)
+  float headlight_radius = 0.30f;///< metres from the camera at which the headlight is halved
+  float spot_inner_deg = 12.0f;  ///< full headlight inside this angle off the axis
+  float spot_outer_deg = 32.0f;  ///< none outside this angle (smooth between)
+  bool shadows = false;          ///< lamps cast shadows (a depth cube map per lamp)
+  int shadow_map_size = 256;     ///< texels per cube face edge
+  float specular = 0.0f;         ///< white Blinn-Phong highlight gain (0: matte)
+  float shininess = 24.0f;       ///< Blinn-Phong exponent
 
   /// Unshaded material colours (ambient 1, nothing else): what figures use, so that a floor
   /// shows exactly its room colour.

@@ -89,6 +89,17 @@ struct StartPose {
   Eigen::Vector3d pose;         ///< x, y, heading (radians, counter-clockwise from +x)
 };
 
+/// The lighting presets an office may name (`lighting:` in its YAML, docs/formats.md). What each
+/// one means is the renderer's business (render/lighting.hpp); the loader only checks the name.
+inline constexpr const char* kLightingPresets[] = {"default", "flat", "lambert", "headlight", "shadows", "specular", "dim"};
+
+/// The office's choice of lighting: a preset by name and, optionally, the colour seen above the
+/// walls (the preset's own when absent).
+struct LightingChoice {
+  std::string preset = "default";
+  std::optional<Rgb> background;
+};
+
 struct OfficeModel {
   std::string name;
   std::filesystem::path source;            ///< the YAML file
@@ -103,6 +114,7 @@ struct OfficeModel {
   Eigen::AlignedBox3f bounds;              ///< of every part
   Rgb corridor_colour{0.55f, 0.55f, 0.55f};
   std::vector<std::string> corridor_floor_nodes;
+  LightingChoice lighting;                 ///< optional `lighting:` key; default preset when absent
 
   /// True for a node named as a floor (a room's or the corridor's).
   [[nodiscard]] bool is_floor(const std::string& node) const;

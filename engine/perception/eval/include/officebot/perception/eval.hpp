@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "officebot/core/image.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/robot/camera.hpp"
@@ -68,6 +70,10 @@ struct TruthDoor {
   Box box;
   int pixels = 0;
   double visible_fraction = 1, truncation = 0, distance = 0, bearing = 0, viewing_angle = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< the doorway's centre (office frame, m; half the frame's height)
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();   ///< the door's normal, into its room
+  double frame_height = 0;                             ///< metres
+  int id = 0;                                          ///< the annotation's id
 };
 
 struct ImageTruth {
@@ -81,9 +87,16 @@ struct Level {
   std::string name, effects;  ///< effects as parse_effects writes them ("none", "gaussian_sigma=4,...")
 };
 
+/// What lit a dataset's frames (annotations.json "lighting").
+struct DatasetLighting {
+  std::string preset;     ///< render/lighting.hpp's name: default, flat, lambert, headlight, shadows, specular, dim
+  world::Rgb background;  ///< colour above the walls
+};
+
 struct Dataset {
   std::filesystem::path dir;
   std::string office;
+  DatasetLighting lighting;
   CameraModel camera;
   std::vector<Category> categories;
   std::vector<Level> levels;
@@ -93,7 +106,10 @@ struct Dataset {
   [[nodiscard]] const Category* category(int id) const;
 };
 
-/// Reads DIR/annotations.json; throws std::runtime_error naming the file and what is wrong.
+/// Reads DIR/annotations.json (format officebot-frames/2); throws std::runtime_error naming the
+/// file, the entry and the field that is missing or of the wrong type, and what was expected.
+/// Every field the evaluation uses is required (docs/perception-datasets.md lists them); none
+/// is defaulted.
 [[nodiscard]] Dataset load_dataset(const std::filesystem::path& dir);
 /// Reads one image of the dataset as RGB; throws std::runtime_error if it cannot.
 [[nodiscard]] Image load_image(const Dataset& dataset, const ImageTruth& image);
@@ -176,6 +192,21 @@ struct Evaluation {
 /// Runs `detector` on every image of the dataset, then evaluate().
 [[nodiscard]] Evaluation evaluate_dataset(const Dataset& dataset, const Detector& detector, const EvalConfig& config = {},
                                           const std::string& detector_name = "custom");
+
+/// detections.jsonl's text (docs/perception-datasets.md): one JSON object per line, per image in
+/// dataset order: a row per detection ("row": "detection"; outcome tp, fp or optional; the
+/// matched door's truth and the bearing error when it matched), then a row per required door no
+/// detection matched ("row": "missed").
+[[nodiscard]] std::string detections_jsonl(const Dataset& dataset, const std::vector<std::vector<Detection>>& detections,
+                                           const EvalConfig& config = {});
+
+/// The worst frames: images ranked by misses + false positives (then by the largest |bearing
+/// error|), at most `max_frames` with at least one error, drawn at `scale`x with the truth boxes
+/// (green: found, red: missed) and the detections (yellow: true positive, magenta: false
+/// positive; a detection without a box as a line at its bearing) and a caption. Written as PNG
+/// with OpenCV; returns the number of frames drawn (0: no error anywhere, and an image saying so).
+int write_contact_sheet(const Dataset& dataset, const std::vector<std::vector<Detection>>& detections,
+                        const EvalConfig& config, const std::filesystem::path& png, int max_frames = 24, int scale = 2);
 
 /// perception.json's text (docs/perception-datasets.md); undefined ratios are null.
 [[nodiscard]] std::string to_json(const Evaluation& evaluation, const Dataset& dataset);
