@@ -38,6 +38,7 @@
 #include "officebot/perception/doors.hpp"
 #include "officebot/render/bare_frame.hpp"
 #include "officebot/render/camera.hpp"
+#include "officebot/render/lighting.hpp"
 #include "officebot/render/top_down.hpp"
 #include "officebot/sim/delivery.hpp"
 
@@ -427,6 +428,35 @@ void run_bench(const BenchArgs& a) {
     const double us = median_us([&] { camera->capture_into(world.scene(), render::benchmark_view(), in, f); }, batches, 100);
     add({"camera", "camera frame " + std::to_string(in.width) + "x" + std::to_string(in.height) + " (draw + read-back)", us,
          "us", "bare OSMesa clear+draw+read-back, same meshes", bare_gl[k], ""});
+  }
+  // Lighting presets (docs/rendering.md): a 160x120 frame under each, against the bare frame
+  // measured above; then with a door toggled every frame (shadow maps are redrawn only when what
+  // casts shadows changes, so this is the shadows preset's worst case).
+  {
+    const robot::CameraIntrinsics in = sized(loaded.model.camera, 160);
+    const std::string section = "lighting presets (160x120 frame, draw + read-back)";
+    for (const std::string& name : render::lighting_preset_names()) {
+      render::OsmesaCamera lit(loaded.office, render::lighting_preset(name));
+      Image f;
+      for (int i = 0; i < 20; ++i) lit.capture_into(world.scene(), render::benchmark_view(), in, f);
+      const double us = median_us([&] { lit.capture_into(world.scene(), render::benchmark_view(), in, f); }, batches, 100);
+      add({section, "preset " + name, us, "us", "bare OSMesa clear+draw+read-back, same meshes", bare_gl[1], ""});
+    }
+    for (const char* name : {"default", "shadows"}) {
+      render::OsmesaCamera lit(loaded.office, render::lighting_preset(name));
+      world::SceneState scene = world.scene();
+      Image f;
+      std::size_t k = 0;
+      const auto toggled = [&] {
+        if (!scene.door_open.empty()) scene.door_open[0] = (k++ % 2) == 0;
+        lit.capture_into(scene, render::benchmark_view(), in, f);
+      };
+      for (int i = 0; i < 10; ++i) toggled();
+      const double us = median_us(toggled, batches, 40);
+      add({section, std::string("preset ") + name + ", a door opened or closed every frame", us, "us",
+           "bare OSMesa clear+draw+read-back, same meshes", bare_gl[1],
+           std::string(name) == "shadows" ? "shadow maps (4 lamps x 6 faces, 256x256) redrawn every frame" : ""});
+    }
   }
   const perception::DoorDetector detector(loaded.office, loaded.model.camera, loaded.perception_config.detector);
   t0 = Clock::now();

@@ -56,6 +56,13 @@ TEST(Cli, BenchMeasuresEveryPhaseBesideItsBareLimit) {
     ASSERT_TRUE(rows.count(rate)) << rate;
     EXPECT_GT(rows.at(rate).at("value").get<double>(), 0.0) << rate;
   }
+  // Every lighting preset's frame, beside the bare frame of the same run.
+  for (const char* preset : {"default", "flat", "lambert", "headlight", "shadows", "specular", "dim"}) {
+    const auto it = rows.find(std::string("preset ") + preset);
+    ASSERT_NE(it, rows.end()) << preset;
+    EXPECT_NEAR(it->second.at("ratio").get<double>(),
+                it->second.at("value").get<double>() / it->second.at("limit_value").get<double>(), 1e-9) << preset;
+  }
   // Four synthetic networks of 10 to 10,000 behaviours, each measured.
   int networks = 0;
   for (const auto& [what, row] : rows) {

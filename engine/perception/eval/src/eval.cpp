@@ -646,9 +646,9 @@ int write_contact_sheet(const Dataset& dataset, const std::vector<std::vector<De
     const int x0 = (k % kColumns) * w, y0 = (k / kColumns) * (h + kCaption);
     tile.copyTo(sheet(cv::Rect(x0, y0, w, h)));
     char line1[160], line2[160];
-    std::snprintf(line1, sizeof line1, "#%d %s", im.id, im.file.c_str());
-    std::snprintf(line2, sizeof line2, "missed %zu, false %zu, found %zu, worst bearing %.1f deg", m.missed.size(),
-                  m.false_positives.size(), m.matched.size(), scores[static_cast<std::size_t>(k)].worst_bearing * kDeg);
+    std::snprintf(line1, sizeof line1, "#%d %s", im.id, std::filesystem::path(im.file).filename().string().c_str());
+    std::snprintf(line2, sizeof line2, "miss %zu false %zu found %zu  %.1f deg", m.missed.size(), m.false_positives.size(),
+                  m.matched.size(), scores[static_cast<std::size_t>(k)].worst_bearing * kDeg);
     cv::putText(sheet, line1, {x0 + 4, y0 + h + 14}, cv::FONT_HERSHEY_PLAIN, 0.9, cv::Scalar(255, 255, 255), 1);
     cv::putText(sheet, line2, {x0 + 4, y0 + h + 28}, cv::FONT_HERSHEY_PLAIN, 0.9, cv::Scalar(200, 200, 200), 1);
   }
