@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -429,33 +430,72 @@ void run_bench(const BenchArgs& a) {
     add({"camera", "camera frame " + std::to_string(in.width) + "x" + std::to_string(in.height) + " (draw + read-back)", us,
          "us", "bare OSMesa clear+draw+read-back, same meshes", bare_gl[k], ""});
   }
-  // Lighting presets (docs/rendering.md): a 160x120 frame under each, against the bare frame
-  // measured above; then with a door toggled every frame (shadow maps are redrawn only when what
-  // casts shadows changes, so this is the shadows preset's worst case).
+  // Lighting presets (docs/rendering.md): a 160x120 frame under each against a bare frame, and
+  // default/shadows with a door opened or closed every frame (shadow maps are redrawn only when
+  // what casts shadows changes: this is the shadows preset's worst case). Interleaved: each round
+  // times the bare frame and then every case, so that a ratio compares times taken moments apart
+  // (other load on a shared machine moves absolute times); rows give the median thread CPU times
+  // and the median of the per-round ratios.
   {
     const robot::CameraIntrinsics in = sized(loaded.model.camera, 160);
-    const std::string section = "lighting presets (160x120 frame, draw + read-back)";
-    for (const std::string& name : render::lighting_preset_names()) {
-      render::OsmesaCamera lit(loaded.office, render::lighting_preset(name));
-      Image f;
-      for (int i = 0; i < 20; ++i) lit.capture_into(world.scene(), render::benchmark_view(), in, f);
-      const double us = median_us([&] { lit.capture_into(world.scene(), render::benchmark_view(), in, f); }, batches, 100);
-      add({section, "preset " + name, us, "us", "bare OSMesa clear+draw+read-back, same meshes", bare_gl[1], ""});
-    }
-    for (const char* name : {"default", "shadows"}) {
-      render::OsmesaCamera lit(loaded.office, render::lighting_preset(name));
-      world::SceneState scene = world.scene();
-      Image f;
+    const std::string section = "lighting presets (160x120 frame, draw + read-back; thread CPU time, interleaved rounds)";
+    struct Case {
+      std::string what;
+      std::unique_ptr<render::OsmesaCamera> camera;
+      bool toggle = false;
+      world::SceneState scene;
       std::size_t k = 0;
-      const auto toggled = [&] {
-        if (!scene.door_open.empty()) scene.door_open[0] = (k++ % 2) == 0;
-        lit.capture_into(scene, render::benchmark_view(), in, f);
-      };
-      for (int i = 0; i < 10; ++i) toggled();
-      const double us = median_us(toggled, batches, 40);
-      add({section, std::string("preset ") + name + ", a door opened or closed every frame", us, "us",
-           "bare OSMesa clear+draw+read-back, same meshes", bare_gl[1],
-           std::string(name) == "shadows" ? "shadow maps (4 lamps x 6 faces, 256x256) redrawn every frame" : ""});
+      std::vector<double> us, ratio;
+    };
+    std::vector<Case> cases;
+    for (const std::string& name : render::lighting_preset_names())
+      cases.push_back({"preset " + name, std::make_unique<render::OsmesaCamera>(loaded.office, render::lighting_preset(name)),
+                       false, world.scene(), 0, {}, {}});
+    for (const char* name : {"default", "shadows"})
+      cases.push_back({std::string("preset ") + name + ", a door opened or closed every frame",
+                       std::make_unique<render::OsmesaCamera>(loaded.office, render::lighting_preset(name)), true,
+                       world.scene(), 0, {}, {}});
+    render::BareFrame bare(loaded.office, in, render::benchmark_view());
+    Image f;
+    const auto draw = [&](Case& c) {
+      if (c.toggle && !c.scene.door_open.empty()) c.scene.door_open[0] = (c.k++ % 2) == 0;
+      c.camera->capture_into(c.scene, render::benchmark_view(), in, f);
+    };
+    for (auto& c : cases)
+      for (int i = 0; i < 10; ++i) draw(c);  // shader variants compile on first use
+    for (int i = 0; i < 20; ++i) bare.frame();
+    const int rounds = a.quick ? 5 : 15, per = 20;
+    std::vector<double> bare_us;
+    // Thread CPU time: llvmpipe rasterises in this thread (LP_NUM_THREADS=0), so it holds all of
+    // a frame's work and, unlike wall time, does not grow with other processes' load.
+    const auto cpu_s = [] {
+      timespec ts{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+      return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    };
+    const auto time_us = [&](const std::function<void()>& fn) {
+      const double t = cpu_s();
+      for (int i = 0; i < per; ++i) fn();
+      return (cpu_s() - t) * 1e6 / per;
+    };
+    for (int r = 0; r < rounds; ++r) {
+      const double b = time_us([&] { bare.frame(); });
+      bare_us.push_back(b);
+      for (auto& c : cases) {
+        const double us = time_us([&] { draw(c); });
+        c.us.push_back(us);
+        c.ratio.push_back(us / b);
+      }
+    }
+    const auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    const double bare_median = median(bare_us);
+    for (auto& c : cases) {
+      std::string note = "median per-round ratio " + number(median(c.ratio));
+      if (c.toggle && c.what.find("shadows") != std::string::npos) note += "; shadow maps (a cube per lamp, 256x256) redrawn every frame";
+      add({section, c.what, median(c.us), "us", "bare OSMesa frame, same meshes, same rounds", bare_median, note});
     }
   }
   const perception::DoorDetector detector(loaded.office, loaded.model.camera, loaded.perception_config.detector);

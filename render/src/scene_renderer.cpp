@@ -81,15 +81,15 @@ void main() {
 
 constexpr int kMaxPixelLamps = 32;
 
-// Compiled with "#define SHADOWS" for shadow-mapped lamps (the sampler exists only then).
+// Compiled with "#define SHADOWS" for shadow-mapped lamps (the sampler exists only then) and
+// "#define LAMP_COUNT n", the office's number of lights.
 constexpr const char* kPixelFragmentShader = R"(
 in vec3 v_position;
 in vec3 v_normal;
 in vec4 v_albedo;
 uniform float u_ambient, u_overhead, u_ceiling_height, u_ceiling_radius;
 uniform vec3 u_overhead_direction;
-uniform int u_lamp_count;
-uniform vec4 u_lamps[32];  // position, lamp_gain * intensity (0 while off)
+uniform vec4 u_lamps[LAMP_COUNT > 0 ? LAMP_COUNT : 1];  // position, lamp_gain * intensity (0 while off)
 uniform float u_lamp_radius;
 uniform vec4 u_eye;        // w = 1: the eye's position; w = 0: no eye (orthographic), xyz towards the viewer
 uniform vec3 u_forward;    // the optical axis
@@ -114,9 +114,10 @@ void main() {
   float ceiling = u_overhead / (1.0 + below * below);
   float nd = max(dot(n, u_overhead_direction), 0.0);
   diffuse += ceiling * nd;
-  highlight += ceiling * float(nd > 0.0) * pow(max(dot(n, normalize(u_overhead_direction + view)), 0.0), u_shininess);
+  bool shiny = u_specular > 0.0;  // uniform: highlights cost nothing in the matte presets
+  if (shiny) highlight += ceiling * float(nd > 0.0) * pow(max(dot(n, normalize(u_overhead_direction + view)), 0.0), u_shininess);
   float inv_r2 = 1.0 / (u_lamp_radius * u_lamp_radius);
-  for (int i = 0; i < u_lamp_count; ++i) {
+  for (int i = 0; i < LAMP_COUNT; ++i) {  // a constant: the loop unrolls
     vec3 d = u_lamps[i].xyz - v_position;
     float d2 = max(dot(d, d), 1e-8);
     vec3 l = d * inversesqrt(d2);
@@ -128,7 +129,7 @@ void main() {
     e *= texture(u_shadow_map, vec4(q, float(i)), length(q) / u_shadow_far - 0.0005);
 #endif
     diffuse += e * nl;
-    highlight += e * float(nl > 0.0) * pow(max(dot(n, normalize(l + view)), 0.0), u_shininess);
+    if (shiny) highlight += e * float(nl > 0.0) * pow(max(dot(n, normalize(l + view)), 0.0), u_shininess);
   }
   if (u_headlight > 0.0 && u_eye.w > 0.5) {
     vec3 d = u_eye.xyz - v_position;
@@ -138,7 +139,7 @@ void main() {
     float e = u_headlight * spot / (1.0 + d2 / (u_headlight_radius * u_headlight_radius));
     float nl = max(dot(n, l), 0.0);
     diffuse += e * nl;
-    highlight += e * float(nl > 0.0) * pow(nl, u_shininess);
+    if (shiny) highlight += e * float(nl > 0.0) * pow(nl, u_shininess);
   }
   vec3 c = v_albedo.rgb * diffuse + vec3(u_specular * highlight);
   float peak = max(max(c.r, c.g), max(c.b, 1.0));
@@ -330,7 +331,7 @@ struct SceneRenderer::Impl {
   Program pixel_program;
   bool pixel_program_shadows = false;
   struct {
-    GLint view_projection, ambient, overhead, ceiling_height, ceiling_radius, overhead_direction, lamp_count, lamps,
+    GLint view_projection, ambient, overhead, ceiling_height, ceiling_radius, overhead_direction, lamps,
         lamp_radius, eye, forward, headlight, headlight_radius, spot_inner, spot_outer, specular, shininess, shadow_map,
         shadow_far, shadow_texel;
   } pu{};
@@ -536,14 +537,14 @@ struct SceneRenderer::Impl {
     }
     if (!pixel_program || pixel_program_shadows != lighting.shadows) {
       const std::string source = std::string("#version 400 core\n") + (lighting.shadows ? "#define SHADOWS 1\n" : "") +
-                                 kPixelFragmentShader;
+                                 "#define LAMP_COUNT " + std::to_string(lights.size()) + "\n" + kPixelFragmentShader;
       pixel_program = build_program(lighting.shadows ? "scene per pixel, shadows" : "scene per pixel", kPixelVertexShader,
                                     source.c_str());
       pixel_program_shadows = lighting.shadows;
       const GLuint id = pixel_program.id();
       const auto at = [id](const char* name) { return glGetUniformLocation(id, name); };
       pu = {at("u_view_projection"), at("u_ambient"), at("u_overhead"), at("u_ceiling_height"), at("u_ceiling_radius"),
-            at("u_overhead_direction"), at("u_lamp_count"), at("u_lamps"), at("u_lamp_radius"), at("u_eye"),
+            at("u_overhead_direction"), at("u_lamps"), at("u_lamp_radius"), at("u_eye"),
             at("u_forward"), at("u_headlight"), at("u_headlight_radius"), at("u_spot_inner"), at("u_spot_outer"),
             at("u_specular"), at("u_shininess"), at("u_shadow_map"), at("u_shadow_far"), at("u_shadow_texel")};
     }
@@ -661,7 +662,6 @@ struct SceneRenderer::Impl {
       for (int k = 0; k < 3; ++k) lamps[4 * i + static_cast<std::size_t>(k)] = lights[i][k];
       lamps[4 * i + 3] = drawn.light_on[i] ? l.lamp_gain * lights[i].w() : 0.0f;
     }
-    glUniform1i(pu.lamp_count, static_cast<GLint>(lights.size()));
     glUniform4fv(pu.lamps, static_cast<GLsizei>(lights.size()), lamps.data());
     glUniform1f(pu.lamp_radius, std::max(l.lamp_radius, 1e-4f));
     constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
