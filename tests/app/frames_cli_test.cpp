@@ -2,6 +2,8 @@
 // run as a user would.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <cstdio>
 #include <map>
 #include <sys/wait.h>
@@ -67,6 +69,10 @@ TEST(FramesCli, BadArgumentsExitTwoAndWriteNothing) {
   EXPECT_EQ(officebot("frames --effects low:gausian_sigma=2 --out " + (dir / "x").string(), &out), 2);
   EXPECT_NE(out.find("unknown key 'gausian_sigma'"), std::string::npos) << out;
   EXPECT_EQ(officebot("frames --poses trajectory:" + (dir / "none.csv").string() + " --out " + (dir / "x").string(), &out), 2);
+  EXPECT_EQ(officebot("frames --lighting sunny --out " + (dir / "x").string(), &out), 2);
+  EXPECT_NE(out.find("--lighting: unknown lighting preset 'sunny' (expected one of default, flat"), std::string::npos) << out;
+  EXPECT_EQ(officebot("frames --background 2,0,0 --out " + (dir / "x").string(), &out), 2);
+  EXPECT_NE(out.find("channels in [0, 1]"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "x"));
   EXPECT_EQ(officebot("perceive " + dir.string(), &out), 1);
   EXPECT_NE(out.find("annotations.json: cannot read"), std::string::npos) << out;
@@ -114,6 +120,14 @@ TEST(FramesCli, PerceiveWritesPerceptionJsonThatAddsUp) {
   for (const char* f : {"figures/pr_by_distance.png", "figures/error_vs_noise.png", "figures/recall_by_viewing_angle.png"})
     EXPECT_GT(render::read_png(dir / f).width, 800) << f;
   EXPECT_NE(test::read_file(dir / "perception.md").find("Closed-door detection rate"), std::string::npos);
+  // detections.jsonl: a "missed" row per false negative of perception.json, all levels together.
+  long fn = 0, missed_rows = 0;
+  for (const auto& level : result.at("levels"))
+    for (const auto& c : level.at("categories")) fn += c.at("fn").get<long>();
+  std::istringstream rows(test::read_file(dir / "detections.jsonl"));
+  for (std::string line; std::getline(rows, line);) missed_rows += nlohmann::json::parse(line).at("row") == "missed";
+  EXPECT_EQ(missed_rows, fn);
+  EXPECT_GT(render::read_png(dir / "figures/worst_frames.png").width, 0);
 }
 
 }  // namespace
