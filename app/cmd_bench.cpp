@@ -29,6 +29,7 @@
 
 #include "cli_common.hpp"
 #include "episode_setup.hpp"
+#include "episode_video.hpp"
 #include "lab_setup.hpp"
 #include "officebot/behaviour/loader.hpp"
 #include "officebot/core/rng.hpp"
@@ -88,6 +89,12 @@ double median_us(const std::function<void()>& f, int batches, int per_batch) {
   return t[t.size() / 2];
 }
 
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 robot::CameraIntrinsics sized(robot::CameraIntrinsics c, int width) {
   c.width = width;
   c.height = width * 3 / 4;
@@ -134,6 +141,61 @@ EpisodeFigures run_episode(Loaded& l, int width, int every, long max_steps) {
 // A bare Bullet world: the office's triangles as one static mesh, a ground plane, the robot as a
 // dynamic cylinder and the office's objects; one 32 ms step (one sub-step) and 16 ray tests of
 // the sensors' lengths from the robot. In decimetres, like engine/world.
+// --- the video's encode cost ----------------------------------------------------------------------
+
+struct FilmedFigures {
+  double cpu = 0, wall = 0;  // seconds: process CPU time (all threads: x264 encodes on its own) and wall
+  long frames = 0;
+  std::uintmax_t bytes = 0;
+  std::string codec;         // fourcc written ("" not filmed)
+};
+
+// The delivery 2 -> 1 from the corridor (seed 1, camera every 4th step) for `steps` steps, filmed
+// every 4th step into `file` with the first codec not in `forbid`, or not filmed when `file` is
+// empty. Timed from before the video opens to after it is finished.
+FilmedFigures run_filmed(Loaded& l, long steps, const fs::path& file, const std::vector<std::string>& forbid) {
+  world::World world(l.office);
+  robot::Robot robot(l.model, world, parse_pose("corridor", l.office));
+  perception::Perceiver perceiver(l.modules.vocabulary(), l.model, l.perception_config);
+  const perception::DoorDetector detector(l.office, l.model.camera, l.perception_config.detector);
+  render::OsmesaCamera camera(l.office);
+  behaviour::ModuleSet modules = l.modules;
+  sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(2, 1);
+  sim::DeliveryConfig config;
+  config.max_steps = steps;
+  config.seed = 1;
+  config.camera_every = 4;
+  FilmedFigures f;
+  const double cpu0 = process_cpu_seconds();
+  const auto t0 = Clock::now();
+  std::optional<EpisodeVideo> video;
+  std::vector<sim::DeliveryObserver*> observers;
+  if (!file.empty()) {
+    VideoOptions o;
+    o.every = 4;
+    o.forbid = forbid;
+    o.quiet = true;
+    video.emplace(world, l.model, file, o);
+    observers.push_back(&*video);
+  }
+  (void)sim::run_delivery({world, robot, camera, detector, perceiver, modules, *l.primitives, goals}, {2, 1}, config,
+                          observers);
+  if (video) {
+    video->finish();
+    f.frames = video->frames();
+    f.codec = video->codec().fourcc;
+    f.bytes = fs::file_size(file);
+  }
+  f.cpu = process_cpu_seconds() - cpu0;
+  f.wall = seconds_since(t0);
+  return f;
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
 class BareBullet {
  public:
   explicit BareBullet(const world::OfficeModel& office)
@@ -556,6 +618,41 @@ void run_bench(const BenchArgs& a) {
                              (every == 1 ? " every step" : " every " + std::to_string(every) + "th step");
     add({"throughput (one core)", what, static_cast<double>(e.steps) / e.wall, "steps/s", "", 0,
          number(static_cast<double>(e.steps) * 0.032 / e.wall) + "x real time"});
+  }
+
+  // The video (docs/performance.md, "The video"): the same delivery unfilmed, filmed with H.264
+  // and filmed with mp4v (H.264 forbidden), in interleaved rounds; a video's cost per frame is its
+  // run's process CPU time less the unfilmed run's, over its frames (composing the frame is in both).
+  {
+    const long steps = a.quick ? 200 : 400;
+    const int rounds = a.quick ? 1 : 3;
+    const fs::path dir = fs::temp_directory_path() / ("officebot-bench-video-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::vector<double> h264_us, mp4v_us, ratios, h264_wall_us, mp4v_wall_us;
+    FilmedFigures h264, mp4v;
+    for (int r = 0; r < rounds; ++r) {
+      const FilmedFigures bare = run_filmed(loaded, steps, {}, {});
+      h264 = run_filmed(loaded, steps, dir / "h264.mp4", {});
+      mp4v = run_filmed(loaded, steps, dir / "mp4v.mp4", {"avc1"});
+      const double frames = static_cast<double>(h264.frames);
+      h264_us.push_back((h264.cpu - bare.cpu) / frames * 1e6);
+      mp4v_us.push_back((mp4v.cpu - bare.cpu) / frames * 1e6);
+      h264_wall_us.push_back((h264.wall - bare.wall) / frames * 1e6);
+      mp4v_wall_us.push_back((mp4v.wall - bare.wall) / frames * 1e6);
+      ratios.push_back(mp4v_us.back() > 0 ? h264_us.back() / mp4v_us.back() : 0);
+    }
+    const std::string section = "video (delivery 2 -> 1, " + std::to_string(steps) + " steps, " +
+                                std::to_string(h264.frames) + " frames of 992x528; process CPU time, " +
+                                std::to_string(rounds) + " interleaved round(s))";
+    const std::string used = h264.codec == "avc1" ? "" : "H.264 did not open: written with '" + h264.codec + "'";
+    add({section, "H.264 ('avc1') per frame (compose + encode)", median_of(h264_us), "us", "mp4v, same rounds", median_of(mp4v_us),
+         used.empty() ? "median per-round ratio " + number(median_of(ratios)) + "x" : used});
+    add({section, "MPEG-4 Part 2 ('mp4v') per frame (compose + encode)", median_of(mp4v_us), "us", "", 0, ""});
+    add({section, "H.264 per frame, wall time", median_of(h264_wall_us), "us", "mp4v, wall", median_of(mp4v_wall_us), ""});
+    add({section, "H.264 file size", static_cast<double>(h264.bytes) / 1024.0, "KB", "mp4v file",
+         static_cast<double>(mp4v.bytes) / 1024.0, ""});
+    std::error_code ec;
+    fs::remove_all(dir, ec);
   }
 
   // The top-down figure.

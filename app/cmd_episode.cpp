@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -83,6 +84,19 @@ std::optional<EpisodeVideo> open_video(const EpisodeArgs& a, const world::World&
   return video;
 } catch (const VideoError& e) {
   throw CLI::ValidationError("--video", e.what());
+} catch (const std::invalid_argument& e) {  // a bad OFFICEBOT_VIDEO_FORBID
+  throw CLI::ValidationError("--video", e.what());
+}
+
+// summary.json's "video": the file, the codec it was written with (H.264 unless it fell back),
+// and the fallback's warning ("" none).
+nlohmann::ordered_json video_summary(const EpisodeArgs& a, const EpisodeVideo& v) {
+  return {{"file", a.video},
+          {"codec", v.codec().fourcc},
+          {"codec_description", v.codec().description},
+          {"plays_in_browsers", v.codec().plays_in_browsers},
+          {"frames", v.frames()},
+          {"fallback_warning", v.fallback_warning()}};
 }
 
 // What both forms of the command load and check before the output folder is touched
@@ -211,12 +225,13 @@ void run_episode_command(const EpisodeArgs& a) {
   summary["path_length_m"] = result.path_length;
   summary["oracle"] = oracle_summary(yardstick, oracle.config(), result);
   summary["final_pose"] = {result.final_pose.x, result.final_pose.y, result.final_pose.theta};
+  if (video) summary["video"] = video_summary(a, *video);
   write_atomically(out / "summary.json", summary.dump(2) + "\n");
   std::printf("delivery %s: %s in %ld steps (%.1f s simulated, %.2f m); wrote %s/{trace.csv,trajectory.png,summary.json}\n",
               task.c_str(), result.success ? "success" : "failure", result.steps, world.time(), result.path_length,
               out.string().c_str());
   std::printf("%s\n", result.outcome.c_str());
-  if (video) std::printf("video: %s (%ld frames)\n", a.video.c_str(), video->frames());
+  if (video) std::printf("video: %s (%ld frames, %s)\n", a.video.c_str(), video->frames(), video->codec().description.c_str());
 }
 
 // officebot episode --tasks FILE: every task of a task file in one episode, sequenced by the
@@ -301,11 +316,12 @@ void run_tasks_command(const EpisodeArgs& a) {
   summary["module_sequence"] = seq;
   summary["simulated_time_s"] = world.time();
   summary["path_length_m"] = result.episode.path_length;
+  if (video) summary["video"] = video_summary(a, *video);
   write_atomically(out / "summary.json", summary.dump(2) + "\n");
   std::printf("%s (%s): %s in %ld steps; wrote %s/{trace.csv,planner.log,trajectory.png,summary.json}\n", tasks.name.c_str(),
               settings.adjustment ? "adjustment on" : "adjustment off", result.episode.outcome.c_str(), result.episode.steps,
               out.string().c_str());
-  if (video) std::printf("video: %s (%ld frames)\n", a.video.c_str(), video->frames());
+  if (video) std::printf("video: %s (%ld frames, %s)\n", a.video.c_str(), video->frames(), video->codec().description.c_str());
 }
 
 }  // namespace
@@ -353,7 +369,8 @@ void add_episode_command(CLI::App& app) {
   auto* video = cmd->add_option("--video", args->video,
                   "Also write a video of the run: the camera frame (x3) beside the office from above with the path and the "
                   "robot, and the step, sub-goal, module, behaviour, arbitration reason and events under them. The "
-                  "extension picks the codec (" + formats + "); missing folders are made");
+                  "extension picks the container and codec (" + formats + "; a fallback is said on stderr and in summary.json; "
+                  "OFFICEBOT_VIDEO_FORBID=avc1 asks for mp4v); missing folders are made");
   cmd->add_option("--video-every", args->video_every, "With --video: a frame at every K-th step (and at the last step)")
       ->check(CLI::Range(1, 100000))
       ->needs(video)

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <fstream>
 #include <system_error>
@@ -109,13 +110,41 @@ const world::Rgb& subgoal_colour(std::size_t index) { return kSubgoalColours[ind
 // --- formats and paths ------------------------------------------------------------------------
 
 const std::vector<VideoFormat>& video_formats() {
-  // Both are FFmpeg's own encoders and open with Debian 12's OpenCV 4.6 + FFmpeg 5.1, headless.
-  // H.264 ('avc1', through libx264) opens too, but costs about 6x as much a frame (docs/episode.md).
+  // All open with Debian 12's OpenCV 4.6 + FFmpeg 5.1, headless: H.264 through libx264 (which
+  // libavcodec59 links), MPEG-4 Part 2 and Motion JPEG through FFmpeg's own encoders. H.264 costs
+  // several times as much a frame as mp4v (officebot bench, [video]; docs/performance.md).
   static const std::vector<VideoFormat> formats{
-      {".mp4", "mp4v", "MPEG-4 Part 2 ('mp4v') in MP4"},
-      {".avi", "MJPG", "Motion JPEG ('MJPG') in AVI"},
+      {".mp4",
+       {{"avc1", "H.264 ('avc1')", true}, {"mp4v", "MPEG-4 Part 2 ('mp4v')", false}},
+       "H.264 ('avc1') in MP4, else MPEG-4 Part 2 ('mp4v')"},
+      {".avi", {{"MJPG", "Motion JPEG ('MJPG')", false}}, "Motion JPEG ('MJPG') in AVI"},
   };
   return formats;
+}
+
+std::vector<std::string> forbidden_video_codecs_from_environment() {
+  const char* env = std::getenv("OFFICEBOT_VIDEO_FORBID");
+  std::vector<std::string> out;
+  if (env == nullptr) return out;
+  std::string known;
+  for (const auto& f : video_formats()) {
+    for (const auto& c : f.codecs) known += (known.empty() ? "" : ", ") + c.fourcc;
+  }
+  const std::string text = env;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string name = text.substr(at, comma - at);
+    at = comma + 1;
+    if (name.empty()) continue;
+    bool found = false;
+    for (const auto& f : video_formats()) {
+      for (const auto& c : f.codecs) found = found || c.fourcc == name;
+    }
+    if (!found) throw std::invalid_argument("OFFICEBOT_VIDEO_FORBID: unknown codec '" + name + "'; expected some of " + known);
+    out.push_back(name);
+  }
+  return out;
 }
 
 const VideoFormat* video_format_of(const fs::path& file) {
@@ -153,6 +182,8 @@ struct EpisodeVideo::Impl {
   const world::World& world;
   VideoOptions options;
   const VideoFormat* format = nullptr;
+  const VideoCodec* codec = nullptr;
+  std::string fallback_warning;
   double robot_radius;
   render::TopDownFigure figure;
   VideoLayout layout;
@@ -253,13 +284,33 @@ struct EpisodeVideo::Impl {
     if (!std::ofstream(temporary, std::ios::binary | std::ios::trunc)) {
       throw VideoError("cannot write video " + file.string() + ": cannot create a file in " + dir.string());
     }
-    const auto& c = format->fourcc;
-    const bool opened = writer.open(temporary.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]),
-                                    options.fps, cv::Size(layout.width, layout.height), true);
-    if (!opened || !writer.isOpened()) {
-      throw VideoError("cannot write video " + file.string() + ": OpenCV's FFmpeg writer did not open for " +
-                       format->description + ", " + std::to_string(layout.width) + " x " + std::to_string(layout.height) +
+    // The format's codecs in order; the first not forbidden whose writer opens is used. What was
+    // passed over is said once on stderr (and kept: fallback_warning()).
+    std::string passed_over;
+    for (const auto& c : format->codecs) {
+      const auto& f = c.fourcc;
+      if (std::find(options.forbid.begin(), options.forbid.end(), f) != options.forbid.end()) {
+        passed_over += (passed_over.empty() ? "" : "; ") + c.description + " is forbidden";
+        continue;
+      }
+      if (writer.open(temporary.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), options.fps,
+                      cv::Size(layout.width, layout.height), true) &&
+          writer.isOpened()) {
+        codec = &c;
+        break;
+      }
+      writer.release();
+      passed_over += (passed_over.empty() ? "" : "; ") + c.description + " did not open in OpenCV's FFmpeg writer";
+    }
+    if (codec == nullptr) {
+      throw VideoError("cannot write video " + file.string() + ": no codec of " + format->description + " could be used (" +
+                       passed_over + "), " + std::to_string(layout.width) + " x " + std::to_string(layout.height) +
                        " at " + std::to_string(options.fps) + " fps (see cv::getBuildInformation(): Video I/O)");
+    }
+    if (!passed_over.empty()) {
+      fallback_warning = "warning: video " + file.string() + ": " + passed_over + "; writing " + codec->description +
+                         (codec->plays_in_browsers ? "" : ", which browsers do not play");
+      if (!options.quiet) std::fprintf(stderr, "%s\n", fallback_warning.c_str());
     }
   }
 
@@ -384,6 +435,8 @@ void EpisodeVideo::finish() { impl_->finish(); }
 long EpisodeVideo::frames() const noexcept { return impl_->frames; }
 const VideoLayout& EpisodeVideo::layout() const noexcept { return impl_->layout; }
 const VideoFormat& EpisodeVideo::format() const noexcept { return *impl_->format; }
+const VideoCodec& EpisodeVideo::codec() const noexcept { return *impl_->codec; }
+const std::string& EpisodeVideo::fallback_warning() const noexcept { return impl_->fallback_warning; }
 int EpisodeVideo::background_renders() const noexcept { return impl_->background_renders; }
 
 }  // namespace officebot::app

@@ -16,6 +16,7 @@
 #include "lab_setup.hpp"
 #include "officebot/core/error.hpp"
 #include "officebot/lab/cluster.hpp"
+#include "officebot/lab/report.hpp"
 #include "officebot/lab/runner.hpp"
 #include "officebot/lab/spec.hpp"
 #include "officebot/perception/doors.hpp"
@@ -39,6 +40,15 @@ std::vector<cv::Mat> decode(const fs::path& file) {
   cv::Mat f;
   while (in.read(f)) frames.push_back(f.clone());
   return frames;
+}
+
+// The codec FFmpeg reads back (CAP_PROP_FOURCC) as four characters.
+std::string fourcc_of(const fs::path& file) {
+  cv::VideoCapture in(file.string(), cv::CAP_FFMPEG);
+  const auto v = static_cast<unsigned>(in.get(cv::CAP_PROP_FOURCC));
+  std::string s;
+  for (int i = 0; i < 4; ++i) s += static_cast<char>((v >> (8 * i)) & 0xff);
+  return s;
 }
 
 // Mean absolute difference (levels, over all channels) between a camera frame and the camera
@@ -116,8 +126,14 @@ TEST(EpisodeVideo, EachFrameShowsTheCameraFrameOfItsStepTheTextAndTheRobotAtItsP
   EXPECT_EQ(seen.steps[27], 196);
   EXPECT_EQ(seen.steps.back(), 200);
   EXPECT_EQ(video.background_renders(), 1);  // nothing in the office changed
-  EXPECT_EQ(video.format().fourcc, "mp4v");
+  // H.264: libavcodec59 (Debian 12) links libx264, so the preferred codec opens, with no warning.
+  EXPECT_EQ(video.codec().fourcc, "avc1");
+  EXPECT_TRUE(video.codec().plays_in_browsers);
+  EXPECT_EQ(video.fallback_warning(), "");
   EXPECT_TRUE(fs::is_regular_file(dir / "run.mp4"));
+  // ... and the file is H.264, read back by FFmpeg and by its MP4 sample entry.
+  EXPECT_EQ(fourcc_of(dir / "run.mp4"), "avc1");
+  EXPECT_EQ(lab::mp4_sample_entry(dir / "run.mp4"), "avc1");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temporary left
 
   // The layout: 160 x 120 x 3 = 480 x 360 beside the 478 x 366 top-down panel (280 px/m,
@@ -208,10 +224,53 @@ TEST(EpisodeVideo, AVideoNotFinishedLeavesNoFileAndNoFolderItMade) {
   world::World world(office);
   {
     EpisodeVideo video(world, model, dir / "a/b/run.avi");
-    EXPECT_EQ(video.format().fourcc, "MJPG");
+    EXPECT_EQ(video.codec().fourcc, "MJPG");
     EXPECT_TRUE(fs::is_directory(dir / "a/b"));
   }
   EXPECT_FALSE(fs::exists(dir / "a"));
+}
+
+// H.264 forbidden (as where libavcodec lacks libx264): the .mp4 falls back to mp4v, says so on
+// stderr and in fallback_warning(), and the file read back is MPEG-4 Part 2.
+TEST(EpisodeVideo, WithoutH264AnMp4FallsBackToMp4vWithAWarning) {
+  const auto dir = test::scratch("video_fallback");
+  const world::OfficeModel office = world::load_office(test::asset("office/office.yaml"));
+  const robot::RobotModel model = robot::load_robot(test::asset("robots/khepera2.yaml"));
+  world::World world(office);
+  VideoOptions o;
+  o.every = 1;
+  o.forbid = {"avc1"};
+  o.quiet = true;
+  EpisodeVideo video(world, model, dir / "old.mp4", o);
+  EXPECT_EQ(video.codec().fourcc, "mp4v");
+  EXPECT_FALSE(video.codec().plays_in_browsers);
+  EXPECT_EQ(video.fallback_warning(), "warning: video " + (dir / "old.mp4").string() +
+                                          ": H.264 ('avc1') is forbidden; writing MPEG-4 Part 2 ('mp4v'), which browsers "
+                                          "do not play");
+  sim::DeliveryRecord r;
+  r.pose = {0.10, 0.60, 0.0};
+  for (long step = 1; step <= 3; ++step) {
+    r.step = step;
+    r.last = step == 3;
+    video.on_step(r);
+  }
+  video.finish();
+  EXPECT_EQ(decode(dir / "old.mp4").size(), 3u);
+  EXPECT_EQ(fourcc_of(dir / "old.mp4"), "mp4v");
+  EXPECT_EQ(lab::mp4_sample_entry(dir / "old.mp4"), "mp4v");
+
+  // Both of .mp4's codecs forbidden: nothing can be written, and nothing is left behind.
+  o.forbid = {"avc1", "mp4v"};
+  try {
+    EpisodeVideo none(world, model, dir / "none/x.mp4", o);
+    ADD_FAILURE() << "opened with every codec forbidden";
+  } catch (const VideoError& e) {
+    EXPECT_NE(std::string(e.what()).find("no codec of H.264 ('avc1') in MP4, else MPEG-4 Part 2 ('mp4v') could be used "
+                                         "(H.264 ('avc1') is forbidden; MPEG-4 Part 2 ('mp4v') is forbidden)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "none"));
 }
 
 TEST(EpisodeVideo, PathsAreCheckedBeforeAnythingIsWritten) {
@@ -235,13 +294,44 @@ TEST(EpisodeVideoCli, ADeliveryOf200StepsGives50FramesOfTheLayoutsSize) {
   const Outcome r = officebot("episode --from 2 --to 1 --max-steps 200 --out " + (dir / "out").string() + " --video " +
                               (dir / "v/run.mp4").string());
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("(50 frames)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(50 frames, H.264 ('avc1'))"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  const json summary = json::parse(test::read_file(dir / "out/summary.json"));
+  EXPECT_EQ(summary.at("video").at("codec"), "avc1");
+  EXPECT_EQ(summary.at("video").at("frames"), 50);
+  EXPECT_EQ(summary.at("video").at("fallback_warning"), "");
   const std::vector<cv::Mat> frames = decode(dir / "v/run.mp4");
   ASSERT_EQ(frames.size(), 50u);  // steps 4, 8, ..., 200
   EXPECT_EQ(frames[0].cols, 992);
   EXPECT_EQ(frames[0].rows, 528);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir / "v"), fs::directory_iterator()), 1);
   EXPECT_TRUE(fs::is_regular_file(dir / "out/trace.csv"));
+}
+
+// OFFICEBOT_VIDEO_FORBID=avc1: today's mp4v, the warning on stderr and the codec in summary.json;
+// an unknown codec there is bad input (exit 2, nothing written).
+TEST(EpisodeVideoCli, ForbiddingH264WritesMp4vAndSaysSo) {
+  const auto dir = test::scratch("video_cli_forbid");
+  const std::string bin = std::string(OFFICEBOT_BIN) + " episode --from 2 --to 1 --max-steps 40 --quiet --out ";
+  Outcome r = test::shell("OFFICEBOT_VIDEO_FORBID=avc1 " + bin + (dir / "out").string() + " --video " + (dir / "v.mp4").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: video " + (dir / "v.mp4").string() +
+                          ": H.264 ('avc1') is forbidden; writing MPEG-4 Part 2 ('mp4v'), which browsers do not play"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("(10 frames, MPEG-4 Part 2 ('mp4v'))"), std::string::npos) << r.output;
+  EXPECT_EQ(fourcc_of(dir / "v.mp4"), "mp4v");
+  const json summary = json::parse(test::read_file(dir / "out/summary.json"));
+  EXPECT_EQ(summary.at("video").at("codec"), "mp4v");
+  EXPECT_EQ(summary.at("video").at("plays_in_browsers"), false);
+  EXPECT_NE(summary.at("video").at("fallback_warning").get<std::string>().find("H.264 ('avc1') is forbidden"), std::string::npos);
+
+  r = test::shell("OFFICEBOT_VIDEO_FORBID=h265 " + bin + (dir / "out2").string() + " --video " + (dir / "w.mp4").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("OFFICEBOT_VIDEO_FORBID: unknown codec 'h265'; expected some of avc1, mp4v, MJPG"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out2"));
+  EXPECT_FALSE(fs::exists(dir / "w.mp4"));
 }
 
 TEST(EpisodeVideoCli, APlannerEpisodeIsFilmedEveryKthStep) {
@@ -268,7 +358,7 @@ TEST(EpisodeVideoCli, ABadVideoPathExitsTwoAndWritesNothing) {
       << r.output;
   r = officebot(base + (dir / "run.mkv").string());
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown extension '.mkv'; expected .mp4 (MPEG-4 Part 2 ('mp4v') in MP4), .avi"), std::string::npos)
+  EXPECT_NE(r.output.find("unknown extension '.mkv'; expected .mp4 (H.264 ('avc1') in MP4, else MPEG-4 Part 2 ('mp4v')), .avi"), std::string::npos)
       << r.output;
   r = officebot("episode --from 2 --to 1 --video-every 0 --video " + (dir / "run.mp4").string());
   EXPECT_EQ(r.code, 2) << r.output;
@@ -327,7 +417,39 @@ TEST(EpisodeVideoLab, VideoTrueWritesVideoMp4AsAnArtefactOfBothKinds) {
     if (!frames.empty()) {
       EXPECT_EQ(frames[0].cols, 992) << kind;
     }
+    EXPECT_EQ(lab::mp4_sample_entry(run_dir / "video.mp4"), "avc1") << kind;
+    // The report embeds it: an HTML5 <video> with a src relative to the results folder, and a link in report.md.
+    const std::string src = "runs/" + t.at("run").get<std::string>() + "/video.mp4";
+    const std::string html = test::read_file(dir / kind / "out/report.html");
+    EXPECT_NE(html.find("<h3>Videos</h3>"), std::string::npos) << kind;
+    EXPECT_NE(html.find("<video controls preload=\"metadata\" src=\"" + src + "\"></video>"), std::string::npos) << kind;
+    const std::string md = test::read_file(dir / kind / "out/report.md");
+    EXPECT_NE(md.find("- " + t.at("variant").get<std::string>() + ", trial 0 (seed " + std::to_string(t.at("seed").get<std::uint64_t>()) + "): [" + src + "](" +
+                      src + ") (H.264)"),
+              std::string::npos)
+        << md;
   }
+}
+
+// A video that browsers do not play (mp4v, H.264 forbidden) is linked, not embedded, and the
+// report says why; `officebot report` finds it again from the file's bytes.
+TEST(EpisodeVideoLab, TheReportLinksAnMp4vVideoAndSaysBrowsersDoNotPlayIt) {
+  const auto dir = test::scratch("video_lab_mp4v");
+  const fs::path file = experiment(dir, "delivery", "  from: 2\n  to: 1\n  max_steps: 40\n  video: true\n");
+  const std::string out = (dir / "out").string();
+  const Outcome r = test::shell("OFFICEBOT_VIDEO_FORBID=avc1 " + std::string(OFFICEBOT_BIN) + " run " + file.string() +
+                                " --out " + out + " --jobs 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("H.264 ('avc1') is forbidden; writing MPEG-4 Part 2 ('mp4v')"), std::string::npos) << r.output;
+  const json results = json::parse(test::read_file(dir / "out/results.json"));
+  const std::string src = "runs/" + results.at("trials").at(0).at("run").get<std::string>() + "/video.mp4";
+  EXPECT_EQ(lab::mp4_sample_entry(dir / "out" / src), "mp4v");
+  const std::string html = test::read_file(dir / "out/report.html");
+  EXPECT_EQ(html.find("<video"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"" + src + "\">" + src + "</a> (codec 'mp4v': browsers do not play it; open it in a video "
+                      "player)"),
+            std::string::npos)
+      << html;
 }
 
 TEST(EpisodeVideoLab, BadVideoParamsAreRefusedAtTheirLine) {

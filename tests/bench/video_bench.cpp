@@ -1,6 +1,7 @@
 // The cost of --video (app/episode_video.*): one video frame (compose: camera panel, top-down
 // panel with path and robot, text; encode) for each codec, the same with the top-down background
-// rendered again (a door toggled every frame), and a step that writes no frame.
+// rendered again (a door toggled every frame), and a step that writes no frame. (`officebot bench`,
+// [video], gives H.264 against mp4v as process CPU time over an episode.)
 //
 //   ./officebot_bench_video [--benchmark_filter=...] [--benchmark_repetitions=5]
 // Run it with LP_NUM_THREADS=0 (the render library sets it when unset) on an idle core.
@@ -8,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "episode_video.hpp"
@@ -49,13 +51,16 @@ const std::vector<Image>& walk() {
   return frames;
 }
 
-// range(0): 0 = .mp4 (mp4v), 1 = .avi (MJPG); range(1): 1 = toggle a door every frame.
+// range(0): 0 = .mp4 with mp4v (H.264 forbidden), 1 = .avi (MJPG), 2 = .mp4 with H.264 (avc1);
+// range(1): 1 = toggle a door every frame. Wall time: x264 also encodes on threads of its own.
 void BM_VideoFrame(benchmark::State& state) {
   const bool avi = state.range(0) == 1, toggle = state.range(1) == 1;
   world::World world(assets().office);
   const fs::path file = fs::temp_directory_path() / (avi ? "officebot-bench-video.avi" : "officebot-bench-video.mp4");
   app::VideoOptions o;
   o.every = 1;
+  o.forbid = state.range(0) == 0 ? std::vector<std::string>{"avc1"} : std::vector<std::string>{};
+  o.quiet = true;
   {
     app::EpisodeVideo video(world, assets().model, file, o);
     sim::DeliveryRecord r;
@@ -78,7 +83,7 @@ void BM_VideoFrame(benchmark::State& state) {
   fs::remove(file);
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_VideoFrame)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"avi", "rerender"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VideoFrame)->ArgsProduct({{0, 1, 2}, {0, 1}})->ArgNames({"codec", "rerender"})->Unit(benchmark::kMillisecond);
 
 // A step between frames: the path point and the events only.
 void BM_VideoStepWithoutFrame(benchmark::State& state) {

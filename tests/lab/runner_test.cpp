@@ -10,6 +10,7 @@
 
 #include "officebot/core/error.hpp"
 #include "officebot/lab/files.hpp"
+#include "officebot/lab/report.hpp"
 #include "officebot/lab/tables.hpp"
 #include "support.hpp"
 
@@ -330,6 +331,26 @@ TEST(Runner, SweepsGiveAHeatMapAndTracesALineChart) {
   EXPECT_TRUE(is_png(dir / "out/figures/heat.png"));
   EXPECT_TRUE(is_png(dir / "out/figures/trace.png"));
   EXPECT_EQ(read_file(dir / "out/report.md").find("could not be drawn"), std::string::npos);
+}
+
+// mp4_sample_entry reads the codec of an MP4's first sample entry from its bytes (ISO/IEC
+// 14496-12: stsd's header, version + flags, entry count, then the entry's size and type).
+TEST(Report, TheMp4SampleEntryIsTheFourBytesAfterStsdsHeader) {
+  const auto dir = scratch("mp4_sample_entry");
+  const auto write = [&](const std::string& name, const std::string& bytes) {
+    std::ofstream(dir / name, std::ios::binary) << bytes;
+    return dir / name;
+  };
+  using namespace std::string_literals;
+  const std::string moov = "\0\0\0\x20"s + "ftypisom" + "\0\0\0\x10"s + "\0\0\0\x5c"s + "stsd" + "\0\0\0\0"s + "\0\0\0\1"s +
+                           "\0\0\0\x4c"s + "avc1" + std::string(8, '\0');
+  EXPECT_EQ(mp4_sample_entry(write("h264.mp4", moov)), "avc1");
+  std::string mp4v = moov;
+  mp4v.replace(mp4v.find("avc1"), 4, "mp4v");
+  EXPECT_EQ(mp4_sample_entry(write("mp4v.mp4", mp4v)), "mp4v");
+  EXPECT_EQ(mp4_sample_entry(write("none.mp4", "\0\0\0\x20"s + "ftypisom")), "");
+  EXPECT_EQ(mp4_sample_entry(write("cut.mp4", moov.substr(0, moov.find("avc1") + 2))), "");  // cut inside the entry
+  EXPECT_EQ(mp4_sample_entry(dir / "missing.mp4"), "");
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 // report.md and report.html from results.json.
 #include "officebot/lab/report.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -191,7 +194,7 @@ constexpr const char* kCss = R"(body{font-family:sans-serif;max-width:70em;margi
 table{border-collapse:collapse;margin:1em 0}caption{font-weight:bold;text-align:left;padding:.3em 0}
 th,td{border:1px solid #bbb;padding:.25em .6em;text-align:right}th[scope=row],thead th:first-child{text-align:left}
 thead th{background:#eee}figure{margin:1.5em 0}img{max-width:100%;border:1px solid #ddd}
-.note{color:#555;font-size:.9em}.error{color:#a00}code{background:#f4f4f4;padding:0 .2em}
+video{max-width:100%;border:1px solid #ddd}.note{color:#555;font-size:.9em}.error{color:#a00}code{background:#f4f4f4;padding:0 .2em}
 dl.prov dt{font-weight:bold;margin-top:.4em}dl.prov dd{margin-left:1.5em})";
 
 }  // namespace
@@ -255,7 +258,64 @@ std::string discussion_html(const std::string& text) {
   return out;
 }
 
+bool is_video(const std::string& artefact) {
+  const auto dot = artefact.rfind('.');
+  const std::string ext = dot == std::string::npos ? "" : artefact.substr(dot);
+  return ext == ".mp4" || ext == ".avi";
+}
+
+// The videos of an experiment's trials, in plan order: embedded where a browser plays them.
+void write_videos(const fs::path& dir, const std::vector<const json*>& trials, std::ostream& md, std::ostream& ht) {
+  bool any = false;
+  for (const json* t : trials) {
+    if (!t->contains("artefacts")) continue;
+    for (const auto& a : t->at("artefacts")) {
+      const std::string name = a.get<std::string>();
+      if (!is_video(name)) continue;
+      if (!any) md << "**Videos**\n\n", ht << "<h3>Videos</h3>\n";
+      any = true;
+      const std::string src = "runs/" + t->at("run").get<std::string>() + "/" + name;
+      const std::string label = t->at("variant").get<std::string>() + ", trial " + std::to_string(t->at("index").get<long>()) +
+                                " (seed " + std::to_string(t->at("seed").get<std::uint64_t>()) + ")";
+      const bool mp4 = name.size() > 4 && name.compare(name.size() - 4, 4, ".mp4") == 0;
+      const std::string codec = mp4 ? mp4_sample_entry(dir / src) : std::string("MJPG");
+      std::string what;
+      if (!fs::exists(dir / src)) {
+        what = "missing from this folder";
+      } else if (codec == "avc1") {
+        what = "H.264";
+      } else {
+        what = (codec.empty() ? std::string("unknown codec") : "codec '" + codec + "'") +
+               ": browsers do not play it; open it in a video player";
+      }
+      md << "- " << label << ": [" << src << "](" << src << ") (" << what << ")\n";
+      if (codec == "avc1" && fs::exists(dir / src)) {
+        ht << "<figure class=\"video\"><video controls preload=\"metadata\" src=\"" << esc(src) << "\"></video><figcaption>"
+           << esc(label) << ": <a href=\"" << esc(src) << "\">" << esc(src) << "</a> (H.264)</figcaption></figure>\n";
+      } else {
+        ht << "<p class=\"video\">" << esc(label) << ": <a href=\"" << esc(src) << "\">" << esc(src) << "</a> (" << esc(what)
+           << ")</p>\n";
+      }
+    }
+  }
+  if (any) md << "\n";
+}
+
 }  // namespace
+
+std::string mp4_sample_entry(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "";
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // 'stsd' (type), version + flags (4), entry count (4), the first entry's size (4), its type (4).
+  const auto at = bytes.find("stsd");
+  if (at == std::string::npos || at + 16 + 4 > bytes.size()) return "";
+  const std::string entry = bytes.substr(at + 16, 4);
+  for (char c : entry) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != ' ') return "";
+  }
+  return entry;
+}
 
 void write_report(const fs::path& dir, const Registry& registry) {
   const fs::path results_file = dir / "results.json";
@@ -323,6 +383,7 @@ void write_report(const fs::path& dir, const Registry& registry) {
         ht << "<p class=\"error\">Figure " << esc(f.id) << " could not be drawn: " << esc(error) << "</p>\n";
       }
     }
+    write_videos(dir, trials, md, ht);
     if (!e.discussion.empty()) {
       md << "**Where ours differ from the paper, and why**\n\n" << e.discussion << (e.discussion.back() == '\n' ? "\n" : "\n\n");
       ht << "<h3>Where ours differ from the paper, and why</h3>\n" << discussion_html(e.discussion);

@@ -29,9 +29,17 @@ struct AppInfo {
                                                 const AppInfo& app);
 
 /// Draws the figures and writes report.md, report.html and trials.csv in `dir` (each atomically), from
-/// dir/results.json and dir/provenance.json. Throws std::runtime_error when results.json is
+/// dir/results.json and dir/provenance.json. Each trial's video artefact (.mp4, .avi) is listed
+/// under its experiment: embedded as an HTML5 <video> with a relative src (runs/<run>/video.mp4)
+/// when its codec plays in browsers (H.264), else linked with the codec named. Throws std::runtime_error when results.json is
 /// missing or not complete. A figure that cannot be drawn is reported in place (not fatal).
 void write_report(const std::filesystem::path& dir, const Registry& registry);
+
+/// The codec of an MP4 file's first sample entry, from its bytes: "avc1" (H.264), "mp4v" (MPEG-4
+/// Part 2), ... (the four characters after the 'stsd' box's header, ISO/IEC 14496-12 8.5.2); ""
+/// when the file cannot be read or has no sample entry. The report says by it whether a trial's
+/// video plays in a browser.
+[[nodiscard]] std::string mp4_sample_entry(const std::filesystem::path& file);
 
 /// Standard base64 (RFC 4648), for the inlined images.
 [[nodiscard]] std::string base64(std::string_view bytes);
