@@ -645,8 +645,8 @@ void run_bench(const BenchArgs& a) {
                                 std::to_string(h264.frames) + " frames of 992x528; process CPU time, " +
                                 std::to_string(rounds) + " interleaved round(s))";
     const std::string used = h264.codec == "avc1" ? "" : "H.264 did not open: written with '" + h264.codec + "'";
-    add({section, "H.264 ('avc1') per frame (compose + encode)", median_of(h264_us), "us", "mp4v, same rounds", median_of(mp4v_us),
-         used.empty() ? "median per-round ratio " + number(median_of(ratios)) + "x" : used});
+    add({section, "H.264 ('avc1') per frame (compose + encode)", median_of(h264_us), "us", "mp4v, same rounds",
+         median_of(mp4v_us), used.empty() ? "median per-round ratio " + number(median_of(ratios)) + "x" : used});
     add({section, "MPEG-4 Part 2 ('mp4v') per frame (compose + encode)", median_of(mp4v_us), "us", "", 0, ""});
     add({section, "H.264 per frame, wall time", median_of(h264_wall_us), "us", "mp4v, wall", median_of(mp4v_wall_us), ""});
     add({section, "H.264 file size", static_cast<double>(h264.bytes) / 1024.0, "KB", "mp4v file",

@@ -69,6 +69,18 @@ TEST(Cli, BenchMeasuresEveryPhaseBesideItsBareLimit) {
     if (what.rfind("flat network of ", 0) == 0) networks += row.at("value").get<double>() > 0 ? 1 : 0;
   }
   EXPECT_EQ(networks, 4);
+  // The video's encode cost: H.264 against mp4v in the same rounds (a ratio beside its limit),
+  // H.264 having opened (the note is the per-round ratio, not a fallback), and its file smaller
+  // (measured 65 KB against 428 KB for 50 frames).
+  const auto& h264 = rows.at("H.264 ('avc1') per frame (compose + encode)");
+  EXPECT_GT(h264.at("value").get<double>(), 0.0);
+  EXPECT_GT(h264.at("limit_value").get<double>(), 0.0);
+  EXPECT_NEAR(h264.at("ratio").get<double>(), h264.at("value").get<double>() / h264.at("limit_value").get<double>(), 1e-9);
+  EXPECT_EQ(h264.at("note").get<std::string>().rfind("median per-round ratio ", 0), 0u) << h264.at("note");
+  const auto& size = rows.at("H.264 file size");
+  EXPECT_GT(size.at("value").get<double>(), 0.0);
+  EXPECT_LT(size.at("value").get<double>(), 0.5 * size.at("limit_value").get<double>());
+  EXPECT_NE(r.output.find("[video (delivery 2 -> 1, 200 steps, 50 frames of 992x528"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("[control step"), std::string::npos) << r.output;
 }
 

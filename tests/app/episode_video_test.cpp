@@ -155,8 +155,8 @@ TEST(EpisodeVideo, EachFrameShowsTheCameraFrameOfItsStepTheTextAndTheRobotAtItsP
     // The camera panel is the robot's frame of that step, up to the codec's loss.
     const double mad = camera_mad(frames[i], lay, seen.frames[i], 3);
     worst = std::max(worst, mad);
-    // ... and nearer to it than to the robot's frame at any other filmed step (measured: 2.5-3.1
-    // levels from its own frame, at least 0.5 more from any other).
+    // ... and nearer to it than to the robot's frame at any other filmed step (measured with mp4v: 2.5-3.1
+    // levels from its own frame, at least 0.5 more from any other; H.264 is held to the same bounds).
     for (std::size_t j = 0; j < frames.size(); ++j) {
       if (j != i) nearest_other = std::min(nearest_other, camera_mad(frames[i], lay, seen.frames[j], 3) - mad);
     }
@@ -358,7 +358,9 @@ TEST(EpisodeVideoCli, ABadVideoPathExitsTwoAndWritesNothing) {
       << r.output;
   r = officebot(base + (dir / "run.mkv").string());
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown extension '.mkv'; expected .mp4 (H.264 ('avc1') in MP4, else MPEG-4 Part 2 ('mp4v')), .avi"), std::string::npos)
+  EXPECT_NE(r.output.find("unknown extension '.mkv'; expected .mp4 (H.264 ('avc1') in MP4, else MPEG-4 Part 2 ('mp4v')), "
+                          ".avi"),
+            std::string::npos)
       << r.output;
   r = officebot("episode --from 2 --to 1 --video-every 0 --video " + (dir / "run.mp4").string());
   EXPECT_EQ(r.code, 2) << r.output;
@@ -424,10 +426,9 @@ TEST(EpisodeVideoLab, VideoTrueWritesVideoMp4AsAnArtefactOfBothKinds) {
     EXPECT_NE(html.find("<h3>Videos</h3>"), std::string::npos) << kind;
     EXPECT_NE(html.find("<video controls preload=\"metadata\" src=\"" + src + "\"></video>"), std::string::npos) << kind;
     const std::string md = test::read_file(dir / kind / "out/report.md");
-    EXPECT_NE(md.find("- " + t.at("variant").get<std::string>() + ", trial 0 (seed " + std::to_string(t.at("seed").get<std::uint64_t>()) + "): [" + src + "](" +
-                      src + ") (H.264)"),
-              std::string::npos)
-        << md;
+    const std::string label = t.at("variant").get<std::string>() + ", trial 0 (seed " +
+                              std::to_string(t.at("seed").get<std::uint64_t>()) + ")";
+    EXPECT_NE(md.find("- " + label + ": [" + src + "](" + src + ") (H.264)"), std::string::npos) << md;
   }
 }
 

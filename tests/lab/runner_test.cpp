@@ -333,23 +333,34 @@ TEST(Runner, SweepsGiveAHeatMapAndTracesALineChart) {
   EXPECT_EQ(read_file(dir / "out/report.md").find("could not be drawn"), std::string::npos);
 }
 
-// mp4_sample_entry reads the codec of an MP4's first sample entry from its bytes (ISO/IEC
-// 14496-12: stsd's header, version + flags, entry count, then the entry's size and type).
-TEST(Report, TheMp4SampleEntryIsTheFourBytesAfterStsdsHeader) {
+// mp4_sample_entry reads the codec of an MP4's first sample entry from its boxes (ISO/IEC
+// 14496-12: moov/trak/mdia/minf/stbl/stsd; stsd's version + flags and entry count, then the
+// entry's size and type), never from media data that happens to hold the same letters.
+TEST(Report, TheMp4SampleEntryIsFoundThroughTheBoxes) {
   const auto dir = scratch("mp4_sample_entry");
   const auto write = [&](const std::string& name, const std::string& bytes) {
     std::ofstream(dir / name, std::ios::binary) << bytes;
     return dir / name;
   };
-  using namespace std::string_literals;
-  const std::string moov = "\0\0\0\x20"s + "ftypisom" + "\0\0\0\x10"s + "\0\0\0\x5c"s + "stsd" + "\0\0\0\0"s + "\0\0\0\1"s +
-                           "\0\0\0\x4c"s + "avc1" + std::string(8, '\0');
-  EXPECT_EQ(mp4_sample_entry(write("h264.mp4", moov)), "avc1");
-  std::string mp4v = moov;
-  mp4v.replace(mp4v.find("avc1"), 4, "mp4v");
-  EXPECT_EQ(mp4_sample_entry(write("mp4v.mp4", mp4v)), "mp4v");
-  EXPECT_EQ(mp4_sample_entry(write("none.mp4", "\0\0\0\x20"s + "ftypisom")), "");
-  EXPECT_EQ(mp4_sample_entry(write("cut.mp4", moov.substr(0, moov.find("avc1") + 2))), "");  // cut inside the entry
+  const auto box = [](const std::string& type, const std::string& payload) {
+    const std::size_t n = 8 + payload.size();
+    std::string b{static_cast<char>(n >> 24), static_cast<char>((n >> 16) & 0xff), static_cast<char>((n >> 8) & 0xff),
+                  static_cast<char>(n & 0xff)};
+    return b + type + payload;
+  };
+  const auto movie = [&](const std::string& codec) {
+    const std::string stsd = box("stsd", std::string(7, '\0') + '\1' + box(codec, std::string(8, '\0')));
+    return box("moov", box("mvhd", std::string(12, '\0')) +
+                           box("trak", box("mdia", box("minf", box("stbl", stsd)))));
+  };
+  const std::string ftyp = box("ftyp", "isom");
+  // The media data first (as FFmpeg writes it), holding "stsd" and "mp4v" by chance.
+  const std::string mdat = box("mdat", std::string("stsd") + std::string(12, '\0') + "mp4v");
+  EXPECT_EQ(mp4_sample_entry(write("h264.mp4", ftyp + mdat + movie("avc1"))), "avc1");
+  EXPECT_EQ(mp4_sample_entry(write("mp4v.mp4", ftyp + movie("mp4v") + mdat)), "mp4v");
+  EXPECT_EQ(mp4_sample_entry(write("no_moov.mp4", ftyp + mdat)), "");
+  const std::string whole = ftyp + movie("avc1");
+  EXPECT_EQ(mp4_sample_entry(write("cut.mp4", whole.substr(0, whole.size() - 10))), "");  // a box larger than the file
   EXPECT_EQ(mp4_sample_entry(dir / "missing.mp4"), "");
 }
 

@@ -2,6 +2,7 @@
 #include "officebot/lab/report.hpp"
 
 #include <cctype>
+#include <cstdint>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -194,7 +195,8 @@ constexpr const char* kCss = R"(body{font-family:sans-serif;max-width:70em;margi
 table{border-collapse:collapse;margin:1em 0}caption{font-weight:bold;text-align:left;padding:.3em 0}
 th,td{border:1px solid #bbb;padding:.25em .6em;text-align:right}th[scope=row],thead th:first-child{text-align:left}
 thead th{background:#eee}figure{margin:1.5em 0}img{max-width:100%;border:1px solid #ddd}
-video{max-width:100%;border:1px solid #ddd}.note{color:#555;font-size:.9em}.error{color:#a00}code{background:#f4f4f4;padding:0 .2em}
+video{max-width:100%;border:1px solid #ddd}
+.note{color:#555;font-size:.9em}.error{color:#a00}code{background:#f4f4f4;padding:0 .2em}
 dl.prov dt{font-weight:bold;margin-top:.4em}dl.prov dd{margin-left:1.5em})";
 
 }  // namespace
@@ -307,10 +309,38 @@ std::string mp4_sample_entry(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return "";
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // 'stsd' (type), version + flags (4), entry count (4), the first entry's size (4), its type (4).
-  const auto at = bytes.find("stsd");
-  if (at == std::string::npos || at + 16 + 4 > bytes.size()) return "";
-  const std::string entry = bytes.substr(at + 16, 4);
+  const auto u32 = [&](std::size_t at) {
+    return (static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at])) << 24) |
+           (static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + 1])) << 16) |
+           (static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + 2])) << 8) |
+           static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + 3]));
+  };
+  // Walks the boxes (size, type; size 1: a 64-bit size follows, 0: to the end) down the path
+  // moov/trak/mdia/minf/stbl/stsd, so that bytes of the media data are never taken for a box.
+  const std::vector<std::string> path{"moov", "trak", "mdia", "minf", "stbl", "stsd"};
+  std::size_t begin = 0, end = bytes.size();
+  for (const std::string& want : path) {
+    bool found = false;
+    for (std::size_t at = begin; at + 8 <= end;) {
+      std::uint64_t size = u32(at), header = 8;
+      if (size == 1) {
+        if (at + 16 > end) return "";
+        size = (u32(at + 8) << 32) | u32(at + 12), header = 16;
+      } else if (size == 0) {
+        size = end - at;
+      }
+      if (size < header || size > end - at) return "";
+      if (bytes.compare(at + 4, 4, want) == 0) {
+        begin = at + header, end = at + size, found = true;
+        break;
+      }
+      at += size;
+    }
+    if (!found) return "";
+  }
+  // stsd: version + flags (4), entry count (4), then the first entry's size (4) and type (4).
+  if (begin + 16 > end) return "";
+  const std::string entry = bytes.substr(begin + 12, 4);
   for (char c : entry) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != ' ') return "";
   }

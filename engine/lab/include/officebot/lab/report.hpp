@@ -35,9 +35,9 @@ struct AppInfo {
 /// missing or not complete. A figure that cannot be drawn is reported in place (not fatal).
 void write_report(const std::filesystem::path& dir, const Registry& registry);
 
-/// The codec of an MP4 file's first sample entry, from its bytes: "avc1" (H.264), "mp4v" (MPEG-4
-/// Part 2), ... (the four characters after the 'stsd' box's header, ISO/IEC 14496-12 8.5.2); ""
-/// when the file cannot be read or has no sample entry. The report says by it whether a trial's
+/// The codec of an MP4 file's first track's first sample entry, from its bytes: "avc1" (H.264),
+/// "mp4v" (MPEG-4 Part 2), ... (moov/trak/mdia/minf/stbl/stsd, ISO/IEC 14496-12 8.5.2); "" when
+/// the file cannot be read or has no such box. The report says by it whether a trial's
 /// video plays in a browser.
 [[nodiscard]] std::string mp4_sample_entry(const std::filesystem::path& file);
 
