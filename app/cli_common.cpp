@@ -63,4 +63,19 @@ void prepare_out_dir(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
 }
 
+render::Lighting lighting_option(const world::OfficeModel& office, const std::string& lighting,
+                                 const std::string& background) {
+  try {
+    if (!lighting.empty()) (void)render::lighting_preset(lighting);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--lighting", e.what());
+  }
+  try {
+    if (!background.empty()) (void)render::parse_background(background);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--background", e.what());
+  }
+  return render::choose_lighting(office, lighting, background);
+}
+
 }  // namespace officebot::app

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "officebot/render/lighting.hpp"
 #include "officebot/robot/robot.hpp"
 #include "officebot/world/office.hpp"
 
@@ -39,5 +40,10 @@ void add_bench_command(CLI::App& app);
 void add_office_command(CLI::App& app);
 /// networks [--dot] (cmd_networks.cpp).
 void add_networks_command(CLI::App& app);
+
+/// The lighting of --lighting NAME and --background COLOUR over the office's own choice (either
+/// empty: the office's); a bad name or colour is a CLI::ValidationError naming its option.
+[[nodiscard]] render::Lighting lighting_option(const world::OfficeModel& office, const std::string& lighting,
+                                               const std::string& background);
 
 }  // namespace officebot::app

@@ -52,17 +52,7 @@ void run_frames(const FramesArgs& a) {
   spec.seed = a.seed;
   spec.closed_probability = a.closed_probability;
   spec.previews = a.previews;
-  try {
-    if (!a.lighting.empty()) (void)render::lighting_preset(a.lighting);
-  } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError("--lighting", e.what());
-  }
-  try {
-    if (!a.background.empty()) (void)render::parse_background(a.background);
-  } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError("--background", e.what());
-  }
-  spec.lighting = render::choose_lighting(office, a.lighting, a.background);
+  spec.lighting = lighting_option(office, a.lighting, a.background);
   if (!a.effects.empty()) {
     spec.levels.clear();
     for (const auto& text : a.effects) {

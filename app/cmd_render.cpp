@@ -43,19 +43,7 @@ void run_render(const RenderArgs& a) {
     intr.horizontal_fov = a.fov * std::numbers::pi / 180.0;
     const Eigen::Isometry3d base =
         Eigen::Translation3d(p.x, p.y, 0.0) * Eigen::AngleAxisd(p.theta, Eigen::Vector3d::UnitZ());
-    render::Lighting lighting;
-    try {
-      if (!a.lighting.empty()) (void)render::lighting_preset(a.lighting);
-    } catch (const std::invalid_argument& e) {
-      throw CLI::ValidationError("--lighting", e.what());
-    }
-    try {
-      if (!a.background.empty()) (void)render::parse_background(a.background);
-    } catch (const std::invalid_argument& e) {
-      throw CLI::ValidationError("--background", e.what());
-    }
-    lighting = render::choose_lighting(office, a.lighting, a.background);
-    render::OsmesaCamera camera(office, lighting);
+    render::OsmesaCamera camera(office, lighting_option(office, a.lighting, a.background));
     image = camera.capture(world.scene(), base * khepera.camera_mount, intr);
   }
   render::write_png(image, a.out);
