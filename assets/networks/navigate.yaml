@@ -13,6 +13,16 @@ selection:
   maes: {threshold: 45, reduction: 0.1, max_reductions: 1}
 goal: [door-seen]
 behaviours:
+  - name: step-out
+    doc: >-
+      In a room that is not the wanted one, with the corridor's floor straight ahead through the
+      doorway (corridor-ahead): drive out, steering at the grey's middle. From just inside a
+      doorway its frame is out of view or cut to one post, and the exit estimated from it lies on
+      the post; the corridor's floor beyond the doorway shows where the opening is.
+    preconditions: [in-other-room, corridor-ahead]
+    add: [in-corridor]
+    delete: [in-other-room]
+    action: {primitive: approach_bearing, target: corridor, speed: 4, gain: 6, centre: 150}
   - name: leave-room
     doc: >-
       In a room that is not the wanted one, head for the way out: the room's own door, found by

@@ -73,6 +73,9 @@ propositions:
   # IR (10-bit readings).
   obstacle: 450             # about 20 mm from the sensor: obstacle-front/left/right ...
   obstacle_release: 350     # ... until the reading falls below this (about 25 mm): hysteresis
+  obstacle_beside: 1000     # the sensors across the heading (0, 5) count only this close (about 10 mm): a post passing beside is no danger
+  corridor_ahead_share: 0.5 # corridor-ahead: the corridor's grey fills this share of the floor strip ...
+  corridor_ahead_clear: 100 # ... and the front sensors read less than this (about 80 mm), in a room not the wanted one
   wall: 85                  # about 95 mm from a side sensor: wall-left/right
   object_near: 400          # front sensors 2, 3: the object is within grip reach
   object_seen: 100          # front arc 1-4: steer to the object by IR

@@ -44,7 +44,7 @@ primitives:
       it. Without a bearing (target out of view) turn on the spot towards the side it was last
       seen, at `speed` (or 2 rad/s when speed is 0).
     parameters:
-      - {name: target, values: [door, object, light, exit, open], default: door, doc: "whose bearing to steer to (exit: the door of the room the robot is in; open: away from what the IR sees, while stuck)"}
+      - {name: target, values: [door, object, light, exit, open, corridor], default: door, doc: "whose bearing to steer to (exit: the door of the room the robot is in; open: away from what the IR sees, while stuck; corridor: the corridor's floor seen ahead through the doorway, while corridor-ahead holds)"}
       - {name: speed, unit: rad/s, min: 0, max: 10, default: 4, doc: mean wheel speed}
       - {name: gain, unit: rad/s per rad, min: 0, max: 100, default: 6, doc: wheel speed difference per radian of bearing error}
       - {name: centre, unit: rad/s per m, min: 0, max: 2000, default: 0, doc: "while a doorway's passage is latched: steer towards the middle between the posts the side IR sensors see, this many rad/s per metre off it (0: off)"}

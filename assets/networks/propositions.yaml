@@ -34,6 +34,7 @@ propositions:
   - {name: wall-left, source: ir, doc: "a wall is in following range on the left (sensor 0), not dangerously close"}
   - {name: wall-right, source: ir, doc: "a wall is in following range on the right (sensor 5), not dangerously close"}
   # Progress.
+  - {name: corridor-ahead, source: camera, doc: "in a room that is not the wanted one, the floor ahead is mostly the corridor's (seen through the doorway) and the front IR sees nothing near: the way out lies straight ahead"}
   - {name: stuck, source: odometry, doc: "going to a room, the odometry has hardly moved for a while (pinned, rocking between behaviours): escape towards the most open side"}
   # Derived.
   - {name: path-clear, derived: {none_of: [obstacle-front, obstacle-left, obstacle-right]}, doc: "no obstacle near"}

@@ -43,11 +43,12 @@ TEST(Dot, ThePaperSetHasANodePerBehaviourAndAnEdgePerLink) {
     }
     EXPECT_EQ(count(dot, "subgraph \"cluster_" + m.name() + "\""), 1u) << m.name();
   }
-  // The paper set: 18 behaviours in five modules; 18 successor and 3 conflictor links.
+  // The paper set: 19 behaviours in five modules; 19 successor and 5 conflictor links (step-out
+  // and leave-room each delete the other's in-other-room).
   EXPECT_EQ(set.modules().size(), 5u);
-  EXPECT_EQ(behaviours, 18u);
-  EXPECT_EQ(successors, 18u);
-  EXPECT_EQ(conflictors, 3u);
+  EXPECT_EQ(behaviours, 19u);
+  EXPECT_EQ(successors, 19u);
+  EXPECT_EQ(conflictors, 5u);
   EXPECT_EQ(count(dot, "shape=box"), behaviours);
   EXPECT_EQ(count(dot, "shape=ellipse"), set.modules().size());
   EXPECT_EQ(count(dot, " -> "), successors + conflictors + goal_edges + delegations);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -102,6 +103,45 @@ TEST(Doors, TheFloorAheadTellsTheRoom) {
   EXPECT_EQ(r.look(0.40, 0.20, 0.0).floor_room, 3);
   EXPECT_EQ(r.look(1.20, 0.20, kPi).floor_room, 4);
   EXPECT_EQ(r.look(0.30, 0.60, 0.0).floor_room, 0);
+}
+
+// Issue 15: from just inside a room's doorway, facing out, the floor strip shows the corridor's
+// grey through the opening, centred on it: the way out, whichever wall the door is in. Turned
+// aside, the grey's bearing points back to the opening; from deeper in the room the strip is the
+// room's floor. In the built-in office and in a generated L-shaped one (doors in other walls).
+TEST(Doors, TheCorridorIsSeenThroughTheDoorwayFromJustInside) {
+  const robot::RobotModel khepera = robot::load_robot(test::asset("robots/khepera2.yaml"));
+  const world::OfficeModel generated = world::load_office(world::generate_office(
+      world::OfficeSpec{6, world::CorridorShape::L, 2}, test::scratch("doors-corridor-ahead") / "office"));
+  int doors = 0;
+  for (const world::OfficeModel* office : std::array<const world::OfficeModel*, 2>{&rig().office, &generated}) {
+    world::World w(*office);
+    render::OsmesaCamera camera(*office);
+    const DoorDetector detector(*office, khepera.camera);
+    const auto look = [&](const Eigen::Vector2d& at, double heading) {
+      const Eigen::Isometry3d base =
+          Eigen::Translation3d(at.x(), at.y(), 0.0) * Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ());
+      return detector.detect(camera.capture(w.scene(), base * khepera.camera_mount, khepera.camera));
+    };
+    for (const world::Door& d : office->doors) {
+      const double out = std::atan2(-d.into_room.y(), -d.into_room.x());
+      const Eigen::Vector2d inside = d.centre + 0.09 * d.into_room;
+      const Findings f = look(inside, out);
+      EXPECT_GE(f.corridor_share, 0.5) << office->name << " room " << d.room;
+      EXPECT_NEAR(f.corridor_bearing, 0.0, 0.05) << office->name << " room " << d.room;
+      // Turned 0.3 rad left, the opening lies to the right (negative bearing), and 0.3 rad right.
+      const Findings left = look(inside, out + 0.3), right = look(inside, out - 0.3);
+      EXPECT_GT(left.corridor_share, 0.0) << office->name << " room " << d.room;
+      EXPECT_LT(left.corridor_bearing, -0.05) << office->name << " room " << d.room;
+      EXPECT_GT(right.corridor_bearing, 0.05) << office->name << " room " << d.room;
+      // From 0.25 m inside, the strip is the room's floor.
+      const Findings deep = look(d.centre + 0.25 * d.into_room, out);
+      EXPECT_LE(deep.corridor_share, 0.05) << office->name << " room " << d.room;
+      EXPECT_EQ(deep.floor_room, d.room) << office->name << " room " << d.room;
+      ++doors;
+    }
+  }
+  EXPECT_EQ(doors, 10);
 }
 
 // Sensor noise at the perception datasets' low level (read sigma 4, shot gain 0.5) lifts a grey

@@ -2,9 +2,12 @@
 // sensor readings, and from frames rendered along scripted paths (odometry = the scripted pose).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <optional>
+#include <tuple>
 
 #include "officebot/behaviour/loader.hpp"
 #include "officebot/perception/propositions.hpp"
@@ -379,11 +382,12 @@ TEST(Perceiver, APostFeltLeavingByAKnownDoorwayMovesItsEstimateAwayFromIt) {
   const double nudge = r.config.thresholds.door_nudge;
   ASSERT_NEAR(nudge, 0.02, 1e-12);
   // Facing south out of room 2, the left IR reads the east post for three steps (perception
-  // takes in the IR after the doors, so the estimate moves on the step after the post is felt).
+  // takes in the IR after the doors, so the estimate moves on the step after the post is felt;
+  // beside the robot, in a room, a post counts from obstacle_beside, about 10 mm).
   for (int k = 0; k < 3; ++k) {
     SensorInput in = quiet();
     in.odometry = *latched;
-    in.ir[0] = 600;
+    in.ir[0] = r.config.thresholds.obstacle_beside + 10;
     p.update(in);
     EXPECT_TRUE(p.percept().passing) << k;
   }
@@ -694,6 +698,68 @@ TEST(Perceiver, InAnotherRoomTheExitIsItsOwnDoor) {
   ASSERT_TRUE(p.percept().exit);
   EXPECT_NEAR(*p.percept().exit,
               std::remainder(std::atan2(standoff.y() - at.y, standoff.x() - at.x) - turned.theta, 2 * kPi), 0.12);
+}
+
+// Issue 15: just inside room 1's doorway (not the wanted room), facing out with the front IR
+// clear, the floor strip is the corridor's grey: corridor-ahead holds and points at the opening.
+// A wall read ahead by the front IR, or the room being the wanted one, and it does not.
+TEST(Perceiver, CorridorAheadFromJustInsideAnotherRoomsDoorway) {
+  Rig& r = rig();
+  const Eigen::Vector2d door = r.office.doors[0].centre;  // (0.55, 0.75)
+  const auto inside = [&](int target, robot::SensorReadings ir) {
+    auto p = std::make_unique<Perceiver>(*r.vocab, r.khepera, r.config);
+    p->set_target({Target::Kind::GoToRoom, target, false});
+    r.see(*p, {door.x(), 0.95, -0.5 * kPi});  // room 1's floor ahead, under where the robot goes
+    SensorInput in = quiet();
+    const robot::Pose2 at{door.x() + 0.01, door.y() + 0.09, -0.5 * kPi};
+    const Findings f = r.look(at);
+    in.findings = &f;
+    in.odometry = at;
+    in.ir = ir;
+    p->update(in);
+    EXPECT_EQ(p->percept().room, 1);
+    return p;
+  };
+  const auto out = inside(2, {0, 0, 0, 0, 0, 0, 0, 0});
+  EXPECT_TRUE(r.is(*out, "corridor-ahead"));
+  EXPECT_FALSE(r.is(*out, "in-corridor"));
+  EXPECT_FALSE(r.is(*out, "in-room"));
+  ASSERT_TRUE(out->percept().corridor);
+  EXPECT_NEAR(*out->percept().corridor, 0.0, 0.08);
+  const auto wall = inside(2, {0, 0, 150, 0, 0, 0, 0, 0});  // ≈ 60 mm ahead: no floor in the strip
+  EXPECT_FALSE(r.is(*wall, "corridor-ahead"));
+  EXPECT_FALSE(wall->percept().corridor);
+  const auto wanted = inside(1, {0, 0, 0, 0, 0, 0, 0, 0});
+  EXPECT_FALSE(r.is(*wanted, "corridor-ahead"));
+}
+
+// Issue 15: in a room, the sensors across the heading (0, 5) count an obstacle only at
+// obstacle_beside (≈ 10 mm): a doorway's post or a person passing beside is no danger. In the
+// corridor so does the side away from the wall the search follows (the right, before any doorway
+// was seen), while the followed side's sensor counts at obstacle (≈ 20 mm), as the 45° sensors do
+// everywhere.
+TEST(Perceiver, BesideAnObstacleCountsOnlyCloserExceptAlongTheFollowedWall) {
+  Rig& r = rig();
+  const auto sides_at = [&](const robot::Pose2& at, robot::SensorReadings ir) {
+    Perceiver p(*r.vocab, r.khepera, r.config);
+    p.set_target({Target::Kind::GoToRoom, 2, false});
+    r.see(p, at);
+    SensorInput in = quiet();
+    const Findings f = r.look(at);
+    in.findings = &f;
+    in.odometry = at;
+    in.ir = ir;
+    p.update(in);
+    EXPECT_EQ(p.percept().search_side, -1);
+    return std::tuple{p.percept().room, r.is(p, "obstacle-left"), r.is(p, "obstacle-right")};
+  };
+  const robot::Pose2 room{0.40, 1.00, 0.0}, corridor{0.30, 0.60, 0.0};
+  const double beside = r.config.thresholds.obstacle_beside;
+  EXPECT_EQ(sides_at(room, {500, 0, 0, 0, 0, 500, 0, 0}), std::tuple(1, false, false));
+  EXPECT_EQ(sides_at(room, {beside + 1, 0, 0, 0, 0, beside + 1, 0, 0}), std::tuple(1, true, true));
+  EXPECT_EQ(sides_at(room, {0, 500, 0, 0, 500, 0, 0, 0}), std::tuple(1, true, true));  // 45°: as before
+  EXPECT_EQ(sides_at(corridor, {500, 0, 0, 0, 0, 500, 0, 0}), std::tuple(0, false, true));
+  EXPECT_EQ(sides_at(corridor, {beside + 1, 0, 0, 0, 0, 0, 0, 0}), std::tuple(0, true, false));
 }
 
 }  // namespace

@@ -371,7 +371,7 @@ TEST(FaultsEpisode, NoFaultsLeaveTheGoldenTraceUnchanged) {
   test::Rig rig;
   Faults faults(FaultConfig{}, rig.world, 1, 1500);
   FixedSubGoals goals = FixedSubGoals::delivery(2, 1);
-  EXPECT_EQ(lab::sha256_hex(deliver_2_to_1(rig, faults, goals, 1500).trace), "c97be3aaef5e85ba234368f1cec3ebd44fb1b1122cf05d0e797251e6df85229a");
+  EXPECT_EQ(lab::sha256_hex(deliver_2_to_1(rig, faults, goals, 1500).trace), "bcd1ce7abebbf6b6971033f45df0cf61e8de907b93d516aa7c0bb8ea682e04e2");
 }
 
 // Room 2's parcel is gone: find-objects fetch searches under the light for its budget, then the

@@ -18,14 +18,14 @@ TEST(GoldenTrace, ADeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(2, 1, 1, 1500);
   EXPECT_EQ(std::count(run.trace.begin(), run.trace.end(), '\n'), 1501);
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "c97be3aaef5e85ba234368f1cec3ebd44fb1b1122cf05d0e797251e6df85229a")
+            "bcd1ce7abebbf6b6971033f45df0cf61e8de907b93d516aa7c0bb8ea682e04e2")
       << "the 1,500-step trace of delivery 2 -> 1, seed 1 changed";
 }
 
 TEST(GoldenTrace, AFromARoomDeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(3, 1, 9, 1500, "room-4");
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "ed58d5be33f8aadfbee39daf96e3091ed92714d4cbad793de39ae41f04a422c8")
+            "57372a6824c9344b597057ab4a94ee4b680272581f59fdbdf4285001576fc85d")
       << "the 1,500-step trace of delivery 3 -> 1 from room 4, seed 9 changed";
 }
 

@@ -396,6 +396,18 @@ Findings DoorDetector::detect(const Image& frame) const {
     for (std::size_t t = 0; t < floor_tables_.size(); ++t) {
       const ClassTable& table = floor_tables_[t];
       classify(strip, *planes_, frame_tables_.size() + t, config_.floor_cell > 1, table.classes, s, count);  // averaged colours: fill their slabs
+      if (t == 0 && count[0] > 0) {
+        // The corridor's grey in the strip: its share, and the bearing of its pixels' mean column.
+        double sx = 0;
+        for (int y = 0; y < s.bits.rows; ++y) {
+          const std::uint8_t* b = s.bits.ptr<std::uint8_t>(y);
+          for (int x = 0; x < s.bits.cols; ++x) {
+            if ((b[x] & 1) != 0) sx += x;
+          }
+        }
+        out.corridor_share = count[0] / total;
+        out.corridor_bearing = std::atan2(0.5 - (sx / count[0] + 0.5) / w, focal_px_per_width_);
+      }
       for (int c = 0; c < table.classes; ++c) {
         const std::size_t k = t * 8 + static_cast<std::size_t>(c);
         const double share = count[static_cast<std::size_t>(c)] / total;

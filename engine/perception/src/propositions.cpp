@@ -35,7 +35,7 @@ constexpr std::string_view kNames[] = {
     "door-seen",  "door-centred", "door-near",      "door-closed",    "door-passed",   "in-corridor",   "in-room",
     "at-goal-room", "light-seen", "light-ahead",    "under-light",    "object-near",   "object-held",   "arm-down",
     "object-handled", "obstacle-front", "obstacle-left", "obstacle-right", "wall-left", "wall-right",
-    "stuck",
+    "stuck", "corridor-ahead",
 };
 
 PerceptionConfig read_config(const YamlDoc& doc) {
@@ -75,7 +75,8 @@ PerceptionConfig read_config(const YamlDoc& doc) {
                        "door_standoff", "waypoint_radius", "floor_match_radius", "floor_memory",
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
                        "lamp_range", "lamp_ahead", "lamp_under", "lamp_zone",
-                       "obstacle", "obstacle_release", "wall", "object_near", "object_seen", "stuck_steps",
+                       "obstacle", "obstacle_release", "obstacle_beside", "corridor_ahead_share",
+                       "corridor_ahead_clear", "wall", "object_near", "object_seen", "stuck_steps",
                        "stuck_distance", "stuck_turn", "escape_distance"});
     PropositionThresholds& t = c.thresholds;
     t.door_reach = doc.number_in_or(p, "door_reach", 0.01, 10, t.door_reach);
@@ -120,6 +121,9 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.lamp_zone = doc.number_in_or(p, "lamp_zone", 0, 1, t.lamp_zone);
     t.obstacle = doc.number_in_or(p, "obstacle", 0, 1023, t.obstacle);
     t.obstacle_release = doc.number_in_or(p, "obstacle_release", 0, 1023, t.obstacle_release);
+    t.obstacle_beside = doc.number_in_or(p, "obstacle_beside", 1, 1023, t.obstacle_beside);
+    t.corridor_ahead_share = doc.number_in_or(p, "corridor_ahead_share", 0, 1, t.corridor_ahead_share);
+    t.corridor_ahead_clear = doc.number_in_or(p, "corridor_ahead_clear", 0, 1023, t.corridor_ahead_clear);
     t.wall = doc.number_in_or(p, "wall", 0, 1023, t.wall);
     t.object_near = doc.number_in_or(p, "object_near", 0, 1023, t.object_near);
     t.object_seen = doc.number_in_or(p, "object_seen", 0, 1023, t.object_seen);
@@ -594,6 +598,17 @@ void Perceiver::update_doors(const SensorInput& in) {
   }
   percept_.passing = door_.passing || exit_.passing;
   percept_.door_at = door_.at;
+
+  // The way out straight ahead (issue 15): in a room that is not the wanted one, the floor strip
+  // shows mostly the corridor's grey and the front IR nothing near, so the strip is floor, seen
+  // through the doorway. From just inside a doorway the frame is out of view or cut to one post
+  // (the exit estimated on the post, passage after passage into it); the grey beyond it is not.
+  percept_.corridor.reset();
+  const bool corridor_ahead = place_ > 0 && place_ != target_.room && in.findings != nullptr &&
+                              in.findings->corridor_share >= t.corridor_ahead_share &&
+                              in.ir[2] < t.corridor_ahead_clear && in.ir[3] < t.corridor_ahead_clear;
+  if (corridor_ahead) percept_.corridor = now_bearing(in.findings->corridor_bearing);
+  set(Id::CorridorAhead, corridor_ahead);
   percept_.door_waypoint = door_.waypoint;
   percept_.exit_at = exit_room_ > 0 ? exit_.at : std::nullopt;
 
@@ -789,8 +804,14 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   const auto& ir = in.ir;
   const bool zone = target_.kind == Target::Kind::FindObjects && near_lamp;
   const double front = std::max(ir[2], ir[3]);
-  const double left = zone ? ir[0] : std::max(ir[0], ir[1]);
-  const double right = zone ? ir[5] : std::max(ir[4], ir[5]);
+  // The sensors across the heading count only closer (obstacle_beside), on the obstacle scale;
+  // in the corridor, outside a doorway's passage, the side of the wall the search follows keeps
+  // its sensor at obstacle (the follower's guard along that wall).
+  const bool doorway = place_ > 0 || door_.passing || exit_.passing;
+  const bool follows_right = search_side_.value_or(-1) < 0;
+  const double beside = t.obstacle / t.obstacle_beside;
+  const double left = zone ? ir[0] : std::max((doorway || follows_right ? beside : 1.0) * ir[0], ir[1]);
+  const double right = zone ? ir[5] : std::max(ir[4], (doorway || !follows_right ? beside : 1.0) * ir[5]);
   // With hysteresis: an obstacle stays until its reading falls below obstacle_release, so that
   // avoiding it is not undone by the next step's behaviour turning back into it.
   const double reading[3] = {zone ? 0.0 : front, left, right};

@@ -184,6 +184,7 @@ MotorCommand MotorPrimitives::approach(const behaviour::Action& a, const Primiti
     case 1: bearing = pc.object; side = pc.object_side; break;
     case 2: bearing = pc.light; side = pc.light_side; break;
     case 3: bearing = pc.exit; side = pc.exit_side; break;
+    case 5: bearing = pc.corridor; side = pc.exit_side; break;
     default: bearing = pc.open; break;
   }
   if (!bearing) {

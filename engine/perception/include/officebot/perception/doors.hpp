@@ -62,6 +62,9 @@ struct Findings {
   std::optional<LampSighting> lamp;       ///< a lamp body (lit or dark), when the office's lamps have a colour
   /// The floor just ahead: a room id, 0 for the (grey) corridor, -1 when undecided.
   int floor_room = -1;
+  /// The corridor's grey in that strip: the share of its pixels, and the bearing (radians, positive
+  /// left) of their mean column (0 when there are none).
+  double corridor_share = 0, corridor_bearing = 0;
   [[nodiscard]] const DoorSighting* door(int room) const;
 };
 

@@ -79,6 +79,16 @@ struct PropositionThresholds {
   // IR.
   double obstacle = 450;             ///< reading for obstacle-* (≈ 20 mm from the sensor) ...
   double obstacle_release = 350;     ///< ... which stays true until the reading falls below this (≈ 25 mm)
+  /// The sensors across the heading (±90°: 0 and 5) count for obstacle-left/right only at this
+  /// reading (≈ 10 mm), scaled onto obstacle and obstacle_release: a doorway's post or a person
+  /// passing beside a robot that drives on is no danger, and turning from it in a doorway 14 cm
+  /// wide (backing off as it turns) rocked the robot from post to post (issue 15).
+  double obstacle_beside = 1000;
+  /// corridor-ahead: in a room that is not the wanted one, the corridor's grey fills at least this
+  /// share of the floor strip ...
+  double corridor_ahead_share = 0.5;
+  /// ... and the front sensors (2, 3) read less than this (≈ 80 mm: no wall in the strip's way).
+  double corridor_ahead_clear = 100;
   double wall = 85;                  ///< reading for wall-left/right (≈ 95 mm from the side sensor)
   double object_near = 400;          ///< front reading (sensors 2, 3) for object-near (object within grip reach)
   double object_seen = 100;          ///< front-arc reading (sensors 1-4) to steer to the object by IR
@@ -128,6 +138,7 @@ struct SensorInput {
 struct Percept {
   std::optional<double> door;          ///< the wanted door's bearing (or the remembered one while passing it)
   std::optional<double> exit;          ///< the bearing of the door of the room the robot is in (to leave it)
+  std::optional<double> corridor;      ///< while corridor-ahead holds: the bearing of the corridor's grey in the floor strip
   std::optional<double> object;        ///< the object ahead (front IR, else the light's bearing)
   std::optional<double> light;         ///< the light: bearing of the readings' vector sum (or of a dark lamp seen)
   /// The light's bearing is a dark lamp's, seen by the camera: the light readings give no side
@@ -186,7 +197,7 @@ class Perceiver {
   enum class Id : std::uint8_t {
     DoorSeen, DoorCentred, DoorNear, DoorClosed, DoorPassed, InCorridor, InRoom, AtGoalRoom, LightSeen,
     LightAhead, UnderLight, ObjectNear, ObjectHeld, ArmDown, ObjectHandled, ObstacleFront, ObstacleLeft,
-    ObstacleRight, WallLeft, WallRight, Stuck, Count
+    ObstacleRight, WallLeft, WallRight, Stuck, CorridorAhead, Count
   };
   void set(Id id, bool value);
   void update_place(const SensorInput& in);
