@@ -103,7 +103,7 @@ discussion: |
     changes to the reactive level (doorways passed centred by IR, door estimates checked against
     the camera, a search that keeps to one wall and crosses the doorways it has seen as wall;
     docs/networks.md) took the five sets from 107 to 150 of 150 delivered and a set's mean from
-    about 7,400 to about 4,200 steps, so the maximum is now a delivery's (docs/experiments.md).
+    about 7,400 to about 3,500 steps, so the maximum is now a delivery's (docs/experiments.md).
   - The oracle tables compare each run with the shortest collision-free path from the office
     model at the robot's cruise speed (docs/experiments.md, "The path oracle"): the robot drives
     about one and a half times the shortest length, and takes about twice its steps (turning on
