@@ -1,6 +1,7 @@
 // officebot episode: one delivery from room --from to room --to, driven by the behaviour networks
 // (the fixed sub-goal list of a delivery sequences the task modules); writes trace.csv,
-// trajectory.png and summary.json, and with --video FILE a video of the run (episode_video.hpp).
+// trajectory.png and summary.json, with --video FILE a video of the run (episode_video.hpp) and
+// with --replay replay.html, a page to scrub through it (episode_replay.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "episode_replay.hpp"
 #include "episode_setup.hpp"
 #include "episode_video.hpp"
 #include "officebot/behaviour/loader.hpp"
@@ -46,6 +48,8 @@ struct EpisodeArgs {
   std::string video;
   int video_every = 4;
   double video_fps = 30.0;
+  bool replay = false;
+  int replay_every = ReplayOptions{}.every;
   bool quiet = false;
   double progress_every = 10;
 };
@@ -97,6 +101,31 @@ nlohmann::ordered_json video_summary(const EpisodeArgs& a, const EpisodeVideo& v
           {"plays_in_browsers", v.codec().plays_in_browsers},
           {"frames", v.frames()},
           {"fallback_warning", v.fallback_warning()}};
+}
+
+// --replay: the recorder, at the episode's camera rate.
+std::optional<EpisodeReplay> open_replay(const EpisodeArgs& a, const world::World& world, const std::string& title) {
+  std::optional<EpisodeReplay> replay;
+  if (!a.replay) return replay;
+  ReplayOptions o;
+  o.every = a.replay_every;
+  o.camera_every = a.camera_every;
+  o.title = title;
+  replay.emplace(world, o);
+  return replay;
+}
+
+// replay.html in the output folder; summary.json's "replay" block.
+nlohmann::ordered_json write_replay(EpisodeReplay& replay, const std::filesystem::path& out) {
+  const std::uintmax_t bytes = replay.write(out / "replay.html");
+  return {{"file", "replay.html"}, {"every", replay.options().every}, {"records", replay.records()},
+          {"frames", replay.frames()}, {"bytes", bytes}};
+}
+
+// The line on stdout for replay.html.
+void print_replay(const std::filesystem::path& out, const nlohmann::ordered_json& r) {
+  std::printf("replay: %s (%ld records, %ld frames, %.2f MB)\n", (out / "replay.html").string().c_str(),
+              r.at("records").get<long>(), r.at("frames").get<long>(), static_cast<double>(r.at("bytes").get<std::uintmax_t>()) / 1e6);
 }
 
 // What both forms of the command load and check before the output folder is touched
@@ -168,6 +197,8 @@ void run_episode_command(const EpisodeArgs& a) {
   sim::DeliveryCsvTrace trace(trace_text);
   std::vector<sim::DeliveryObserver*> observers{&trace};
   if (video) observers.push_back(&*video);
+  std::optional<EpisodeReplay> replay = open_replay(a, world, "delivery " + task + ", seed " + std::to_string(a.seed));
+  if (replay) observers.push_back(&*replay);
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps > 0 ? a.max_steps : sim::delivery_step_cap(office, model, world.config().step);
   ProgressObserver progress(config.max_steps, a.progress_every);
@@ -226,12 +257,14 @@ void run_episode_command(const EpisodeArgs& a) {
   summary["oracle"] = oracle_summary(yardstick, oracle.config(), result);
   summary["final_pose"] = {result.final_pose.x, result.final_pose.y, result.final_pose.theta};
   if (video) summary["video"] = video_summary(a, *video);
+  if (replay) summary["replay"] = write_replay(*replay, out);
   write_atomically(out / "summary.json", summary.dump(2) + "\n");
   std::printf("delivery %s: %s in %ld steps (%.1f s simulated, %.2f m); wrote %s/{trace.csv,trajectory.png,summary.json}\n",
               task.c_str(), result.success ? "success" : "failure", result.steps, world.time(), result.path_length,
               out.string().c_str());
   std::printf("%s\n", result.outcome.c_str());
   if (video) std::printf("video: %s (%ld frames, %s)\n", a.video.c_str(), video->frames(), video->codec().description.c_str());
+  if (replay) print_replay(out, summary["replay"]);
 }
 
 // officebot episode --tasks FILE: every task of a task file in one episode, sequenced by the
@@ -263,6 +296,10 @@ void run_tasks_command(const EpisodeArgs& a) {
   sim::DeliveryCsvTrace trace(trace_text);
   std::vector<sim::DeliveryObserver*> observers{&trace};
   if (video) observers.push_back(&*video);
+  std::optional<EpisodeReplay> replay =
+      open_replay(a, world, tasks.name + (settings.adjustment ? ", adjustment on" : ", adjustment off") + ", seed " +
+                                std::to_string(a.seed));
+  if (replay) observers.push_back(&*replay);
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps > 0 ? a.max_steps : planner::task_file_step_cap(tasks, library, settings);
   ProgressObserver progress(config.max_steps, a.progress_every);
@@ -317,11 +354,13 @@ void run_tasks_command(const EpisodeArgs& a) {
   summary["simulated_time_s"] = world.time();
   summary["path_length_m"] = result.episode.path_length;
   if (video) summary["video"] = video_summary(a, *video);
+  if (replay) summary["replay"] = write_replay(*replay, out);
   write_atomically(out / "summary.json", summary.dump(2) + "\n");
   std::printf("%s (%s): %s in %ld steps; wrote %s/{trace.csv,planner.log,trajectory.png,summary.json}\n", tasks.name.c_str(),
               settings.adjustment ? "adjustment on" : "adjustment off", result.episode.outcome.c_str(), result.episode.steps,
               out.string().c_str());
   if (video) std::printf("video: %s (%ld frames, %s)\n", a.video.c_str(), video->frames(), video->codec().description.c_str());
+  if (replay) print_replay(out, summary["replay"]);
 }
 
 }  // namespace
@@ -332,7 +371,7 @@ void add_episode_command(CLI::App& app) {
   args->robot = (assets_dir() / "robots/khepera2.yaml").string();
   args->modules = (assets_dir() / "networks/paper.yaml").string();
   args->perception = (assets_dir() / "networks/perception.yaml").string();
-  CLI::App* cmd = app.add_subcommand("episode", "Run one delivery (fetch in room --from, deliver to room --to) with the behaviour networks; write a trace, a trajectory figure and a summary (and with --video a video)");
+  CLI::App* cmd = app.add_subcommand("episode", "Run one delivery (fetch in room --from, deliver to room --to) with the behaviour networks; write a trace, a trajectory figure and a summary (with --video a video, with --replay replay.html)");
   args->planner = (assets_dir() / "library/planner.yaml").string();
   args->library = (assets_dir() / "library/library.yaml").string();
   auto* from = cmd->add_option("--from", args->from, "Departure room: its object is fetched");
@@ -378,6 +417,16 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--video-fps", args->video_fps, "With --video: frames per second of the file")
       ->check(CLI::Range(1.0, 240.0))
       ->needs(video)
+      ->capture_default_str();
+  auto* replay = cmd->add_flag("--replay", args->replay,
+                               "Also write replay.html into --out: one self-contained page (no network) with the office "
+                               "from above and the path, the camera frames, sub-goal, module, behaviour, propositions and "
+                               "activations every --replay-every steps, and a slider and a play button to scrub through "
+                               "them (docs/episode.md, \"The replay\")");
+  cmd->add_option("--replay-every", args->replay_every,
+                  "With --replay: a record (and its camera frame) at every N-th step and at the last: ceil(steps / N) records")
+      ->check(CLI::Range(1, 100000))
+      ->needs(replay)
       ->capture_default_str();
   cmd->callback([args, from, to] {
     if (!args->tasks.empty()) {

@@ -2,6 +2,7 @@
 // networks) as lab trials. Parameters and metrics: docs/experiments.md §2.
 #include "trial_kinds.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "episode_replay.hpp"
 #include "episode_setup.hpp"
 #include "episode_video.hpp"
 #include "fault_params.hpp"
@@ -254,6 +256,31 @@ struct ParamCheck {
       if (!on) doc.fail(p["video_every"], "video_every is for video: true");
       const long k = doc.integer(p, "video_every");
       if (k < 1 || k > 100000) doc.fail(p["video_every"], "video_every: expected an integer in 1..100000");
+    }
+  }
+
+  // replay (true or false, plain: results.json must hold a boolean, so "yes", 'true' and yes are
+  // refused), replay_every (steps per record).
+  void replay() const {
+    bool on = false;
+    if (const YAML::Node n = p["replay"]; n && !n.IsNull()) {
+      static const std::vector<std::string> kTrue{"true", "True", "TRUE"}, kFalse{"false", "False", "FALSE"};
+      const bool plain = n.IsScalar() && n.Tag() != "!";
+      const auto is = [&](const std::vector<std::string>& words) {
+        return plain && std::find(words.begin(), words.end(), n.Scalar()) != words.end();
+      };
+      if (!is(kTrue) && !is(kFalse)) {
+        doc.fail(n, "replay: expected true or false, got " +
+                        (n.IsScalar() ? (plain ? "'" + n.Scalar() + "'" : "the string \"" + n.Scalar() + "\"") : std::string("a ") +
+                                                                                                          (n.IsMap() ? "map" : "list")));
+      }
+      on = is(kTrue);
+    }
+    if (p["replay_every"]) {
+      if (!on) doc.fail(p["replay_every"], "replay_every is for replay: true");
+      if (p["replay_every"].Tag() == "!") doc.fail(p["replay_every"], "replay_every: expected an integer, not a quoted string");
+      const long k = doc.integer(p, "replay_every");
+      if (k < 1 || k > 100000) doc.fail(p["replay_every"], "replay_every: expected an integer in 1..100000");
     }
   }
 
@@ -533,6 +560,33 @@ class VideoFile {
   std::optional<EpisodeVideo> video_;
 };
 
+// With `replay: true`: replay.html in the run folder (docs/episode.md, "The replay"), a record
+// every `replay_every` steps at the trial's camera rate.
+class ReplayFile {
+ public:
+  static constexpr const char* kName = "replay.html";
+  ReplayFile(const json& p, const lab::Trial& t, const world::World& world, const std::string& title) : path_(t.run_dir / kName) {
+    if (!p.value("replay", false)) return;
+    ReplayOptions o;
+    o.every = p.value("replay_every", o.every);
+    o.camera_every = p.value("camera_every", 1);
+    o.title = title;
+    replay_.emplace(world, o);
+  }
+  void add_to(std::vector<sim::DeliveryObserver*>& observers) {
+    if (replay_) observers.push_back(&*replay_);
+  }
+  void close(lab::TrialResult& out) {
+    if (!replay_) return;
+    (void)replay_->write(path_);
+    out.artefacts.push_back(kName);
+  }
+
+ private:
+  fs::path path_;
+  std::optional<EpisodeReplay> replay_;
+};
+
 // The path oracle's yardstick beside what the robot drove (docs/experiments.md, "The path
 // oracle"): null where the oracle found no path (a door closed at the start).
 void oracle_metrics(const sim::DeliveryYardstick& y, const sim::DeliveryResult& r, json& m) {
@@ -592,7 +646,7 @@ class DeliveryKind final : public lab::TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"from", "to", "start", "start_area", "start_jitter", "max_steps", "trace", "video", "video_every",
-                       "camera_every", "modules", "perception", "activation", "network", "faults", "budgets", "office"});
+                       "replay", "replay_every", "camera_every", "modules", "perception", "activation", "network", "faults", "budgets", "office"});
     const ParamCheck c{doc, p, e, "delivery"};
     const auto& entry = c.episode(cache_, *offices_);
     const world::OfficeModel& office = entry.loaded->office;
@@ -621,6 +675,7 @@ class DeliveryKind final : public lab::TrialKind {
     c.camera_every();
     (void)doc.boolean_or(p, "trace", false);
     c.video();
+    c.replay();
     c.budgets();
     FaultContext context;
     context.from = from;
@@ -681,17 +736,21 @@ class DeliveryKind final : public lab::TrialKind {
 
     lab::TrialResult out;
     TraceFile trace(t.run_dir / "trace.csv", p.value("trace", false));
-    VideoFile video(p, t, world, l.model,
-                    "delivery " + std::to_string(from) + " -> " + std::to_string(to) + ", seed " + std::to_string(t.seed));
+    const std::string title =
+        "delivery " + std::to_string(from) + " -> " + std::to_string(to) + ", seed " + std::to_string(t.seed);
+    VideoFile video(p, t, world, l.model, title);
+    ReplayFile replay(p, t, world, title);
     EventLog log;
     std::vector<sim::DeliveryObserver*> observers{&log};
     trace.add_to(observers);
     video.add_to(observers);
+    replay.add_to(observers);
     const sim::DeliveryResult r = sim::run_delivery(
         {world, robot, faults.camera(s.camera), s.detector, perceiver, modules, *l.primitives, goals}, {from, to}, config,
         observers);
     trace.close(out);
     video.close(out);
+    replay.close(out);
 
     json& m = out.metrics;
     m["steps"] = r.steps;
@@ -782,7 +841,8 @@ class TasksKind final : public lab::TrialKind {
 
   void validate(const YamlDoc& doc, const YAML::Node& p, const lab::Experiment& e) const override {
     doc.expect_map(p, {"tasks", "adjustment", "switch_slack_steps", "deadline_unit_steps", "start", "start_area",
-                       "start_jitter", "max_steps", "trace", "video", "video_every", "camera_every", "modules", "perception",
+                       "start_jitter", "max_steps", "trace", "video", "video_every", "replay", "replay_every", "camera_every",
+                       "modules", "perception",
                        "activation", "network", "faults", "office"});
     const ParamCheck c{doc, p, e, "tasks"};
     c.need_asset("planner", "a planner settings file");
@@ -810,6 +870,7 @@ class TasksKind final : public lab::TrialKind {
     c.camera_every();
     (void)doc.boolean_or(p, "trace", false);
     c.video();
+    c.replay();
     FaultContext fault_context;
     fault_context.delivery = false;
     fault_context.first_departure = tasks.tasks.empty() ? 0 : tasks.tasks.front().departure;
@@ -862,17 +923,20 @@ class TasksKind final : public lab::TrialKind {
     lab::TrialResult out;
     const bool traced = p.value("trace", false);
     TraceFile trace(t.run_dir / "trace.csv", traced);
-    VideoFile video(p, t, world, l.model,
-                    tasks.name + (settings.adjustment ? ", adjustment on" : ", adjustment off") + ", seed " +
-                        std::to_string(t.seed));
+    const std::string title =
+        tasks.name + (settings.adjustment ? ", adjustment on" : ", adjustment off") + ", seed " + std::to_string(t.seed);
+    VideoFile video(p, t, world, l.model, title);
+    ReplayFile replay(p, t, world, title);
     EventLog log;
     std::vector<sim::DeliveryObserver*> observers{&log};
     trace.add_to(observers);
     video.add_to(observers);
+    replay.add_to(observers);
     const sim::TasksResult r = sim::run_tasks(
         {world, robot, faults.camera(s.camera), s.detector, perceiver, modules, *l.primitives, goals}, goals, config, observers);
     trace.close(out);
     video.close(out);
+    replay.close(out);
     if (traced) {
       std::ofstream f(t.run_dir / "planner.log", std::ios::binary | std::ios::trunc);
       for (const auto& line : goals.log()) f << line << "\n";

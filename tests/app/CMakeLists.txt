@@ -28,6 +28,22 @@ target_include_directories(officebot_episode_video_test PRIVATE ${PROJECT_SOURCE
 target_include_directories(officebot_episode_video_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(officebot_episode_video_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
 add_dependencies(officebot_episode_video_test officebot)
+# --replay (app/episode_replay.*): replay.html of real episodes, its JSON blob read back and checked
+# against the episode's own records; the command line, the lab's replay: true and the report's links.
+officebot_add_test(officebot_episode_replay_test
+  SOURCES episode_replay_test.cpp
+  LIBS officebot::app opencv_imgcodecs opencv_core nlohmann_json::nlohmann_json)
+# The slow one: replay.html in headless Chromium, its slider, address and play button.
+officebot_add_test(officebot_episode_replay_long_test
+  SOURCES episode_replay_long_test.cpp
+  LIBS officebot::app nlohmann_json::nlohmann_json
+  LABELS long)
+foreach(t officebot_episode_replay_test officebot_episode_replay_long_test)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${t} PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
+  add_dependencies(${t} officebot)
+endforeach()
+target_include_directories(officebot_episode_replay_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # The asan preset only: 100 episodes with the OSMesa camera through `officebot run --jobs 1`,
 # under LeakSanitizer (tests/sanitizers/lsan.supp lists the third-party leaks it ignores); any

@@ -303,6 +303,29 @@ void write_videos(const fs::path& dir, const std::vector<const json*>& trials, s
   if (any) md << "\n";
 }
 
+// The replay pages of an experiment's trials (replay.html, a trial's `replay: true`), in plan
+// order: linked with a path relative to the results folder, like the videos.
+void write_replays(const fs::path& dir, const std::vector<const json*>& trials, std::ostream& md, std::ostream& ht) {
+  bool any = false;
+  for (const json* t : trials) {
+    if (!t->contains("artefacts")) continue;
+    for (const auto& a : t->at("artefacts")) {
+      const std::string name = a.get<std::string>();
+      if (name != "replay.html") continue;
+      if (!any) md << "**Replays**\n\n", ht << "<h3>Replays</h3>\n<ul class=\"replays\">\n";
+      any = true;
+      const std::string src = "runs/" + t->at("run").get<std::string>() + "/" + name;
+      const std::string label = t->at("variant").get<std::string>() + ", trial " + std::to_string(t->at("index").get<long>()) +
+                                " (seed " + std::to_string(t->at("seed").get<std::uint64_t>()) + ")";
+      const std::string what = fs::exists(dir / src) ? "a page to scrub through the run" : "missing from this folder";
+      md << "- " << label << ": [" << src << "](" << src << ") (" << what << ")\n";
+      ht << "<li class=\"replay\">" << esc(label) << ": <a href=\"" << esc(src) << "\">" << esc(src) << "</a> (" << esc(what)
+         << ")</li>\n";
+    }
+  }
+  if (any) md << "\n", ht << "</ul>\n";
+}
+
 }  // namespace
 
 std::string mp4_sample_entry(const fs::path& file) {
@@ -414,6 +437,7 @@ void write_report(const fs::path& dir, const Registry& registry) {
       }
     }
     write_videos(dir, trials, md, ht);
+    write_replays(dir, trials, md, ht);
     if (!e.discussion.empty()) {
       md << "**Where ours differ from the paper, and why**\n\n" << e.discussion << (e.discussion.back() == '\n' ? "\n" : "\n\n");
       ht << "<h3>Where ours differ from the paper, and why</h3>\n" << discussion_html(e.discussion);
