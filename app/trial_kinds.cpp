@@ -270,9 +270,10 @@ struct ParamCheck {
         return plain && std::find(words.begin(), words.end(), n.Scalar()) != words.end();
       };
       if (!is(kTrue) && !is(kFalse)) {
-        doc.fail(n, "replay: expected true or false, got " +
-                        (n.IsScalar() ? (plain ? "'" + n.Scalar() + "'" : "the string \"" + n.Scalar() + "\"") : std::string("a ") +
-                                                                                                          (n.IsMap() ? "map" : "list")));
+        const std::string got = !n.IsScalar() ? std::string(n.IsMap() ? "a map" : "a list")
+                                : plain       ? "'" + n.Scalar() + "'"
+                                              : "the string \"" + n.Scalar() + "\"";
+        doc.fail(n, "replay: expected true or false, got " + got);
       }
       on = is(kTrue);
     }
