@@ -30,6 +30,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Bullet REQUIRED)                       # CMake's FindBullet (Debian's config file is broken)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED egl)   # headers only (libegl-dev): render/ loads libEGL.so.1 at run time for --gl egl
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)   # lighter than assimp's config (needs draco)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)   # videoio: app/episode_video.cpp
 find_package(CLI11 REQUIRED)

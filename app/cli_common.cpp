@@ -78,4 +78,24 @@ render::Lighting lighting_option(const world::OfficeModel& office, const std::st
   return render::choose_lighting(office, lighting, background);
 }
 
+CLI::Option* add_gl_option(CLI::App& cmd, std::string& value) {
+  return cmd.add_option("--gl", value,
+                        "Off-screen GL backend: osmesa or egl (EGL surfaceless, Mesa's llvmpipe); "
+                        "default: $OFFICEBOT_GL, else osmesa");
+}
+
+render::GlBackend gl_option(const std::string& value) {
+  render::GlBackend backend = render::GlBackend::OSMesa;
+  try {
+    backend = value.empty() ? render::gl_backend_from_environment() : render::parse_gl_backend(value);
+  } catch (const std::invalid_argument& e) {
+    // The variable's message names it already (render::gl_backend_from_environment).
+    throw value.empty() ? CLI::ValidationError(std::string(e.what())) : CLI::ValidationError("--gl", e.what());
+  }
+  // Before any context and any thread: GlContext() reads it (setenv is not thread-safe).
+  ::setenv("OFFICEBOT_GL", render::gl_backend_name(backend), 1);
+  if (backend == render::GlBackend::Egl) render::check_gl_backend(backend);
+  return backend;
+}
+
 }  // namespace officebot::app

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "officebot/render/context.hpp"
 #include "officebot/render/lighting.hpp"
 #include "officebot/robot/robot.hpp"
 #include "officebot/world/office.hpp"
@@ -45,5 +46,16 @@ void add_networks_command(CLI::App& app);
 /// empty: the office's); a bad name or colour is a CLI::ValidationError naming its option.
 [[nodiscard]] render::Lighting lighting_option(const world::OfficeModel& office, const std::string& lighting,
                                                const std::string& background);
+
+/// Adds --gl osmesa|egl to a command that renders (its value into `value`); the command's
+/// callback calls gl_option(value) before it makes any context.
+CLI::Option* add_gl_option(CLI::App& cmd, std::string& value);
+
+/// The GL backend of --gl VALUE, else of $OFFICEBOT_GL, else OSMesa; exported as OFFICEBOT_GL so
+/// that every context of this process (render::GlContext()) and of the processes it starts uses
+/// it. An unknown name, in the option or the variable, is a CLI::ValidationError naming them and
+/// the allowed values (exit 2); the EGL backend is tried once here, so that EGL missing at run
+/// time is one render::GlError saying what to install (exit 1), before any work.
+render::GlBackend gl_option(const std::string& value);
 
 }  // namespace officebot::app

@@ -52,6 +52,7 @@ using Clock = std::chrono::steady_clock;
 using nlohmann::ordered_json;
 
 struct BenchArgs {
+  std::string gl;  // --gl (gl_option)
   std::string office = (assets_dir() / "office/office.yaml").string();
   std::string robot = (assets_dir() / "robots/khepera2.yaml").string();
   std::string modules = (assets_dir() / "networks/paper.yaml").string();
@@ -450,6 +451,86 @@ void print_table(const std::vector<Row>& rows) {
   }
 }
 
+// The two GL backends side by side (docs/rendering.md, "Two backends"): the process's first EGL
+// context (libEGL, Mesa's driver and the display, once per process), start-up (a context, a
+// camera and its first frame, wall time, each backend's screen made already), then a 160x120 camera frame under the default and the
+// shadows presets and the bare frame, each on OSMesa and on EGL, timed in interleaved rounds in
+// thread CPU time like the presets above; each EGL row's limit is its OSMesa twin of the same
+// rounds, so its ratio is EGL / OSMesa. Contexts of both backends take turns in this thread.
+void backend_rows(const Loaded& loaded, const world::World& world, bool quick, const std::function<void(Row)>& add) {
+  const std::string section = "GL backends (160x120 frame, draw + read-back; thread CPU time, interleaved rounds)";
+  double first_egl_ms = 0;
+  try {
+    const auto t0 = Clock::now();
+    render::check_gl_backend(render::GlBackend::Egl);
+    first_egl_ms = seconds_since(t0) * 1e3;
+  } catch (const std::exception& e) {
+    add({section, "EGL backend", 0, "", "", 0, std::string("not measured: ") + e.what()});
+    return;
+  }
+  const robot::CameraIntrinsics in = sized(loaded.model.camera, 160);
+  struct Side {
+    std::unique_ptr<render::OsmesaCamera> camera, shadows;
+    std::unique_ptr<render::BareFrame> bare;
+    double startup_ms = 0;
+    std::vector<double> camera_us, shadows_us, bare_us;
+  };
+  std::array<Side, 2> sides;  // 0: OSMesa, 1: EGL
+  Image f;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto backend = k == 0 ? render::GlBackend::OSMesa : render::GlBackend::Egl;
+    Side& s = sides[k];
+    const auto t0 = Clock::now();
+    s.camera = std::make_unique<render::OsmesaCamera>(loaded.office, render::office_lighting(loaded.office), backend);
+    s.camera->capture_into(world.scene(), render::benchmark_view(), in, f);
+    s.startup_ms = seconds_since(t0) * 1e3;
+    s.shadows = std::make_unique<render::OsmesaCamera>(loaded.office, render::lighting_preset("shadows"), backend);
+    s.bare = std::make_unique<render::BareFrame>(loaded.office, in, render::benchmark_view(), backend);
+    for (int i = 0; i < 10; ++i) {  // shader variants compile on first use
+      s.camera->capture_into(world.scene(), render::benchmark_view(), in, f);
+      s.shadows->capture_into(world.scene(), render::benchmark_view(), in, f);
+      s.bare->frame();
+    }
+  }
+  const auto cpu_s = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
+  const int rounds = quick ? 5 : 15, per = 20;
+  const auto time_us = [&](const std::function<void()>& fn) {
+    const double t = cpu_s();
+    for (int i = 0; i < per; ++i) fn();
+    return (cpu_s() - t) * 1e6 / per;
+  };
+  std::vector<double> camera_ratio, shadows_ratio, bare_ratio;
+  for (int r = 0; r < rounds; ++r) {
+    for (Side& s : sides) {
+      s.camera_us.push_back(time_us([&] { s.camera->capture_into(world.scene(), render::benchmark_view(), in, f); }));
+      s.shadows_us.push_back(time_us([&] { s.shadows->capture_into(world.scene(), render::benchmark_view(), in, f); }));
+      s.bare_us.push_back(time_us([&] { s.bare->frame(); }));
+    }
+    camera_ratio.push_back(sides[1].camera_us.back() / sides[0].camera_us.back());
+    shadows_ratio.push_back(sides[1].shadows_us.back() / sides[0].shadows_us.back());
+    bare_ratio.push_back(sides[1].bare_us.back() / sides[0].bare_us.back());
+  }
+  const auto note = [](const std::vector<double>& ratios) { return "median per-round ratio " + number(median_of(ratios)); };
+  add({section, "EGL: the process's first context (libEGL, the driver, the display; wall)", first_egl_ms, "ms", "", 0,
+       "once per process"});
+  add({section, "OSMesa: context, camera and its first frame (wall)", sides[0].startup_ms, "ms", "", 0, ""});
+  add({section, "EGL: context, camera and its first frame (wall)", sides[1].startup_ms, "ms", "OSMesa, the same",
+       sides[0].startup_ms, ""});
+  add({section, "OSMesa: camera frame, default preset", median_of(sides[0].camera_us), "us", "", 0, ""});
+  add({section, "EGL: camera frame, default preset", median_of(sides[1].camera_us), "us", "OSMesa, same rounds",
+       median_of(sides[0].camera_us), note(camera_ratio)});
+  add({section, "OSMesa: camera frame, shadows preset", median_of(sides[0].shadows_us), "us", "", 0, ""});
+  add({section, "EGL: camera frame, shadows preset", median_of(sides[1].shadows_us), "us", "OSMesa, same rounds",
+       median_of(sides[0].shadows_us), note(shadows_ratio)});
+  add({section, "OSMesa: bare frame (OSMesa buffer)", median_of(sides[0].bare_us), "us", "", 0, ""});
+  add({section, "EGL: bare frame (framebuffer object)", median_of(sides[1].bare_us), "us", "OSMesa, same rounds",
+       median_of(sides[0].bare_us), note(bare_ratio)});
+}
+
 void run_bench(const BenchArgs& a) {
   const int batches = a.quick ? 5 : 15;
   std::vector<Row> rows;
@@ -466,7 +547,9 @@ void run_bench(const BenchArgs& a) {
   camera->capture_into(world.scene(), render::benchmark_view(), loaded.model.camera, frame);
   const double context_ms = seconds_since(t0) * 1e3;
   add({"start-up", "load office, robot, module set, perception files", load_ms, "ms", "", 0, ""});
-  add({"start-up", "OSMesa context, camera and its first frame", context_ms, "ms", "", 0, ""});
+  add({"start-up", std::string(camera->context().backend() == render::GlBackend::Egl ? "EGL" : "OSMesa") +
+                       " context, camera and its first frame",
+       context_ms, "ms", "", 0, ""});
 
   // The bare limits.
   BareBullet bullet(loaded.office);
@@ -560,6 +643,7 @@ void run_bench(const BenchArgs& a) {
       add({section, c.what, median(c.us), "us", "bare OSMesa frame, same meshes, same rounds", bare_median, note});
     }
   }
+  backend_rows(loaded, world, a.quick, add);
   const perception::DoorDetector detector(loaded.office, loaded.model.camera, loaded.perception_config.detector);
   t0 = Clock::now();
   detector.prepare();  // every colour's classes now; later detectors with the same tables share them
@@ -760,7 +844,11 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--robot", args->robot, "Robot YAML file")->check(CLI::ExistingFile)->default_str(asset_label("robots/khepera2.yaml"));
   cmd->add_option("--modules", args->modules, "Module-set file")->check(CLI::ExistingFile)->default_str(asset_label("networks/paper.yaml"));
   cmd->add_option("--perception", args->perception, "Perception thresholds file")->check(CLI::ExistingFile)->default_str(asset_label("networks/perception.yaml"));
-  cmd->callback([args] { run_bench(*args); });
+  add_gl_option(*cmd, args->gl);
+  cmd->callback([args] {
+    (void)gl_option(args->gl);
+    run_bench(*args);
+  });
 }
 
 }  // namespace officebot::app

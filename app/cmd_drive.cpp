@@ -16,6 +16,7 @@ namespace officebot::app {
 namespace {
 
 struct DriveArgs {
+  std::string gl;  // --gl (gl_option)
   std::string office, robot, out = "out/drive", start = "corridor";
   long steps = 4000;
   std::uint64_t seed = 1;
@@ -100,7 +101,11 @@ void add_drive_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
   cmd->add_option("--start", args->start, "Start pose: x,y,heading (m, m, degrees) or a start pose name")->capture_default_str();
   cmd->add_option("--frames-every", args->frames_every, "Write a camera frame every k steps (0: none)")->check(CLI::Range(0, 100000000))->capture_default_str();
-  cmd->callback([args] { run_drive(*args); });
+  add_gl_option(*cmd, args->gl);
+  cmd->callback([args] {
+    (void)gl_option(args->gl);
+    run_drive(*args);
+  });
 }
 
 }  // namespace officebot::app

@@ -36,6 +36,7 @@ namespace officebot::app {
 namespace {
 
 struct EpisodeArgs {
+  std::string gl;  // --gl (gl_option)
   std::string office, robot, modules, perception, out = "out/episode", start = "corridor";
   std::string tasks, planner, library;
   bool no_adjustment = false;
@@ -379,7 +380,9 @@ void add_episode_command(CLI::App& app) {
       ->check(CLI::Range(1.0, 240.0))
       ->needs(video)
       ->capture_default_str();
+  add_gl_option(*cmd, args->gl);
   cmd->callback([args, from, to] {
+    (void)gl_option(args->gl);
     if (!args->tasks.empty()) {
       run_tasks_command(*args);
       return;

@@ -11,6 +11,7 @@ namespace officebot::app {
 namespace {
 
 struct FramesArgs {
+  std::string gl;  // --gl (gl_option)
   std::string office, robot, out, poses = "random";
   int count = 100;
   std::uint64_t seed = 1;
@@ -109,7 +110,11 @@ void add_frames_command(CLI::App& app) {
   cmd->add_option("--progress-every", args->progress_every, "Seconds between progress lines on stderr; one more at the end")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->callback([args] { run_frames(*args); });
+  add_gl_option(*cmd, args->gl);
+  cmd->callback([args] {
+    (void)gl_option(args->gl);
+    run_frames(*args);
+  });
 }
 
 }  // namespace officebot::app

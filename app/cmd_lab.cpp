@@ -16,6 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct LabArgs {
+  std::string gl;  // --gl (gl_option)
   std::string file, out, shard = "0/1", dir;
   std::vector<std::string> dirs;
   int jobs = 0;
@@ -31,6 +32,7 @@ std::string command_line(const std::string& name, const LabArgs& a) {
   if (a.resume) s += " --resume";
   if (a.shard != "0/1") s += " --shard " + a.shard;
   for (const auto& d : a.dirs) s += " " + d;
+  if (!a.gl.empty()) s += " --gl " + a.gl;
   return s;
 }
 
@@ -133,16 +135,28 @@ void add_lab_commands(CLI::App& app) {
                   "Seconds between progress lines when stderr is not a terminal (a log); one more at the end")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  run->callback([args] { run_run(*args); });
+  add_gl_option(*run, args->gl);
+  run->callback([args] {
+    (void)gl_option(args->gl);
+    run_run(*args);
+  });
 
   auto* merge = app.add_subcommand("merge", "Join shard folders into one results folder with results.json and the report");
   merge->add_option("out", args->out, "The joined results folder")->required();
   merge->add_option("dirs", args->dirs, "Shard folders")->required()->check(CLI::ExistingDirectory);
-  merge->callback([args] { run_merge(*args); });
+  add_gl_option(*merge, args->gl);
+  merge->callback([args] {
+    (void)gl_option(args->gl);
+    run_merge(*args);
+  });
 
   auto* report = app.add_subcommand("report", "Rebuild report.md, report.html, trials.csv and the figures from results.json");
   report->add_option("dir", args->dir, "A results folder")->required()->check(CLI::ExistingDirectory);
-  report->callback([args] { run_report(*args); });
+  add_gl_option(*report, args->gl);
+  report->callback([args] {
+    (void)gl_option(args->gl);
+    run_report(*args);
+  });
 }
 
 }  // namespace officebot::app

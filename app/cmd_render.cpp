@@ -12,6 +12,7 @@ namespace officebot::app {
 namespace {
 
 struct RenderArgs {
+  std::string gl;  // --gl (gl_option)
   std::string office;
   std::string out;
   std::string pose = "corridor";
@@ -67,7 +68,11 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--lighting", args->lighting,
                   "Lighting preset (default, flat, lambert, headlight, shadows, specular, dim; default: the office's)");
   cmd->add_option("--background", args->background, "Colour above the walls: black, white, default or R,G,B in [0, 1]");
-  cmd->callback([args] { run_render(*args); });
+  add_gl_option(*cmd, args->gl);
+  cmd->callback([args] {
+    (void)gl_option(args->gl);
+    run_render(*args);
+  });
 }
 
 }  // namespace officebot::app

@@ -13,5 +13,8 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)            # officebot_0.1.0_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)             # needs dpkg-dev and file (debian-packages-package.txt)
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS OFF)      # it ships no shared library
+# --gl egl loads libEGL.so.1 at run time (render/src/context.cpp): not linked, so not in Depends;
+# without these the OSMesa default works and --gl egl says what is missing.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl1, libegl-mesa0, libgl1-mesa-dri")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

@@ -1,7 +1,10 @@
-# officebot::render — OSMesa context, GL scene drawing, the robot camera (robot::CameraPort) and
-# the top-down figure. Every pixel is made by OSMesa (llvmpipe); OpenCV only rasterises the glyph
-# atlas and writes PNG files. Links OSMesa only for GL: never libGL / OpenGL::OpenGL
-# (reference/platform-notes.md: with libGL first on the link line, GL calls silently do nothing).
+# officebot::render — the GL context (OSMesa, or EGL surfaceless), GL scene drawing, the robot
+# camera (robot::CameraPort) and the top-down figure. Every pixel is made by Mesa's llvmpipe;
+# OpenCV only rasterises the glyph atlas and writes PNG files. Links OSMesa only for GL: never
+# libGL / OpenGL::OpenGL (reference/platform-notes.md: with libGL first on the link line, GL
+# calls silently do nothing). EGL is not linked either: src/context.cpp dlopens libEGL.so.1 for
+# the EGL backend, whose contexts the same gl* functions (libOSMesa's, through Mesa's shared
+# libglapi dispatch) reach (docs/rendering.md, "Two backends").
 add_library(officebot_render
   src/context.cpp
   src/gl_objects.cpp
@@ -29,5 +32,5 @@ endif()
 
 target_link_libraries(officebot_render
   PUBLIC officebot::world ${officebot_render_robot} Eigen3::Eigen PkgConfig::OSMESA
-  PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json $<BUILD_INTERFACE:officebot_options>)
-target_include_directories(officebot_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:officebot_options>)
+target_include_directories(officebot_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
+#include "context_binding.hpp"
 #include "officebot/render/camera.hpp"
 #include "officebot/render/gl_api.hpp"
 #include "officebot/render/gl_objects.hpp"
@@ -12,15 +14,23 @@ namespace officebot::render {
 
 struct BareFrame::Impl {
   int width = 0, height = 0;
+  // OSMesa: its own context bound to a buffer of the frame's size. EGL: a GlContext drawing into
+  // a framebuffer object of that size (EGL surfaceless has no window buffer).
   OSMesaContext context = nullptr;
   std::vector<std::uint8_t> buffer, pixels;
+  std::optional<GlContext> egl;
+  RenderTarget target;
   Program program;
   VertexArray vao;
   Buffer vbo;
   GLsizei vertex_count = 0;
 
   void make_current() {
-    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+    if (egl) {
+      egl->make_current();
+      return;
+    }
+    if (!detail::bind_osmesa(context, buffer.data(), width, height)) {
       throw std::runtime_error("OSMesaMakeCurrent failed for the bare frame");
     }
   }
@@ -28,17 +38,27 @@ struct BareFrame::Impl {
 
 BareFrame::BareFrame(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics,
                      const Eigen::Isometry3d& camera_to_world)
+    : BareFrame(office, intrinsics, camera_to_world, gl_backend_from_environment()) {}
+
+BareFrame::BareFrame(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics,
+                     const Eigen::Isometry3d& camera_to_world, GlBackend backend)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   if (std::getenv("LP_NUM_THREADS") == nullptr) ::setenv("LP_NUM_THREADS", "0", 0);
   m.width = intrinsics.width;
   m.height = intrinsics.height;
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-  m.context = OSMesaCreateContextAttribs(attributes, nullptr);
-  if (m.context == nullptr) throw std::runtime_error("OSMesaCreateContextAttribs failed for the bare frame");
-  m.buffer.resize(static_cast<std::size_t>(m.width) * static_cast<std::size_t>(m.height) * 4);
-  m.pixels.resize(m.buffer.size());
+  m.pixels.resize(static_cast<std::size_t>(m.width) * static_cast<std::size_t>(m.height) * 4);
+  if (backend == GlBackend::Egl) {
+    m.egl.emplace(GlBackend::Egl);
+    m.target = RenderTarget(m.width, m.height);
+    m.target.bind();  // stays bound: this context draws nothing else
+  } else {
+    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    m.context = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (m.context == nullptr) throw std::runtime_error("OSMesaCreateContextAttribs failed for the bare frame");
+    m.buffer.resize(m.pixels.size());
+  }
   m.make_current();
   std::vector<float> positions;
   for (const auto& part : office.parts) {
@@ -73,13 +93,20 @@ void main() { o_colour = vec4(0.8, 0.3, 0.2, 1.0); })");
 
 BareFrame::~BareFrame() {
   Impl& m = *impl_;
-  if (m.context == nullptr) return;
-  m.make_current();
+  if (m.context == nullptr && !m.egl) return;
+  try {
+    m.make_current();
+  } catch (...) {
+    return;  // GL objects die with their context
+  }
   m.program.reset();
   m.vao.reset();
   m.vbo.reset();
-  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-  OSMesaDestroyContext(m.context);
+  m.target = RenderTarget();
+  if (m.context != nullptr) {
+    detail::unbind_osmesa();
+    OSMesaDestroyContext(m.context);
+  }
 }
 
 void BareFrame::frame() {

@@ -62,7 +62,8 @@ struct OsmesaCamera::Impl {
   // that the camera does not depend on the model's lifetime.
   world::OfficeModel doors_only;
 
-  Impl(const world::OfficeModel& office, const Lighting& lighting) : context(), renderer(office, lighting) {
+  Impl(const world::OfficeModel& office, const Lighting& lighting, GlBackend backend)
+      : context(backend), renderer(office, lighting) {
     doors_only.rooms = office.rooms;
     doors_only.doors = office.doors;
     for (const auto& door : office.doors) {
@@ -87,7 +88,9 @@ struct OsmesaCamera::Impl {
 
 OsmesaCamera::OsmesaCamera(const world::OfficeModel& office) : OsmesaCamera(office, office_lighting(office)) {}
 OsmesaCamera::OsmesaCamera(const world::OfficeModel& office, const Lighting& lighting)
-    : impl_(std::make_unique<Impl>(office, lighting)) {}
+    : OsmesaCamera(office, lighting, gl_backend_from_environment()) {}
+OsmesaCamera::OsmesaCamera(const world::OfficeModel& office, const Lighting& lighting, GlBackend backend)
+    : impl_(std::make_unique<Impl>(office, lighting, backend)) {}
 OsmesaCamera::~OsmesaCamera() = default;
 OsmesaCamera::OsmesaCamera(OsmesaCamera&&) noexcept = default;
 OsmesaCamera& OsmesaCamera::operator=(OsmesaCamera&&) noexcept = default;

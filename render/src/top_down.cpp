@@ -87,8 +87,8 @@ struct TopDownFigure::Impl {
     return l;
   }
 
-  Impl(const world::OfficeModel& office, const TopDownOptions& o)
-      : context(), renderer(office, figure_lighting(o)), options(o) {
+  Impl(const world::OfficeModel& office, const TopDownOptions& o, GlBackend backend)
+      : context(backend), renderer(office, figure_lighting(o)), options(o) {
     Eigen::AlignedBox2d region;
     if (!office.bounds.isEmpty()) {
       region.extend(office.bounds.min().head<2>().cast<double>());
@@ -273,7 +273,9 @@ struct TopDownFigure::Impl {
 };
 
 TopDownFigure::TopDownFigure(const world::OfficeModel& office, const TopDownOptions& options)
-    : impl_(std::make_unique<Impl>(office, options)) {}
+    : TopDownFigure(office, options, gl_backend_from_environment()) {}
+TopDownFigure::TopDownFigure(const world::OfficeModel& office, const TopDownOptions& options, GlBackend backend)
+    : impl_(std::make_unique<Impl>(office, options, backend)) {}
 TopDownFigure::~TopDownFigure() = default;
 TopDownFigure::TopDownFigure(TopDownFigure&&) noexcept = default;
 TopDownFigure& TopDownFigure::operator=(TopDownFigure&&) noexcept = default;

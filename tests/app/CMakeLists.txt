@@ -5,6 +5,13 @@ officebot_add_test(officebot_app_test
 target_include_directories(officebot_app_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(officebot_app_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
 add_dependencies(officebot_app_test officebot)
+# --gl osmesa|egl and OFFICEBOT_GL on the command line (docs/rendering.md, "Two backends").
+officebot_add_test(officebot_gl_cli_test
+  SOURCES gl_cli_test.cpp
+  LIBS officebot::render)
+target_include_directories(officebot_gl_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(officebot_gl_cli_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
+add_dependencies(officebot_gl_cli_test officebot)
 # officebot frames and officebot perceive, run as a user would.
 officebot_add_test(officebot_frames_cli_test
   SOURCES frames_cli_test.cpp

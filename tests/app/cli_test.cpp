@@ -63,6 +63,25 @@ TEST(Cli, BenchMeasuresEveryPhaseBesideItsBareLimit) {
     EXPECT_NEAR(it->second.at("ratio").get<double>(),
                 it->second.at("value").get<double>() / it->second.at("limit_value").get<double>(), 1e-9) << preset;
   }
+  // The two GL backends side by side: each EGL row beside its OSMesa twin of the same rounds
+  // (ratio = EGL / OSMesa, and the median of the per-round ratios in the note), the OSMesa rows
+  // measured too.
+  for (const char* what : {"context, camera and its first frame (wall)", "camera frame, default preset",
+                           "camera frame, shadows preset"}) {
+    const auto& osmesa = rows.at(std::string("OSMesa: ") + what);
+    const auto& egl = rows.at(std::string("EGL: ") + what);
+    EXPECT_GT(osmesa.at("value").get<double>(), 0.0) << what;
+    EXPECT_GT(egl.at("value").get<double>(), 0.0) << what;
+    EXPECT_DOUBLE_EQ(egl.at("limit_value").get<double>(), osmesa.at("value").get<double>()) << what;
+    EXPECT_NEAR(egl.at("ratio").get<double>(), egl.at("value").get<double>() / osmesa.at("value").get<double>(), 1e-9)
+        << what;
+  }
+  EXPECT_EQ(rows.at("EGL: camera frame, default preset").at("note").get<std::string>().rfind("median per-round ratio ", 0),
+            0u);
+  const auto& egl_bare = rows.at("EGL: bare frame (framebuffer object)");
+  EXPECT_DOUBLE_EQ(egl_bare.at("limit_value").get<double>(),
+                   rows.at("OSMesa: bare frame (OSMesa buffer)").at("value").get<double>());
+  EXPECT_GT(egl_bare.at("value").get<double>(), 0.0);
   // Four synthetic networks of 10 to 10,000 behaviours, each measured.
   int networks = 0;
   for (const auto& [what, row] : rows) {

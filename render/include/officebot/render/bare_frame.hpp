@@ -1,14 +1,16 @@
 #pragma once
 /// \file The bare limit the camera is measured against (`officebot bench`, tests/bench): raw
-/// OSMesa drawing the office's meshes at a camera's size with nothing of the camera's own — its
-/// own context drawing into the OSMesa buffer, every part's triangles in one buffer, a minimal
-/// shader, one draw call, depth test and back-face culling like the camera, glReadPixels in RGBA.
+/// GL drawing the office's meshes at a camera's size with nothing of the camera's own — its
+/// own context drawing into the OSMesa buffer (EGL, which has no such buffer: into a framebuffer
+/// object of that size), every part's triangles in one buffer, a minimal shader, one draw call,
+/// depth test and back-face culling like the camera, glReadPixels in RGBA.
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "officebot/render/context.hpp"
 #include "officebot/robot/camera.hpp"
 #include "officebot/world/office.hpp"
 
@@ -19,12 +21,15 @@ namespace officebot::render {
 /// `officebot bench` and the Google Benchmark camera benchmarks measure from it.
 [[nodiscard]] Eigen::Isometry3d benchmark_view();
 
-/// A bare OSMesa frame of the office: the limit the real camera is measured against.
+/// A bare frame of the office: the limit the real camera is measured against.
 class BareFrame {
  public:
-  /// Makes its own OSMesa context (core 3.3) of the intrinsics' size, looking from `camera_to_world`.
+  /// Makes its own context (core 3.3) of the intrinsics' size, looking from `camera_to_world`,
+  /// on the backend of $OFFICEBOT_GL (GlContext()).
   BareFrame(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics,
             const Eigen::Isometry3d& camera_to_world);
+  BareFrame(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics,
+            const Eigen::Isometry3d& camera_to_world, GlBackend backend);
   ~BareFrame();
   BareFrame(const BareFrame&) = delete;
   BareFrame& operator=(const BareFrame&) = delete;

@@ -1,5 +1,5 @@
 #pragma once
-/// \file The robot's camera rendered with OSMesa: robot::CameraPort's implementation.
+/// \file The robot's camera rendered off-screen (OSMesa or EGL): robot::CameraPort's implementation.
 #include <memory>
 #include <optional>
 
@@ -29,16 +29,18 @@ namespace officebot::render {
                                                               const robot::CameraIntrinsics& intrinsics,
                                                               const Eigen::Vector3d& world_point);
 
-/// The robot camera: renders the office through its own GL context (made in the constructing
-/// thread; capture() makes it current, so use a camera from one thread at a time — the runner
+/// The robot camera: renders the office through its own GL context (OSMesa or EGL, the name is
+/// historical; made in the constructing thread; capture() makes it current, so use a camera from one thread at a time — the runner
 /// gives each worker thread its own camera). Resolution and field of view come with every
 /// capture (robot::CameraIntrinsics: 160x120 and 60 degrees by default); a change of size
 /// reallocates the framebuffer once.
 class OsmesaCamera final : public robot::CameraPort {
  public:
-  /// Lit as the office says (its `lighting:` key, render/lighting.hpp; the default preset without one).
+  /// Lit as the office says (its `lighting:` key, render/lighting.hpp; the default preset without
+  /// one), on the backend of $OFFICEBOT_GL (GlContext()).
   explicit OsmesaCamera(const world::OfficeModel& office);
   OsmesaCamera(const world::OfficeModel& office, const Lighting& lighting);
+  OsmesaCamera(const world::OfficeModel& office, const Lighting& lighting, GlBackend backend);
   ~OsmesaCamera() override;
   OsmesaCamera(OsmesaCamera&&) noexcept;
   OsmesaCamera& operator=(OsmesaCamera&&) noexcept;

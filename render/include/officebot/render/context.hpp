@@ -1,25 +1,55 @@
 #pragma once
-/// \file An OSMesa GL context (RAII, move-only): the only way this project gets OpenGL.
+/// \file An off-screen GL context (RAII, move-only): the only way this project gets OpenGL.
+/// Two backends render through Mesa's llvmpipe on the CPU: OSMesa (the default) and EGL
+/// surfaceless (EGL_MESA_platform_surfaceless, for Mesa 25.1 and later, which dropped OSMesa).
 #include <string>
+#include <string_view>
 
 struct osmesa_context;  // OSMesaContext, from <GL/osmesa.h>
 
 namespace officebot::render {
 
-/// An OpenGL 3.3+ core-profile context rendered by Mesa's llvmpipe into memory (OSMesa; Mesa
-/// 22 returns 4.5 core). Creating it makes it current in the calling thread.
+/// Which library makes the context. Both give the same 4.5 core llvmpipe context and the same
+/// bytes for the same scene (docs/rendering.md, "Two backends").
+enum class GlBackend {
+  OSMesa,  ///< libOSMesa (libosmesa6): the default
+  Egl,     ///< libEGL.so.1 (glvnd, libegl1 + libegl-mesa0), loaded at run time, surfaceless platform
+};
+
+/// "osmesa" or "egl".
+[[nodiscard]] const char* gl_backend_name(GlBackend backend) noexcept;
+/// "osmesa" or "egl"; anything else throws std::invalid_argument naming the allowed values.
+[[nodiscard]] GlBackend parse_gl_backend(std::string_view name);
+/// The backend named by $OFFICEBOT_GL (unset or empty: OSMesa); an unknown name throws
+/// std::invalid_argument naming the variable and the allowed values. Read at every call.
+[[nodiscard]] GlBackend gl_backend_from_environment();
+
+/// An OpenGL 3.3+ core-profile context rendered by Mesa's llvmpipe off-screen (Mesa 22 returns
+/// 4.5 core on both backends). Creating it makes it current in the calling thread. It has no
+/// window buffer to draw into: drawing goes to framebuffer objects (RenderTarget).
 ///
 /// One context per thread: a context is current in at most one thread at a time, and GL objects
 /// made in it belong to it. Owners (SceneRenderer, OsmesaCamera, TopDownFigure) call
-/// make_current() before drawing, so several contexts can take turns in one thread.
+/// make_current() before drawing, so several contexts — of either backend — can take turns in one
+/// thread. Make contexts current only through this class: making an EGL context current first
+/// releases any OSMesa context of the thread and the other way round, so that the GL functions
+/// (one set, libOSMesa's, for both backends: docs/rendering.md) always reach the context this
+/// class says is current.
 ///
 /// Before the first context of the process is made, LP_NUM_THREADS is set to 0 (rasterise in the
 /// calling thread: fastest for camera-sized frames, and one worker per core scales cleanly) unless
-/// the user has set it. If the renderer is not llvmpipe (e.g. GALLIUM_DRIVER=softpipe, 10-18x
-/// slower) a warning goes to stderr once.
+/// the user has set it; before the first EGL display, LIBGL_ALWAYS_SOFTWARE=1 likewise (llvmpipe
+/// even where a GPU's render node exists). If the renderer is not llvmpipe (e.g.
+/// GALLIUM_DRIVER=softpipe, 10-18x slower) a warning goes to stderr once.
+///
+/// Errors (no context from the backend, libEGL.so.1 missing, no surfaceless platform) throw
+/// GlError saying what is missing and what to install or choose instead.
 class GlContext {
  public:
+  /// The backend of $OFFICEBOT_GL (gl_backend_from_environment(); its std::invalid_argument
+  /// comes out of here as GlError).
   GlContext();
+  explicit GlContext(GlBackend backend);
   ~GlContext();
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
@@ -33,19 +63,31 @@ class GlContext {
   /// Unbinds it from the calling thread (so that another thread may take it).
   void release() noexcept;
 
+  [[nodiscard]] GlBackend backend() const noexcept { return backend_; }
   /// GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   [[nodiscard]] const std::string& renderer() const noexcept { return renderer_; }
   /// GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6".
   [[nodiscard]] const std::string& version() const noexcept { return version_; }
   [[nodiscard]] bool is_llvmpipe() const noexcept;
 
+
  private:
   void destroy() noexcept;
-  osmesa_context* context_ = nullptr;
+  GlBackend backend_ = GlBackend::OSMesa;
+  osmesa_context* context_ = nullptr;  // OSMesa
   // OSMesa needs a colour buffer to bind the context to; drawing goes to framebuffer objects,
   // so this one is 1x1. Heap-held so that it does not move with the GlContext.
   unsigned char* buffer_ = nullptr;
+  // EGL: the context and the process's one surfaceless display (initialised by the first EGL
+  // context and kept until the process ends).
+  void* egl_context_ = nullptr;  // EGLContext
+  void* egl_display_ = nullptr;  // EGLDisplay
   std::string renderer_, version_;
 };
+
+/// Makes and drops a context of `backend` in the calling thread: throws GlError (what is
+/// missing, what to install) when that backend cannot give one. Commands call it once before
+/// any work, so that a missing EGL is one clear error rather than a failure in every trial.
+void check_gl_backend(GlBackend backend);
 
 }  // namespace officebot::render

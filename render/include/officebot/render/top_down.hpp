@@ -66,7 +66,9 @@ class TopDownView {
 /// materials), door frames their door colours (black when closed), lamps their lamp colour.
 class TopDownFigure {
  public:
+  /// On the backend of $OFFICEBOT_GL (GlContext()).
   explicit TopDownFigure(const world::OfficeModel& office, const TopDownOptions& options = {});
+  TopDownFigure(const world::OfficeModel& office, const TopDownOptions& options, GlBackend backend);
   ~TopDownFigure();
   TopDownFigure(TopDownFigure&&) noexcept;
   TopDownFigure& operator=(TopDownFigure&&) noexcept;
