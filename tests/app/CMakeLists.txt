@@ -47,6 +47,15 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
     ENVIRONMENT "LP_NUM_THREADS=0;ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=1"
     PASS_REGULAR_EXPRESSION "100 of 100 trial\\(s\\) run"
     FAIL_REGULAR_EXPRESSION "ERROR: LeakSanitizer;ERROR: AddressSanitizer;runtime error:")
+  # The same through the EGL backend (--gl egl), on two worker threads: contexts made and
+  # destroyed on each, and one display for the process (docs/rendering.md, "Two backends").
+  set(leaks_egl_out ${CMAKE_CURRENT_BINARY_DIR}/leaks-egl-run)
+  add_test(NAME Leaks.HundredEpisodesWithTheEglCamera
+    COMMAND sh -c "rm -rf '${leaks_egl_out}' && exec '$<TARGET_FILE:officebot>' run '${PROJECT_SOURCE_DIR}/tests/data/lab/leaks.yaml' --jobs 2 --gl egl --out '${leaks_egl_out}'")
+  set_tests_properties(Leaks.HundredEpisodesWithTheEglCamera PROPERTIES LABELS "leaks"
+    ENVIRONMENT "LP_NUM_THREADS=0;ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=1"
+    PASS_REGULAR_EXPRESSION "100 of 100 trial\\(s\\) run"
+    FAIL_REGULAR_EXPRESSION "ERROR: LeakSanitizer;ERROR: AddressSanitizer;runtime error:")
 endif()
 # officebot office generate and generated offices in experiments, run as a user would.
 officebot_add_test(officebot_office_cli_test
