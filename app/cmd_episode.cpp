@@ -38,6 +38,7 @@ namespace officebot::app {
 namespace {
 
 struct EpisodeArgs {
+  std::string gl;  // --gl (gl_option)
   std::string office, robot, modules, perception, out = "out/episode", start = "corridor";
   std::string tasks, planner, library;
   bool no_adjustment = false;
@@ -428,7 +429,9 @@ void add_episode_command(CLI::App& app) {
       ->check(CLI::Range(1, 100000))
       ->needs(replay)
       ->capture_default_str();
+  add_gl_option(*cmd, args->gl);
   cmd->callback([args, from, to] {
+    (void)gl_option(args->gl);
     if (!args->tasks.empty()) {
       run_tasks_command(*args);
       return;

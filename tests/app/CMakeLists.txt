@@ -5,6 +5,13 @@ officebot_add_test(officebot_app_test
 target_include_directories(officebot_app_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(officebot_app_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
 add_dependencies(officebot_app_test officebot)
+# --gl osmesa|egl and OFFICEBOT_GL on the command line (docs/rendering.md, "Two backends").
+officebot_add_test(officebot_gl_cli_test
+  SOURCES gl_cli_test.cpp
+  LIBS officebot::render)
+target_include_directories(officebot_gl_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(officebot_gl_cli_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
+add_dependencies(officebot_gl_cli_test officebot)
 # officebot frames and officebot perceive, run as a user would.
 officebot_add_test(officebot_frames_cli_test
   SOURCES frames_cli_test.cpp
@@ -53,6 +60,15 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
   add_test(NAME Leaks.HundredEpisodesWithTheCamera
     COMMAND sh -c "rm -rf '${leaks_out}' && exec '$<TARGET_FILE:officebot>' run '${PROJECT_SOURCE_DIR}/tests/data/lab/leaks.yaml' --jobs 1 --out '${leaks_out}'")
   set_tests_properties(Leaks.HundredEpisodesWithTheCamera PROPERTIES LABELS "leaks"
+    ENVIRONMENT "LP_NUM_THREADS=0;ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=1"
+    PASS_REGULAR_EXPRESSION "100 of 100 trial\\(s\\) run"
+    FAIL_REGULAR_EXPRESSION "ERROR: LeakSanitizer;ERROR: AddressSanitizer;runtime error:")
+  # The same through the EGL backend (--gl egl), on two worker threads: contexts made and
+  # destroyed on each, and one display for the process (docs/rendering.md, "Two backends").
+  set(leaks_egl_out ${CMAKE_CURRENT_BINARY_DIR}/leaks-egl-run)
+  add_test(NAME Leaks.HundredEpisodesWithTheEglCamera
+    COMMAND sh -c "rm -rf '${leaks_egl_out}' && exec '$<TARGET_FILE:officebot>' run '${PROJECT_SOURCE_DIR}/tests/data/lab/leaks.yaml' --jobs 2 --gl egl --out '${leaks_egl_out}'")
+  set_tests_properties(Leaks.HundredEpisodesWithTheEglCamera PROPERTIES LABELS "leaks"
     ENVIRONMENT "LP_NUM_THREADS=0;ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=1"
     PASS_REGULAR_EXPRESSION "100 of 100 trial\\(s\\) run"
     FAIL_REGULAR_EXPRESSION "ERROR: LeakSanitizer;ERROR: AddressSanitizer;runtime error:")
