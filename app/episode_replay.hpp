@@ -24,7 +24,7 @@ inline constexpr const char* kReplayFormat = "officebot-replay/1";
 
 struct ReplayOptions {
   /// A record at steps N, 2N, 3N, ... and at the last step: ⌈steps / N⌉ records. 20 keeps a
-  /// 12,000-step episode near 5 MB (docs/episode.md, "The replay").
+  /// 12,000-step episode near 2.3 MB (docs/episode.md, "The replay").
   int every = 20;
   /// The episode's DeliveryConfig::camera_every: a record's frame was taken at the last step s
   /// <= its step with (s - 1) % camera_every == 0; a frame two records share is stored once.

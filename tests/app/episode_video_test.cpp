@@ -460,6 +460,12 @@ TEST(EpisodeVideoLab, BadVideoParamsAreRefusedAtTheirLine) {
   // Line 9 is "params:", so the third parameter is on line 12.
   const std::vector<std::tuple<std::string, int, std::string>> cases{
       {"  from: 2\n  to: 1\n  video: maybe\n", 12, "expected true or false for video, got 'maybe'"},
+      // YAML 1.1's yes/on, and a quoted 'true': refused at load, not at run (they validated, then
+      // the run failed on the string in results.json's params).
+      {"  from: 2\n  to: 1\n  video: yes\n", 12, "expected true or false for video, got 'yes'"},
+      {"  from: 2\n  to: 1\n  video: on\n", 12, "expected true or false for video, got 'on'"},
+      {"  from: 2\n  to: 1\n  video: 'true'\n", 12, "expected true or false for video, got 'true'"},
+      {"  from: 2\n  to: 1\n  trace: no\n", 12, "expected true or false for trace, got 'no'"},
       {"  from: 2\n  to: 1\n  video_every: 8\n", 12, "video_every is for video: true"},
       {"  from: 2\n  to: 1\n  video: true\n  video_every: 0\n", 13, "video_every: expected an integer in 1..100000"},
   };

@@ -182,11 +182,15 @@ std::string YamlDoc::string_or(const YAML::Node& map, std::string_view key, std:
 bool YamlDoc::boolean(const YAML::Node& map, std::string_view key) const {
   YAML::Node v = child(map, key);
   if (!v.IsScalar()) fail(v, "expected true or false for " + std::string(key));
-  try {
-    return v.as<bool>();
-  } catch (const YAML::Exception&) {
-    fail(v, "expected true or false for " + std::string(key) + ", got '" + v.Scalar() + "'");
+  // YAML 1.2's core spellings only, unquoted: yaml-cpp would also take yes/no/on/off (YAML 1.1),
+  // which the experiment files' JSON (lab/json_yaml.cpp) keeps as strings, so a file that
+  // validated then failed to run.
+  const std::string& s = v.Scalar();
+  if (v.Tag() != "!") {
+    if (s == "true" || s == "True" || s == "TRUE") return true;
+    if (s == "false" || s == "False" || s == "FALSE") return false;
   }
+  fail(v, "expected true or false for " + std::string(key) + ", got '" + s + "'");
 }
 
 bool YamlDoc::boolean_or(const YAML::Node& map, std::string_view key, bool fallback) const {
