@@ -547,8 +547,9 @@ void run_bench(const BenchArgs& a) {
   camera->capture_into(world.scene(), render::benchmark_view(), loaded.model.camera, frame);
   const double context_ms = seconds_since(t0) * 1e3;
   add({"start-up", "load office, robot, module set, perception files", load_ms, "ms", "", 0, ""});
-  add({"start-up", std::string(camera->context().backend() == render::GlBackend::Egl ? "EGL" : "OSMesa") +
-                       " context, camera and its first frame",
+  // The backend every frame of this run goes through (--gl, OFFICEBOT_GL): the bare frames too.
+  const std::string gl_name = camera->context().backend() == render::GlBackend::Egl ? "EGL" : "OSMesa";
+  add({"start-up", gl_name + " context, camera and its first frame",
        context_ms, "ms", "", 0, ""});
 
   // The bare limits.
@@ -573,7 +574,7 @@ void run_bench(const BenchArgs& a) {
     Image f;
     const double us = median_us([&] { camera->capture_into(world.scene(), render::benchmark_view(), in, f); }, batches, 100);
     add({"camera", "camera frame " + std::to_string(in.width) + "x" + std::to_string(in.height) + " (draw + read-back)", us,
-         "us", "bare OSMesa clear+draw+read-back, same meshes", bare_gl[k], ""});
+         "us", "bare " + gl_name + " clear+draw+read-back, same meshes", bare_gl[k], ""});
   }
   // Lighting presets (docs/rendering.md): a 160x120 frame under each against a bare frame, and
   // default/shadows with a door opened or closed every frame (shadow maps are redrawn only when
@@ -640,7 +641,7 @@ void run_bench(const BenchArgs& a) {
     for (auto& c : cases) {
       std::string note = "median per-round ratio " + number(median(c.ratio));
       if (c.toggle && c.what.find("shadows") != std::string::npos) note += "; shadow maps (a cube per lamp, 256x256) redrawn every frame";
-      add({section, c.what, median(c.us), "us", "bare OSMesa frame, same meshes, same rounds", bare_median, note});
+      add({section, c.what, median(c.us), "us", "bare " + gl_name + " frame, same meshes, same rounds", bare_median, note});
     }
   }
   backend_rows(loaded, world, a.quick, add);
@@ -663,7 +664,7 @@ void run_bench(const BenchArgs& a) {
     phases_sum += us;
     Row r{"control step (delivery 2 -> 1, 160x120 every step, " + std::to_string(ep.steps) + " steps)",
           std::string("phase ") + sim::StepProfile::kNames[p], us, "us", "", 0, ""};
-    if (p == sim::StepProfile::Camera) r.limit = "bare OSMesa 160x120", r.limit_value = bare_gl[1];
+    if (p == sim::StepProfile::Camera) r.limit = "bare " + gl_name + " 160x120", r.limit_value = bare_gl[1];
     if (p == sim::StepProfile::Detect) r.limit = "bare OpenCV (table)", r.limit_value = bare_cv_table;
     add(r);
   }
