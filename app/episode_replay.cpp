@@ -28,20 +28,6 @@ constexpr std::size_t kLegendSubgoals = 20;  // legend lines beside a 600 px map
 
 double rounded(double v, double scale) { return std::round(v * scale) / scale; }
 
-std::string escape_html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 // JSON inside <script>: '<' only occurs in strings, where \u003c is the same character, so no
 // "</script>" or "<!--" in a record (an event's text, a title) can end the element early.
 std::string script_safe(const std::string& json) {
@@ -353,9 +339,9 @@ struct EpisodeReplay::Impl {
 
     const std::string title = options.title.empty() ? "replay" : "replay: " + options.title;
     std::string page;
-    page += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + escape_html(title) +
+    page += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + lab::html_escape(title) +
             "</title>\n<style>" + kCss + "</style>\n</head>\n<body>\n";
-    page += "<h1>" + escape_html("Replay: " + (options.title.empty() ? std::string("episode") : options.title) + ", " +
+    page += "<h1>" + lab::html_escape("Replay: " + (options.title.empty() ? std::string("episode") : options.title) + ", " +
                                  world.office().name) +
             "</h1>\n";
     page += "<p class=\"note\">" + std::to_string(records.size()) + " records of " + std::to_string(steps) +

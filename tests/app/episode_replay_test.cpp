@@ -17,12 +17,11 @@
 #include "episode_setup.hpp"
 #include "lab_setup.hpp"
 #include "officebot/core/error.hpp"
-#include "officebot/lab/cluster.hpp"
-#include "officebot/lab/runner.hpp"
 #include "officebot/lab/spec.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/render/camera.hpp"
 #include "officebot/sim/delivery.hpp"
+#include "lab_support.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
@@ -321,28 +320,10 @@ TEST(EpisodeReplayCli, BadReplayValuesExitTwoAndWriteNothing) {
 // --- the lab's kinds --------------------------------------------------------------------------
 
 fs::path experiment(const fs::path& dir, const std::string& kind, const std::string& params) {
-  const auto a = [](const char* rel) { return test::asset(rel).string(); };
-  fs::create_directories(dir);
-  std::string text = std::string("format: officebot-experiment/1\nname: replay\n") + "office: " + a("office/office.yaml") +
-                     "\nrobot: " + a("robots/khepera2.yaml") + "\nmodules: " + a("networks/paper.yaml") +
-                     "\nplanner: " + a("library/planner.yaml") + "\nlibrary: " + a("library/library.yaml") + "\nkind: " + kind +
-                     "\nparams:\n" + params;
-  return test::write_file(dir / "replay.yaml", text);
+  return test_support::lab_experiment(dir, "replay", kind, params);
 }
 
-json run_lab(const fs::path& file, const fs::path& out) {
-  lab::Registry registry;
-  register_lab(registry);
-  const lab::Plan plan = lab::load_plan(file, registry);
-  lab::RunOptions o;
-  o.out = out;
-  o.jobs = 1;
-  o.progress = false;
-  o.experiment_file = file;
-  lab::Cluster one;
-  (void)lab::run_plan(plan, registry, o, one);
-  return json::parse(test::read_file(out / "results.json"));
-}
+using test_support::run_lab;
 
 TEST(EpisodeReplayLab, ReplayTrueWritesReplayHtmlForBothKindsAndTheReportLinksIt) {
   const auto dir = test::scratch("replay_lab");

@@ -162,32 +162,18 @@ std::string markdown(const TextTable& t) {
   return o.str();
 }
 
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string html(const TextTable& t, const std::string& id) {
   std::ostringstream o;
-  o << "<table id=\"" << esc(id) << "\">\n<caption>" << esc(t.caption) << "</caption>\n<thead><tr>";
-  for (const auto& h : t.header) o << "<th>" << esc(h) << "</th>";
+  o << "<table id=\"" << html_escape(id) << "\">\n<caption>" << html_escape(t.caption) << "</caption>\n<thead><tr>";
+  for (const auto& h : t.header) o << "<th>" << html_escape(h) << "</th>";
   o << "</tr></thead>\n<tbody>\n";
   for (const auto& r : t.rows) {
     o << "<tr>";
-    for (std::size_t i = 0; i < r.size(); ++i) o << (i == 0 ? "<th scope=\"row\">" : "<td>") << esc(r[i]) << (i == 0 ? "</th>" : "</td>");
+    for (std::size_t i = 0; i < r.size(); ++i) o << (i == 0 ? "<th scope=\"row\">" : "<td>") << html_escape(r[i]) << (i == 0 ? "</th>" : "</td>");
     o << "</tr>\n";
   }
   o << "</tbody>\n</table>\n";
-  if (!t.note.empty()) o << "<p class=\"note\">" << esc(t.note) << "</p>\n";
+  if (!t.note.empty()) o << "<p class=\"note\">" << html_escape(t.note) << "</p>\n";
   return o.str();
 }
 
@@ -243,18 +229,18 @@ std::string discussion_html(const std::string& text) {
       std::string item;
       for (const auto& line : p) {
         if (line.rfind("- ", 0) == 0) {
-          if (!item.empty()) out += "<li>" + esc(item) + "</li>\n";
+          if (!item.empty()) out += "<li>" + html_escape(item) + "</li>\n";
           item = line.substr(2);
         } else {
           item += " " + line.substr(line.find_first_not_of(' '));
         }
       }
-      if (!item.empty()) out += "<li>" + esc(item) + "</li>\n";
+      if (!item.empty()) out += "<li>" + html_escape(item) + "</li>\n";
       out += "</ul>\n";
     } else {
       std::string joined;
       for (const auto& line : p) joined += (joined.empty() ? "" : " ") + line;
-      out += "<p>" + esc(joined) + "</p>\n";
+      out += "<p>" + html_escape(joined) + "</p>\n";
     }
   }
   return out;
@@ -292,10 +278,10 @@ void write_videos(const fs::path& dir, const std::vector<const json*>& trials, s
       }
       md << "- " << label << ": [" << src << "](" << src << ") (" << what << ")\n";
       if (codec == "avc1" && fs::exists(dir / src)) {
-        ht << "<figure class=\"video\"><video controls preload=\"metadata\" src=\"" << esc(src) << "\"></video><figcaption>"
-           << esc(label) << ": <a href=\"" << esc(src) << "\">" << esc(src) << "</a> (H.264)</figcaption></figure>\n";
+        ht << "<figure class=\"video\"><video controls preload=\"metadata\" src=\"" << html_escape(src) << "\"></video><figcaption>"
+           << html_escape(label) << ": <a href=\"" << html_escape(src) << "\">" << html_escape(src) << "</a> (H.264)</figcaption></figure>\n";
       } else {
-        ht << "<p class=\"video\">" << esc(label) << ": <a href=\"" << esc(src) << "\">" << esc(src) << "</a> (" << esc(what)
+        ht << "<p class=\"video\">" << html_escape(label) << ": <a href=\"" << html_escape(src) << "\">" << html_escape(src) << "</a> (" << html_escape(what)
            << ")</p>\n";
       }
     }
@@ -319,7 +305,7 @@ void write_replays(const fs::path& dir, const std::vector<const json*>& trials, 
                                 " (seed " + std::to_string(t->at("seed").get<std::uint64_t>()) + ")";
       const std::string what = fs::exists(dir / src) ? "a page to scrub through the run" : "missing from this folder";
       md << "- " << label << ": [" << src << "](" << src << ") (" << what << ")\n";
-      ht << "<li class=\"replay\">" << esc(label) << ": <a href=\"" << esc(src) << "\">" << esc(src) << "</a> (" << esc(what)
+      ht << "<li class=\"replay\">" << html_escape(label) << ": <a href=\"" << html_escape(src) << "\">" << html_escape(src) << "</a> (" << html_escape(what)
          << ")</li>\n";
     }
   }
@@ -327,6 +313,20 @@ void write_replays(const fs::path& dir, const std::vector<const json*>& trials, 
 }
 
 }  // namespace
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
 
 std::string mp4_sample_entry(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -388,9 +388,9 @@ void write_report(const fs::path& dir, const Registry& registry) {
   md << "# " << plan.name << "\n\n";
   if (!plan.description.empty()) md << plan.description << "\n\n";
   md << all.size() << " trials in " << plan.experiments.size() << " experiment(s); every number below is computed from `results.json`.\n\n";
-  ht << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << esc(plan.name)
-     << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n<h1>" << esc(plan.name) << "</h1>\n";
-  if (!plan.description.empty()) ht << "<p>" << esc(plan.description) << "</p>\n";
+  ht << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(plan.name)
+     << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n<h1>" << html_escape(plan.name) << "</h1>\n";
+  if (!plan.description.empty()) ht << "<p>" << html_escape(plan.description) << "</p>\n";
   ht << "<p>" << all.size() << " trials in " << plan.experiments.size()
      << " experiment(s); every number below is computed from <code>results.json</code>.</p>\n";
 
@@ -401,15 +401,15 @@ void write_report(const fs::path& dir, const Registry& registry) {
       if (t->at("experiment") == e.name) trials.push_back(t);
     }
     md << "## " << e.name << "\n\n";
-    ht << "<section id=\"experiment-" << esc(e.name) << "\">\n<h2>" << esc(e.name) << "</h2>\n";
-    if (!e.description.empty() && e.description != plan.description) md << e.description << "\n\n", ht << "<p>" << esc(e.description) << "</p>\n";
+    ht << "<section id=\"experiment-" << html_escape(e.name) << "\">\n<h2>" << html_escape(e.name) << "</h2>\n";
+    if (!e.description.empty() && e.description != plan.description) md << e.description << "\n\n", ht << "<p>" << html_escape(e.description) << "</p>\n";
     std::string variants;
     for (const auto& v : e.variants) variants += (variants.empty() ? "" : ", ") + v.name;
     const std::string line = "Kind `" + e.kind + "`, file `" + e.file + "`, seed " + std::to_string(e.seed) + ", " +
                              std::to_string(e.repetitions) + " trial(s) per variant; variants: " + variants + ".";
     md << line << "\n\n";
-    ht << "<p>Kind <code>" << esc(e.kind) << "</code>, file <code>" << esc(e.file) << "</code>, seed " << e.seed << ", "
-       << e.repetitions << " trial(s) per variant; variants: " << esc(variants) << ".</p>\n";
+    ht << "<p>Kind <code>" << html_escape(e.kind) << "</code>, file <code>" << html_escape(e.file) << "</code>, seed " << e.seed << ", "
+       << e.repetitions << " trial(s) per variant; variants: " << html_escape(variants) << ".</p>\n";
     for (const auto& t : tables) {
       if (t.at("experiment") != e.name) continue;
       const auto parts = text_tables(t);
@@ -429,11 +429,11 @@ void write_report(const fs::path& dir, const Registry& registry) {
       }
       if (error.empty()) {
         md << "![" << f.title << "](figures/" << f.id << ".png)\n\n*" << f.title << "* (`figures/" << f.id << ".png`)\n\n";
-        ht << "<figure id=\"figure-" << esc(f.id) << "\"><img src=\"data:image/png;base64," << base64(read_text(png))
-           << "\" alt=\"" << esc(f.title) << "\"><figcaption>" << esc(f.title) << "</figcaption></figure>\n";
+        ht << "<figure id=\"figure-" << html_escape(f.id) << "\"><img src=\"data:image/png;base64," << base64(read_text(png))
+           << "\" alt=\"" << html_escape(f.title) << "\"><figcaption>" << html_escape(f.title) << "</figcaption></figure>\n";
       } else {
         md << "**Figure " << f.id << " could not be drawn:** " << error << "\n\n";
-        ht << "<p class=\"error\">Figure " << esc(f.id) << " could not be drawn: " << esc(error) << "</p>\n";
+        ht << "<p class=\"error\">Figure " << html_escape(f.id) << " could not be drawn: " << html_escape(error) << "</p>\n";
       }
     }
     write_videos(dir, trials, md, ht);
@@ -450,7 +450,7 @@ void write_report(const fs::path& dir, const Registry& registry) {
   ht << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl class=\"prov\">\n";
   auto item = [&](const std::string& key, const std::string& value) {
     md << "- **" << key << ":** " << value << "\n";
-    ht << "<dt>" << esc(key) << "</dt><dd>" << esc(value) << "</dd>\n";
+    ht << "<dt>" << html_escape(key) << "</dt><dd>" << html_escape(value) << "</dd>\n";
   };
   item("commit", prov.value("commit", "unknown"));
   if (prov.contains("command")) item("command", prov.at("command").get<std::string>());

@@ -598,17 +598,6 @@ void Perceiver::update_doors(const SensorInput& in) {
   }
   percept_.passing = door_.passing || exit_.passing;
   percept_.door_at = door_.at;
-
-  // The way out straight ahead (issue 15): in a room that is not the wanted one, the floor strip
-  // shows mostly the corridor's grey and the front IR nothing near, so the strip is floor, seen
-  // through the doorway. From just inside a doorway the frame is out of view or cut to one post
-  // (the exit estimated on the post, passage after passage into it); the grey beyond it is not.
-  percept_.corridor.reset();
-  const bool corridor_ahead = place_ > 0 && place_ != target_.room && in.findings != nullptr &&
-                              in.findings->corridor_share >= t.corridor_ahead_share &&
-                              in.ir[2] < t.corridor_ahead_clear && in.ir[3] < t.corridor_ahead_clear;
-  if (corridor_ahead) percept_.corridor = now_bearing(in.findings->corridor_bearing);
-  set(Id::CorridorAhead, corridor_ahead);
   percept_.door_waypoint = door_.waypoint;
   percept_.exit_at = exit_room_ > 0 ? exit_.at : std::nullopt;
 
@@ -623,6 +612,20 @@ void Perceiver::update_doors(const SensorInput& in) {
     closed = c.width >= t.door_closed_width && std::abs(now_bearing(c.bearing)) <= t.door_closed_bearing;
   }
   set(Id::DoorClosed, closed);
+}
+
+// The way out straight ahead (issue 15): in a room that is not the wanted one, the floor strip
+// shows mostly the corridor's grey and the front IR nothing near, so the strip is floor, seen
+// through the doorway. From just inside a doorway the frame is out of view or cut to one post
+// (the exit estimated on the post, passage after passage into it); the grey beyond it is not.
+void Perceiver::update_corridor_ahead(const SensorInput& in) {
+  const PropositionThresholds& t = config_.thresholds;
+  percept_.corridor.reset();
+  const bool ahead = place_ > 0 && place_ != target_.room && in.findings != nullptr &&
+                     in.findings->corridor_share >= t.corridor_ahead_share &&
+                     std::max(in.ir[2], in.ir[3]) < t.corridor_ahead_clear;
+  if (ahead) percept_.corridor = now_bearing(in.findings->corridor_bearing);
+  set(Id::CorridorAhead, ahead);
 }
 
 // Doorways seen from the corridor, of every colour: where each room's doorway is (the floor under
@@ -753,6 +756,7 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   set(Id::AtGoalRoom, in_room && (in_room_at_start_ || travelled_ - *entered_at_ >= t.clear_distance));
 
   update_doors(in);
+  update_corridor_ahead(in);
   update_doorways(in);
   set(Id::DoorPassed, door_passed_);
   update_stuck(in);

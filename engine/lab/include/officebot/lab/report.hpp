@@ -41,6 +41,9 @@ void write_report(const std::filesystem::path& dir, const Registry& registry);
 /// video plays in a browser.
 [[nodiscard]] std::string mp4_sample_entry(const std::filesystem::path& file);
 
+/// Text with <, >, & and " escaped for HTML (element text and double-quoted attributes).
+[[nodiscard]] std::string html_escape(const std::string& s);
+
 /// Standard base64 (RFC 4648), for the inlined images.
 [[nodiscard]] std::string base64(std::string_view bytes);
 

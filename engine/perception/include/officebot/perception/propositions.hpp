@@ -202,6 +202,8 @@ class Perceiver {
   void set(Id id, bool value);
   void update_place(const SensorInput& in);
   void update_doors(const SensorInput& in);
+  /// corridor-ahead and Percept::corridor.
+  void update_corridor_ahead(const SensorInput& in);
   /// The floor point (robot frame) seen at image coordinates (fractions of width and height).
   [[nodiscard]] std::optional<Eigen::Vector2d> floor_point(double u, double v) const;
   /// The same for the plane at height z (robot frame): where the ray meets it, ahead.
