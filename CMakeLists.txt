@@ -29,8 +29,32 @@ find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Bullet REQUIRED)                       # CMake's FindBullet (Debian's config file is broken)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(EGL REQUIRED egl)   # headers only (libegl-dev): render/ loads libEGL.so.1 at run time for --gl egl
+# GL (docs/rendering.md, "Two backends"): render/ calls GL through a table of function pointers
+# loaded at run time, so no GL library is linked for it; the headers are Khronos's
+# <GL/glcorearb.h> (libgl-dev). EGL's headers too (libegl-dev): render/ loads libEGL.so.1 at run
+# time for --gl egl. OSMesa is the one GL library linked, and only with OFFICEBOT_WITH_OSMESA
+# (default ON where pkg-config finds osmesa: Mesa 25.1 removed it); without it EGL is the only
+# backend and the default.
+find_path(OFFICEBOT_GLCOREARB_INCLUDE_DIR GL/glcorearb.h)
+if(NOT OFFICEBOT_GLCOREARB_INCLUDE_DIR)
+  message(FATAL_ERROR "GL/glcorearb.h not found: install libgl-dev (headers only; nothing is linked from it)")
+endif()
+pkg_check_modules(EGL REQUIRED egl)
+pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+option(OFFICEBOT_WITH_OSMESA "Build the OSMesa GL backend (links libOSMesa); without it, EGL only" ${OSMESA_FOUND})
+if(OFFICEBOT_WITH_OSMESA AND NOT OSMESA_FOUND)
+  message(FATAL_ERROR "OFFICEBOT_WITH_OSMESA is ON but pkg-config finds no osmesa: install libosmesa6-dev, "
+                      "or configure with -DOFFICEBOT_WITH_OSMESA=OFF (EGL only)")
+endif()
+if(NOT OFFICEBOT_WITH_OSMESA)
+  # What the provenance (app/lab_setup.cpp) records as OSMesa's version.
+  set(OSMESA_VERSION "none (built without OSMesa)")
+endif()
+if(OFFICEBOT_WITH_OSMESA)
+  message(STATUS "GL backends: OSMesa (the default) and EGL")
+else()
+  message(STATUS "GL backends: EGL only (OFFICEBOT_WITH_OSMESA=OFF)")
+endif()
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)   # lighter than assimp's config (needs draco)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)   # videoio: app/episode_video.cpp
 find_package(CLI11 REQUIRED)

@@ -44,6 +44,11 @@ if("MPI::MPI_CXX" IN_LIST officebot_lab_links)
 else()
   set(OFFICEBOT_CONFIG_WITH_MPI OFF)
 endif()
+if(OFFICEBOT_WITH_OSMESA)
+  set(OFFICEBOT_CONFIG_WITH_OSMESA ON)
+else()
+  set(OFFICEBOT_CONFIG_WITH_OSMESA OFF)
+endif()
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/officebotConfig.cmake.in
   ${PROJECT_BINARY_DIR}/officebotConfig.cmake
   INSTALL_DESTINATION ${OFFICEBOT_INSTALL_CMAKEDIR}

@@ -1,12 +1,14 @@
 # officebot::render — the GL context (OSMesa, or EGL surfaceless), GL scene drawing, the robot
 # camera (robot::CameraPort) and the top-down figure. Every pixel is made by Mesa's llvmpipe;
-# OpenCV only rasterises the glyph atlas and writes PNG files. Links OSMesa only for GL: never
-# libGL / OpenGL::OpenGL (reference/platform-notes.md: with libGL first on the link line, GL
-# calls silently do nothing). EGL is not linked either: src/context.cpp dlopens libEGL.so.1 for
-# the EGL backend, whose contexts the same gl* functions (libOSMesa's, through Mesa's shared
-# libglapi dispatch) reach (docs/rendering.md, "Two backends").
+# OpenCV only rasterises the glyph atlas and writes PNG files. GL calls go through a table of
+# function pointers per backend (include/officebot/render/gl_api.hpp), loaded with
+# OSMesaGetProcAddress or eglGetProcAddress: no GL library is linked for them, never libGL /
+# OpenGL::OpenGL (reference/platform-notes.md: with libGL first on the link line, GL calls
+# silently do nothing). libOSMesa is linked only with OFFICEBOT_WITH_OSMESA (src/osmesa_backend.cpp);
+# EGL never is: src/context.cpp dlopens libEGL.so.1 (docs/rendering.md, "Two backends").
 add_library(officebot_render
   src/context.cpp
+  src/gl_api.cpp
   src/gl_objects.cpp
   src/scene_renderer.cpp
   src/lighting.cpp
@@ -31,6 +33,16 @@ else()
 endif()
 
 target_link_libraries(officebot_render
-  PUBLIC officebot::world ${officebot_render_robot} Eigen3::Eigen PkgConfig::OSMESA
+  PUBLIC officebot::world ${officebot_render_robot} Eigen3::Eigen
   PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:officebot_options>)
+# gl_api.hpp includes <GL/glcorearb.h>: its folder is public (usually /usr/include, then a no-op).
+target_include_directories(officebot_render SYSTEM PUBLIC $<BUILD_INTERFACE:${OFFICEBOT_GLCOREARB_INCLUDE_DIR}>)
 target_include_directories(officebot_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
+# OFFICEBOT_WITH_OSMESA (0 or 1) for src/osmesa_backend.hpp's kWithOsmesa.
+if(OFFICEBOT_WITH_OSMESA)
+  target_sources(officebot_render PRIVATE src/osmesa_backend.cpp)
+  target_link_libraries(officebot_render PRIVATE PkgConfig::OSMESA)
+  target_compile_definitions(officebot_render PRIVATE OFFICEBOT_WITH_OSMESA=1)
+else()
+  target_compile_definitions(officebot_render PRIVATE OFFICEBOT_WITH_OSMESA=0)
+endif()

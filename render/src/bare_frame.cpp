@@ -5,10 +5,10 @@
 #include <optional>
 #include <stdexcept>
 
-#include "context_binding.hpp"
 #include "officebot/render/camera.hpp"
 #include "officebot/render/gl_api.hpp"
 #include "officebot/render/gl_objects.hpp"
+#include "osmesa_backend.hpp"
 
 namespace officebot::render {
 
@@ -16,7 +16,7 @@ struct BareFrame::Impl {
   int width = 0, height = 0;
   // OSMesa: its own context bound to a buffer of the frame's size. EGL: a GlContext drawing into
   // a framebuffer object of that size (EGL surfaceless has no window buffer).
-  OSMesaContext context = nullptr;
+  osmesa_context* context = nullptr;
   std::vector<std::uint8_t> buffer, pixels;
   std::optional<GlContext> egl;
   RenderTarget target;
@@ -30,8 +30,9 @@ struct BareFrame::Impl {
       egl->make_current();
       return;
     }
-    if (!detail::bind_osmesa(context, buffer.data(), width, height)) {
-      throw std::runtime_error("OSMesaMakeCurrent failed for the bare frame");
+    if constexpr (detail::kWithOsmesa) {
+      if (!detail::bind_osmesa(context, buffer.data(), width, height))
+        throw std::runtime_error("OSMesaMakeCurrent failed for the bare frame");
     }
   }
 };
@@ -52,12 +53,12 @@ BareFrame::BareFrame(const world::OfficeModel& office, const robot::CameraIntrin
     m.egl.emplace(GlBackend::Egl);
     m.target = RenderTarget(m.width, m.height);
     m.target.bind();  // stays bound: this context draws nothing else
-  } else {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-    m.context = OSMesaCreateContextAttribs(attributes, nullptr);
+  } else if constexpr (detail::kWithOsmesa) {
+    m.context = detail::create_osmesa(24);
     if (m.context == nullptr) throw std::runtime_error("OSMesaCreateContextAttribs failed for the bare frame");
     m.buffer.resize(m.pixels.size());
+  } else {
+    throw GlError(detail::kNoOsmesa);
   }
   m.make_current();
   std::vector<float> positions;
@@ -76,19 +77,19 @@ out vec4 o_colour;
 void main() { o_colour = vec4(0.8, 0.3, 0.2, 1.0); })");
   m.vao = VertexArray::create();
   m.vbo = Buffer::create();
-  glBindVertexArray(m.vao.id());
-  glBindBuffer(GL_ARRAY_BUFFER, m.vbo.id());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glUseProgram(m.program.id());
+  gl->BindVertexArray(m.vao.id());
+  gl->BindBuffer(GL_ARRAY_BUFFER, m.vbo.id());
+  gl->BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions.size() * sizeof(float)), positions.data(), GL_STATIC_DRAW);
+  gl->EnableVertexAttribArray(0);
+  gl->VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  gl->UseProgram(m.program.id());
   // The camera's projection is mirrored (top row first): front faces are clockwise.
   const Eigen::Matrix4f vp = camera_view_projection(camera_to_world, intrinsics);
-  glUniformMatrix4fv(glGetUniformLocation(m.program.id(), "u_view_projection"), 1, GL_FALSE, vp.data());
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
-  glFrontFace(GL_CW);
-  glViewport(0, 0, m.width, m.height);
+  gl->UniformMatrix4fv(gl->GetUniformLocation(m.program.id(), "u_view_projection"), 1, GL_FALSE, vp.data());
+  gl->Enable(GL_DEPTH_TEST);
+  gl->Enable(GL_CULL_FACE);
+  gl->FrontFace(GL_CW);
+  gl->Viewport(0, 0, m.width, m.height);
 }
 
 BareFrame::~BareFrame() {
@@ -103,19 +104,21 @@ BareFrame::~BareFrame() {
   m.vao.reset();
   m.vbo.reset();
   m.target = RenderTarget();
-  if (m.context != nullptr) {
-    detail::unbind_osmesa();
-    OSMesaDestroyContext(m.context);
+  if constexpr (detail::kWithOsmesa) {
+    if (m.context != nullptr) {
+      detail::unbind_osmesa();
+      detail::destroy_osmesa(m.context);
+    }
   }
 }
 
 void BareFrame::frame() {
   Impl& m = *impl_;
   m.make_current();
-  glClearColor(0.3f, 0.3f, 0.32f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glDrawArrays(GL_TRIANGLES, 0, m.vertex_count);
-  glReadPixels(0, 0, m.width, m.height, GL_RGBA, GL_UNSIGNED_BYTE, m.pixels.data());
+  gl->ClearColor(0.3f, 0.3f, 0.32f, 1.0f);
+  gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl->DrawArrays(GL_TRIANGLES, 0, m.vertex_count);
+  gl->ReadPixels(0, 0, m.width, m.height, GL_RGBA, GL_UNSIGNED_BYTE, m.pixels.data());
 }
 
 const std::vector<std::uint8_t>& BareFrame::pixels() const { return impl_->pixels; }

@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "context_binding.hpp"
 #include "officebot/render/gl_api.hpp"
 #include "officebot/render/gl_objects.hpp"
+#include "osmesa_backend.hpp"
 
 // EGL's types and constants only: its functions come from libEGL.so.1 through dlopen (never
 // linked, so that OSMesa users need no EGL and a missing libEGL is an error, not a failed start).
@@ -37,7 +37,7 @@ void prepare_environment() {
 }
 
 std::string gl_string(GLenum name) {
-  const auto* s = reinterpret_cast<const char*>(glGetString(name));
+  const auto* s = reinterpret_cast<const char*>(gl->GetString(name));
   return s ? std::string(s) : std::string();
 }
 
@@ -46,6 +46,9 @@ std::string hex(EGLint code) {
   std::snprintf(buf, sizeof buf, "0x%04x", static_cast<unsigned>(code));
   return buf;
 }
+
+// The end of an EGL error: the other backend, where this build has it.
+std::string or_osmesa(const char* how) { return detail::kWithOsmesa ? how : ""; }
 
 bool has_extension(const char* list, const char* name) {
   if (list == nullptr) return false;
@@ -95,7 +98,7 @@ const EglApi& egl_api() {
     if (library == nullptr) {
       const char* why = ::dlerror();
       a.error = std::string("cannot load libEGL.so.1 (") + (why ? why : "unknown reason") +
-                "): install libegl1 and libegl-mesa0, or choose --gl osmesa";
+                "): install libegl1 and libegl-mesa0" + or_osmesa(", or choose --gl osmesa");
       return a;
     }
     bind_symbol(library, "eglQueryString", a.QueryString, a.error);
@@ -138,7 +141,8 @@ EglDisplay make_egl_display(const EglApi& egl) {
   const char* client = egl.QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!has_extension(client, "EGL_MESA_platform_surfaceless")) {
     d.error = std::string("libEGL.so.1 offers no EGL_MESA_platform_surfaceless (client extensions: ") +
-              (client && *client ? client : "none") + "): is Mesa's EGL vendor (libegl-mesa0) installed? Or choose --gl osmesa";
+              (client && *client ? client : "none") + "): is Mesa's EGL vendor (libegl-mesa0) installed?" +
+              or_osmesa(" Or choose --gl osmesa");
     return d;
   }
   // Before the display exists: llvmpipe even where a GPU's render node is present (the golden
@@ -148,19 +152,30 @@ EglDisplay make_egl_display(const EglApi& egl) {
                            ? egl.GetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr)
                            : egl.GetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   if (display == EGL_NO_DISPLAY) {
-    d.error = "no surfaceless display (eglGetPlatformDisplay error " + hex(egl.GetError()) + "); or choose --gl osmesa";
+    d.error = "no surfaceless display (eglGetPlatformDisplay error " + hex(egl.GetError()) + ")" + or_osmesa("; or choose --gl osmesa");
     return d;
   }
   EGLint major = 0, minor = 0;
   if (!egl.Initialize(display, &major, &minor)) {
     d.error = "eglInitialize of the surfaceless display failed (error " + hex(egl.GetError()) +
-              "): is libgl1-mesa-dri (llvmpipe's swrast_dri.so) installed? Or choose --gl osmesa";
+              "): is libgl1-mesa-dri (llvmpipe's swrast_dri.so) installed?" + or_osmesa(" Or choose --gl osmesa");
     return d;
   }
   const char* extensions = egl.QueryString(display, EGL_EXTENSIONS);
   if (!has_extension(extensions, "EGL_KHR_surfaceless_context")) {
     egl.Terminate(display);
     d.error = "the surfaceless display lacks EGL_KHR_surfaceless_context";
+    return d;
+  }
+  // The GL table (egl_gl) takes core GL 1.x functions such as glClear from eglGetProcAddress too,
+  // which EGL promises only with one of these (glvnd's libEGL offers the client one, Mesa's
+  // display the other).
+  if (!has_extension(client, "EGL_KHR_client_get_all_proc_addresses") &&
+      !has_extension(extensions, "EGL_KHR_get_all_proc_addresses")) {
+    egl.Terminate(display);
+    d.error = std::string("eglGetProcAddress does not give core GL functions here (neither "
+                          "EGL_KHR_client_get_all_proc_addresses nor EGL_KHR_get_all_proc_addresses)") +
+              or_osmesa("; or choose --gl osmesa");
     return d;
   }
   EGLConfig config = EGL_NO_CONFIG_KHR;
@@ -189,34 +204,33 @@ const EglDisplay& egl_display() {
 
 const EglApi* egl_if_loaded() noexcept { return g_egl_loaded.load(std::memory_order_acquire); }
 
-// True when an EGL context is current in this thread. OSMesa's binds release EGL first and EGL's
-// release OSMesa first, so at most one of the two is bound in a thread at any time.
+// EGL's GL table: glvnd's libGLdispatch stubs, which reach the context glvnd made current (an
+// EGL one), never an OSMesa context. Loaded once per process, by the first EGL context.
+const GlApi& egl_gl() {
+  static const GlApi api("eglGetProcAddress", [](const char* name) -> GlProc { return egl_api().GetProcAddress(name); });
+  return api;
+}
+
+}  // namespace
+
+// --- between the backends (osmesa_backend.hpp) ----------------------------------------------------
+
+namespace detail {
+
+const char* const kNoOsmesa =
+    "this build of officebot has no OSMesa backend (configured with OFFICEBOT_WITH_OSMESA=OFF): choose --gl egl";
+
+// OSMesa's binds release EGL first and EGL's release OSMesa first, so at most one of the two is
+// bound in a thread at any time.
 bool egl_bound() noexcept {
   const EglApi* egl = egl_if_loaded();
   return egl != nullptr && egl->GetCurrentContext() != EGL_NO_CONTEXT;
 }
 
-}  // namespace
-
-// --- binding (context_binding.hpp) ----------------------------------------------------------------
-
-namespace detail {
-
-bool bind_osmesa(osmesa_context* context, void* buffer, int width, int height) noexcept {
-  // One set of gl* functions (libOSMesa's) dispatches to whichever Mesa context libglapi holds
-  // as current; an EGL context left bound would still look current to EGL after OSMesa took
-  // the thread, so it is released first.
+void release_egl() noexcept {
   if (const EglApi* egl = egl_if_loaded(); egl != nullptr && egl->GetCurrentContext() != EGL_NO_CONTEXT)
     egl->MakeCurrent(egl->GetCurrentDisplay(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  return OSMesaMakeCurrent(context, buffer, GL_UNSIGNED_BYTE, width, height) != 0;
 }
-
-bool osmesa_is_current(const osmesa_context* context) noexcept {
-  // With an EGL context current, OSMesaGetCurrentContext would look into that (foreign) context.
-  return context != nullptr && !egl_bound() && OSMesaGetCurrentContext() == context;
-}
-
-void unbind_osmesa() noexcept { OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
 
 }  // namespace detail
 
@@ -224,15 +238,23 @@ void unbind_osmesa() noexcept { OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_
 
 const char* gl_backend_name(GlBackend backend) noexcept { return backend == GlBackend::Egl ? "egl" : "osmesa"; }
 
+bool gl_backend_built(GlBackend backend) noexcept { return backend == GlBackend::Egl || detail::kWithOsmesa; }
+
+GlBackend default_gl_backend() noexcept { return detail::kWithOsmesa ? GlBackend::OSMesa : GlBackend::Egl; }
+
 GlBackend parse_gl_backend(std::string_view name) {
-  if (name == "osmesa") return GlBackend::OSMesa;
+  if (name == "osmesa") {
+    if (!gl_backend_built(GlBackend::OSMesa)) throw std::invalid_argument("'osmesa': " + std::string(detail::kNoOsmesa));
+    return GlBackend::OSMesa;
+  }
   if (name == "egl") return GlBackend::Egl;
-  throw std::invalid_argument("'" + std::string(name) + "' is not a GL backend: expected osmesa or egl");
+  throw std::invalid_argument("'" + std::string(name) + "' is not a GL backend: expected " +
+                              (gl_backend_built(GlBackend::OSMesa) ? "osmesa or egl" : "egl (this build has no OSMesa)"));
 }
 
 GlBackend gl_backend_from_environment() {
   const char* env = std::getenv("OFFICEBOT_GL");
-  if (env == nullptr || *env == '\0') return GlBackend::OSMesa;
+  if (env == nullptr || *env == '\0') return default_gl_backend();
   try {
     return parse_gl_backend(env);
   } catch (const std::invalid_argument& e) {
@@ -257,26 +279,24 @@ GlContext::GlContext() : GlContext(backend_from_environment_or_gl_error()) {}
 GlContext::GlContext(GlBackend backend) : backend_(backend) {
   prepare_environment();
   if (backend_ == GlBackend::OSMesa) {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS, 0,  // drawing goes to framebuffer objects
-                              OSMESA_STENCIL_BITS, 0,
-                              OSMESA_ACCUM_BITS, 0,
-                              OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 3,
-                              0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
-    if (context_ == nullptr)
-      throw GlError("OSMesaCreateContextAttribs failed: no OpenGL 3.3 core context from OSMesa "
-                    "(is libosmesa6 Mesa >= 20 installed?)");
-    buffer_ = new unsigned char[4]{};
-    if (!detail::bind_osmesa(context_, buffer_, 1, 1)) {
-      destroy();
-      throw GlError("OSMesaMakeCurrent failed for a new context");
+    if constexpr (detail::kWithOsmesa) {
+      gl_ = &detail::osmesa_gl();
+      context_ = detail::create_osmesa(0);  // no depth buffer: drawing goes to framebuffer objects
+      if (context_ == nullptr)
+        throw GlError("OSMesaCreateContextAttribs failed: no OpenGL 3.3 core context from OSMesa "
+                      "(is libosmesa6 Mesa >= 20 installed?)");
+      buffer_ = new unsigned char[4]{};
+      if (!detail::bind_osmesa(context_, buffer_, 1, 1)) {
+        destroy();
+        throw GlError("OSMesaMakeCurrent failed for a new context");
+      }
+    } else {
+      throw GlError(detail::kNoOsmesa);
     }
   } else {
     const EglDisplay& d = egl_display();
     egl_display_ = d.display;
+    gl_ = &egl_gl();
     const EglApi& egl = egl_api();
     // eglBindAPI is per thread: desktop OpenGL, not the default OpenGL ES.
     if (!egl.BindAPI(EGL_OPENGL_API)) {
@@ -302,6 +322,16 @@ GlContext::GlContext(GlBackend backend) : backend_(backend) {
   }
   renderer_ = gl_string(GL_RENDERER);
   version_ = gl_string(GL_VERSION);
+  // Every function of the GL table is core in 3.3: the version is what makes them present (the
+  // lookups give a stub for any name).
+  GLint major = 0, minor = 0;
+  gl->GetIntegerv(GL_MAJOR_VERSION, &major);
+  gl->GetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major * 10 + minor < 33) {
+    const std::string version = version_;
+    destroy();
+    throw GlError(std::string("the ") + gl_backend_name(backend_) + " backend gave OpenGL " + version + ", not 3.3 core or later");
+  }
   if (!is_llvmpipe()) {
     std::call_once(g_warning_once, [this] {
       std::cerr << "officebot render: warning: GL renderer is '" << renderer_
@@ -318,6 +348,7 @@ GlContext::GlContext(GlContext&& other) noexcept
       buffer_(std::exchange(other.buffer_, nullptr)),
       egl_context_(std::exchange(other.egl_context_, nullptr)),
       egl_display_(std::exchange(other.egl_display_, nullptr)),
+      gl_(std::exchange(other.gl_, nullptr)),
       renderer_(std::move(other.renderer_)),
       version_(std::move(other.version_)) {}
 
@@ -329,6 +360,7 @@ GlContext& GlContext::operator=(GlContext&& other) noexcept {
     buffer_ = std::exchange(other.buffer_, nullptr);
     egl_context_ = std::exchange(other.egl_context_, nullptr);
     egl_display_ = std::exchange(other.egl_display_, nullptr);
+    gl_ = std::exchange(other.gl_, nullptr);
     renderer_ = std::move(other.renderer_);
     version_ = std::move(other.version_);
   }
@@ -336,10 +368,12 @@ GlContext& GlContext::operator=(GlContext&& other) noexcept {
 }
 
 void GlContext::destroy() noexcept {
-  if (context_ != nullptr) {
-    if (detail::osmesa_is_current(context_)) detail::unbind_osmesa();
-    OSMesaDestroyContext(context_);
-    context_ = nullptr;
+  if constexpr (detail::kWithOsmesa) {
+    if (context_ != nullptr) {
+      if (detail::osmesa_is_current(context_)) detail::unbind_osmesa();
+      detail::destroy_osmesa(context_);
+      context_ = nullptr;
+    }
   }
   delete[] buffer_;
   buffer_ = nullptr;
@@ -357,27 +391,38 @@ void GlContext::destroy() noexcept {
 
 void GlContext::make_current() {
   if (context_ == nullptr && egl_context_ == nullptr) throw GlError("GlContext::make_current on a moved-from context");
-  if (is_current()) return;
+  if (is_current()) {
+    detail::thread_gl = gl_;
+    return;
+  }
   if (backend_ == GlBackend::OSMesa) {
-    if (!detail::bind_osmesa(context_, buffer_, 1, 1)) throw GlError("OSMesaMakeCurrent failed");
+    if constexpr (detail::kWithOsmesa) {
+      if (!detail::bind_osmesa(context_, buffer_, 1, 1)) throw GlError("OSMesaMakeCurrent failed");
+    }
     return;
   }
   const EglApi& egl = egl_api();
-  // No EGL context current: any Mesa context libglapi holds is OSMesa's (see bind_osmesa).
-  if (egl.GetCurrentContext() == EGL_NO_CONTEXT && OSMesaGetCurrentContext() != nullptr) detail::unbind_osmesa();
+  // No EGL context current: any Mesa context bound in this thread is OSMesa's (see bind_osmesa).
+  if constexpr (detail::kWithOsmesa) {
+    if (egl.GetCurrentContext() == EGL_NO_CONTEXT && detail::osmesa_bound()) detail::unbind_osmesa();
+  }
   if (!egl.MakeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context_))
     throw GlError("EGL backend: eglMakeCurrent (surfaceless) failed (error " + hex(egl.GetError()) + ")");
+  detail::thread_gl = gl_;
 }
 
 bool GlContext::is_current() const noexcept {
-  if (backend_ == GlBackend::OSMesa) return detail::osmesa_is_current(context_);
+  if (backend_ == GlBackend::OSMesa) {
+    if constexpr (detail::kWithOsmesa) return detail::osmesa_is_current(context_);
+    return false;
+  }
   return egl_context_ != nullptr && egl_api().GetCurrentContext() == egl_context_;
 }
 
 void GlContext::release() noexcept {
   if (!is_current()) return;
   if (backend_ == GlBackend::OSMesa) {
-    detail::unbind_osmesa();
+    if constexpr (detail::kWithOsmesa) detail::unbind_osmesa();
   } else {
     egl_api().MakeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   }

@@ -37,10 +37,10 @@ static_assert(sizeof(GpuVertex) == 16);
 // bound now, into the vertex array bound now: the office mesh and the run-time obstacles alike.
 void point_attributes_at_gpu_vertices() {
   const auto stride = static_cast<GLsizei>(sizeof(GpuVertex));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, position)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, colour)));
+  gl->EnableVertexAttribArray(0);
+  gl->VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, position)));
+  gl->EnableVertexAttribArray(1);
+  gl->VertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, colour)));
 }
 
 constexpr const char* kVertexShader = R"(#version 330 core
@@ -435,28 +435,28 @@ struct SceneRenderer::Impl {
     if (!obstacle_vao) {
       obstacle_vao = VertexArray::create();
       obstacle_buffer = Buffer::create();
-      glBindVertexArray(obstacle_vao.id());
-      glBindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
+      gl->BindVertexArray(obstacle_vao.id());
+      gl->BindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
       point_attributes_at_gpu_vertices();
-      glBindVertexArray(0);
+      gl->BindVertexArray(0);
     }
-    glBindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(obstacle_vertices.size() * sizeof(GpuVertex)),
+    gl->BindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
+    gl->BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(obstacle_vertices.size() * sizeof(GpuVertex)),
                  obstacle_vertices.data(), GL_STREAM_DRAW);
     if (pixel) {
       if (!obstacle_pixel_vao) {
         obstacle_pixel_vao = VertexArray::create();
         obstacle_normal_buffer = Buffer::create();
-        glBindVertexArray(obstacle_pixel_vao.id());
-        glBindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
+        gl->BindVertexArray(obstacle_pixel_vao.id());
+        gl->BindBuffer(GL_ARRAY_BUFFER, obstacle_buffer.id());
         point_attributes_at_gpu_vertices();
-        glBindBuffer(GL_ARRAY_BUFFER, obstacle_normal_buffer.id());
-        glEnableVertexAttribArray(2);
-        glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-        glBindVertexArray(0);
+        gl->BindBuffer(GL_ARRAY_BUFFER, obstacle_normal_buffer.id());
+        gl->EnableVertexAttribArray(2);
+        gl->VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+        gl->BindVertexArray(0);
       }
-      glBindBuffer(GL_ARRAY_BUFFER, obstacle_normal_buffer.id());
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(obstacle_normals.size() * sizeof(Eigen::Vector3f)),
+      gl->BindBuffer(GL_ARRAY_BUFFER, obstacle_normal_buffer.id());
+      gl->BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(obstacle_normals.size() * sizeof(Eigen::Vector3f)),
                    obstacle_normals.data(), GL_STREAM_DRAW);
     }
   }
@@ -480,12 +480,12 @@ struct SceneRenderer::Impl {
   }
 
   void upload_vertices(std::uint32_t first, std::uint32_t count) const {
-    glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
-    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * sizeof(GpuVertex)),
+    gl->BindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
+    gl->BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * sizeof(GpuVertex)),
                     static_cast<GLsizeiptr>(count * sizeof(GpuVertex)), vertices.data() + first);
     if (pixel) {
-      glBindBuffer(GL_ARRAY_BUFFER, normal_buffer.id());
-      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * sizeof(Eigen::Vector3f)),
+      gl->BindBuffer(GL_ARRAY_BUFFER, normal_buffer.id());
+      gl->BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * sizeof(Eigen::Vector3f)),
                       static_cast<GLsizeiptr>(count * sizeof(Eigen::Vector3f)), normal_now.data() + first);
     }
   }
@@ -500,16 +500,16 @@ struct SceneRenderer::Impl {
     }
     const std::size_t tail = indices.size() - fixed_index_count;
     if (tail > 0) {
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer.id());
-      glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLintptr>(fixed_index_count * sizeof(std::uint32_t)),
+      gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer.id());
+      gl->BufferSubData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLintptr>(fixed_index_count * sizeof(std::uint32_t)),
                       static_cast<GLsizeiptr>(tail * sizeof(std::uint32_t)), indices.data() + fixed_index_count);
     }
     draw_count = static_cast<GLsizei>(indices.size());
     if (pixel && lighting.shadows) {
       shadow_indices = caster_fixed;
       shadow_indices.insert(shadow_indices.end(), indices.begin() + static_cast<std::ptrdiff_t>(fixed_index_count), indices.end());
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, shadow_index_buffer.id());
-      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(shadow_indices.size() * sizeof(std::uint32_t)),
+      gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, shadow_index_buffer.id());
+      gl->BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(shadow_indices.size() * sizeof(std::uint32_t)),
                    shadow_indices.data(), GL_DYNAMIC_DRAW);
     }
     shadows_dirty = true;
@@ -523,17 +523,17 @@ struct SceneRenderer::Impl {
     if (!pixel_vao) {
       normal_now.assign(vertices.size(), Eigen::Vector3f::UnitZ());
       normal_buffer = Buffer::create();
-      glBindBuffer(GL_ARRAY_BUFFER, normal_buffer.id());
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(normal_now.size() * sizeof(Eigen::Vector3f)), nullptr, GL_DYNAMIC_DRAW);
+      gl->BindBuffer(GL_ARRAY_BUFFER, normal_buffer.id());
+      gl->BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(normal_now.size() * sizeof(Eigen::Vector3f)), nullptr, GL_DYNAMIC_DRAW);
       pixel_vao = VertexArray::create();
-      glBindVertexArray(pixel_vao.id());
-      glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
+      gl->BindVertexArray(pixel_vao.id());
+      gl->BindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
       point_attributes_at_gpu_vertices();
-      glBindBuffer(GL_ARRAY_BUFFER, normal_buffer.id());
-      glEnableVertexAttribArray(2);
-      glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer.id());
-      glBindVertexArray(0);
+      gl->BindBuffer(GL_ARRAY_BUFFER, normal_buffer.id());
+      gl->EnableVertexAttribArray(2);
+      gl->VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+      gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer.id());
+      gl->BindVertexArray(0);
     }
     if (!pixel_program || pixel_program_shadows != lighting.shadows) {
       const std::string source = std::string("#version 400 core\n") + (lighting.shadows ? "#define SHADOWS 1\n" : "") +
@@ -542,7 +542,7 @@ struct SceneRenderer::Impl {
                                     source.c_str());
       pixel_program_shadows = lighting.shadows;
       const GLuint id = pixel_program.id();
-      const auto at = [id](const char* name) { return glGetUniformLocation(id, name); };
+      const auto at = [id](const char* name) { return gl->GetUniformLocation(id, name); };
       pu = {at("u_view_projection"), at("u_ambient"), at("u_overhead"), at("u_ceiling_height"), at("u_ceiling_radius"),
             at("u_overhead_direction"), at("u_lamps"), at("u_lamp_radius"), at("u_eye"),
             at("u_forward"), at("u_headlight"), at("u_headlight_radius"), at("u_spot_inner"), at("u_spot_outer"),
@@ -550,33 +550,33 @@ struct SceneRenderer::Impl {
     }
     if (lighting.shadows && !shadow_program) {
       shadow_program = build_program("shadow map", kShadowVertexShader, kShadowFragmentShader);
-      su_view_projection = glGetUniformLocation(shadow_program.id(), "u_light_view_projection");
-      su_light = glGetUniformLocation(shadow_program.id(), "u_light");
-      su_far = glGetUniformLocation(shadow_program.id(), "u_far");
+      su_view_projection = gl->GetUniformLocation(shadow_program.id(), "u_light_view_projection");
+      su_light = gl->GetUniformLocation(shadow_program.id(), "u_light");
+      su_far = gl->GetUniformLocation(shadow_program.id(), "u_far");
       shadow_index_buffer = Buffer::create();
       shadow_vao = VertexArray::create();
-      glBindVertexArray(shadow_vao.id());
-      glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
+      gl->BindVertexArray(shadow_vao.id());
+      gl->BindBuffer(GL_ARRAY_BUFFER, vertex_buffer.id());
       point_attributes_at_gpu_vertices();
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, shadow_index_buffer.id());
-      glBindVertexArray(0);
+      gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, shadow_index_buffer.id());
+      gl->BindVertexArray(0);
       shadow_fbo = Framebuffer::create();
     }
     if (lighting.shadows && !lights.empty() && shadow_size != std::clamp(lighting.shadow_map_size, 16, 4096)) {
       shadow_size = std::clamp(lighting.shadow_map_size, 16, 4096);
       shadow_map = Texture::create();
-      glBindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadow_map.id());
-      glTexImage3D(GL_TEXTURE_CUBE_MAP_ARRAY, 0, GL_DEPTH_COMPONENT24, shadow_size, shadow_size,
+      gl->BindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadow_map.id());
+      gl->TexImage3D(GL_TEXTURE_CUBE_MAP_ARRAY, 0, GL_DEPTH_COMPONENT24, shadow_size, shadow_size,
                    static_cast<GLsizei>(6 * lights.size()), 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
-      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-      glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-      glBindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, 0);
-      glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+      gl->TexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl->TexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl->TexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      gl->TexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      gl->TexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+      gl->TexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+      gl->TexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+      gl->BindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, 0);
+      gl->Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
       shadows_dirty = true;
     }
   }
@@ -586,17 +586,17 @@ struct SceneRenderer::Impl {
   void draw_shadow_maps(std::size_t obstacle_vertex_count) {
     GLint previous_fbo = 0;
     GLint viewport[4] = {0, 0, 0, 0};
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo.id());
-    glDrawBuffer(GL_NONE);
-    glReadBuffer(GL_NONE);
-    glViewport(0, 0, shadow_size, shadow_size);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);  // thin parts cast from either side
-    glUseProgram(shadow_program.id());
-    glUniform1f(su_far, shadow_far);
+    gl->GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
+    gl->GetIntegerv(GL_VIEWPORT, viewport);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo.id());
+    gl->DrawBuffer(GL_NONE);
+    gl->ReadBuffer(GL_NONE);
+    gl->Viewport(0, 0, shadow_size, shadow_size);
+    gl->Enable(GL_DEPTH_TEST);
+    gl->DepthFunc(GL_LESS);
+    gl->Disable(GL_CULL_FACE);  // thin parts cast from either side
+    gl->UseProgram(shadow_program.id());
+    gl->Uniform1f(su_far, shadow_far);
     // GL's cube-map faces: +x, -x, +y, -y, +z, -z, each with its conventional up vector.
     const std::array<std::pair<Eigen::Vector3f, Eigen::Vector3f>, 6> faces{{{{1, 0, 0}, {0, -1, 0}},
                                                                              {{-1, 0, 0}, {0, -1, 0}},
@@ -613,26 +613,26 @@ struct SceneRenderer::Impl {
     projection(3, 2) = -1.0f;
     for (std::size_t i = 0; i < lights.size(); ++i) {
       const Eigen::Vector3f at = lights[i].head<3>();
-      glUniform3f(su_light, at.x(), at.y(), at.z());
+      gl->Uniform3f(su_light, at.x(), at.y(), at.z());
       for (std::size_t f = 0; f < faces.size(); ++f) {
-        glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, shadow_map.id(), 0, static_cast<GLint>(6 * i + f));
-        glClearDepth(1.0);
-        glClear(GL_DEPTH_BUFFER_BIT);
+        gl->FramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, shadow_map.id(), 0, static_cast<GLint>(6 * i + f));
+        gl->ClearDepth(1.0);
+        gl->Clear(GL_DEPTH_BUFFER_BIT);
         const Eigen::Matrix4f vp = projection * look_at(at, faces[f].first, faces[f].second);
-        glUniformMatrix4fv(su_view_projection, 1, GL_FALSE, vp.data());
+        gl->UniformMatrix4fv(su_view_projection, 1, GL_FALSE, vp.data());
         if (!shadow_indices.empty()) {
-          glBindVertexArray(shadow_vao.id());
-          glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(shadow_indices.size()), GL_UNSIGNED_INT, nullptr);
+          gl->BindVertexArray(shadow_vao.id());
+          gl->DrawElements(GL_TRIANGLES, static_cast<GLsizei>(shadow_indices.size()), GL_UNSIGNED_INT, nullptr);
         }
         if (obstacle_vertex_count > 0) {
-          glBindVertexArray(obstacle_vao.id());
-          glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(obstacle_vertex_count));
+          gl->BindVertexArray(obstacle_vao.id());
+          gl->DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(obstacle_vertex_count));
         }
       }
     }
-    glBindVertexArray(0);
-    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous_fbo));
-    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    gl->BindVertexArray(0);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous_fbo));
+    gl->Viewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     shadows_dirty = false;
   }
 
@@ -644,37 +644,37 @@ struct SceneRenderer::Impl {
     const Eigen::Vector4f eye = inv * Eigen::Vector4f(0, 0, 1, 0);
     const Eigen::Vector4f near_h = inv * Eigen::Vector4f(0, 0, -1, 1), far_h = inv * Eigen::Vector4f(0, 0, 1, 1);
     const Eigen::Vector3f forward = (far_h.head<3>() / far_h.w() - near_h.head<3>() / near_h.w()).normalized();
-    glUniformMatrix4fv(pu.view_projection, 1, GL_FALSE, view_projection.data());
+    gl->UniformMatrix4fv(pu.view_projection, 1, GL_FALSE, view_projection.data());
     if (std::fabs(eye.w()) > 1e-9f) {
       const Eigen::Vector3f e = eye.head<3>() / eye.w();
-      glUniform4f(pu.eye, e.x(), e.y(), e.z(), 1.0f);
+      gl->Uniform4f(pu.eye, e.x(), e.y(), e.z(), 1.0f);
     } else {
-      glUniform4f(pu.eye, -forward.x(), -forward.y(), -forward.z(), 0.0f);
+      gl->Uniform4f(pu.eye, -forward.x(), -forward.y(), -forward.z(), 0.0f);
     }
-    glUniform3f(pu.forward, forward.x(), forward.y(), forward.z());
-    glUniform1f(pu.ambient, l.ambient);
-    glUniform1f(pu.overhead, l.overhead);
-    glUniform1f(pu.ceiling_height, l.ceiling_height);
-    glUniform1f(pu.ceiling_radius, std::max(l.ceiling_radius, 1e-4f));
-    glUniform3f(pu.overhead_direction, overhead_direction.x(), overhead_direction.y(), overhead_direction.z());
+    gl->Uniform3f(pu.forward, forward.x(), forward.y(), forward.z());
+    gl->Uniform1f(pu.ambient, l.ambient);
+    gl->Uniform1f(pu.overhead, l.overhead);
+    gl->Uniform1f(pu.ceiling_height, l.ceiling_height);
+    gl->Uniform1f(pu.ceiling_radius, std::max(l.ceiling_radius, 1e-4f));
+    gl->Uniform3f(pu.overhead_direction, overhead_direction.x(), overhead_direction.y(), overhead_direction.z());
     std::array<float, 4 * kMaxPixelLamps> lamps{};
     for (std::size_t i = 0; i < lights.size(); ++i) {
       for (int k = 0; k < 3; ++k) lamps[4 * i + static_cast<std::size_t>(k)] = lights[i][k];
       lamps[4 * i + 3] = drawn.light_on[i] ? l.lamp_gain * lights[i].w() : 0.0f;
     }
-    glUniform4fv(pu.lamps, static_cast<GLsizei>(lights.size()), lamps.data());
-    glUniform1f(pu.lamp_radius, std::max(l.lamp_radius, 1e-4f));
+    gl->Uniform4fv(pu.lamps, static_cast<GLsizei>(lights.size()), lamps.data());
+    gl->Uniform1f(pu.lamp_radius, std::max(l.lamp_radius, 1e-4f));
     constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
-    glUniform1f(pu.headlight, l.headlight);
-    glUniform1f(pu.headlight_radius, std::max(l.headlight_radius, 1e-4f));
-    glUniform1f(pu.spot_inner, std::cos(l.spot_inner_deg * kDeg));
-    glUniform1f(pu.spot_outer, std::cos(std::max(l.spot_outer_deg, l.spot_inner_deg + 0.01f) * kDeg));
-    glUniform1f(pu.specular, l.specular);
-    glUniform1f(pu.shininess, l.shininess);
+    gl->Uniform1f(pu.headlight, l.headlight);
+    gl->Uniform1f(pu.headlight_radius, std::max(l.headlight_radius, 1e-4f));
+    gl->Uniform1f(pu.spot_inner, std::cos(l.spot_inner_deg * kDeg));
+    gl->Uniform1f(pu.spot_outer, std::cos(std::max(l.spot_outer_deg, l.spot_inner_deg + 0.01f) * kDeg));
+    gl->Uniform1f(pu.specular, l.specular);
+    gl->Uniform1f(pu.shininess, l.shininess);
     if (l.shadows) {
-      glUniform1i(pu.shadow_map, 1);
-      glUniform1f(pu.shadow_far, shadow_far);
-      glUniform1f(pu.shadow_texel, 2.0f / static_cast<float>(std::max(shadow_size, 1)));
+      gl->Uniform1i(pu.shadow_map, 1);
+      gl->Uniform1f(pu.shadow_far, shadow_far);
+      gl->Uniform1f(pu.shadow_texel, 2.0f / static_cast<float>(std::max(shadow_size, 1)));
     }
   }
 
@@ -789,20 +789,20 @@ SceneRenderer::SceneRenderer(const world::OfficeModel& office, const Lighting& l
   m.vertices.resize(m.rest_position.size());
 
   m.program = build_program("scene", kVertexShader, kFragmentShader);
-  m.u_view_projection = glGetUniformLocation(m.program.id(), "u_view_projection");
+  m.u_view_projection = gl->GetUniformLocation(m.program.id(), "u_view_projection");
   m.vao = VertexArray::create();
   m.vertex_buffer = Buffer::create();
   m.index_buffer = Buffer::create();
-  glBindVertexArray(m.vao.id());
-  glBindBuffer(GL_ARRAY_BUFFER, m.vertex_buffer.id());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(GpuVertex)), nullptr, GL_DYNAMIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.index_buffer.id());
+  gl->BindVertexArray(m.vao.id());
+  gl->BindBuffer(GL_ARRAY_BUFFER, m.vertex_buffer.id());
+  gl->BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(GpuVertex)), nullptr, GL_DYNAMIC_DRAW);
+  gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.index_buffer.id());
   std::vector<std::uint32_t> room(all_indices);
   std::copy(m.indices.begin(), m.indices.end(), room.begin());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(room.size() * sizeof(std::uint32_t)), room.data(),
+  gl->BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(room.size() * sizeof(std::uint32_t)), room.data(),
                GL_DYNAMIC_DRAW);
   point_attributes_at_gpu_vertices();
-  glBindVertexArray(0);
+  gl->BindVertexArray(0);
   set_lighting(lighting);
 }
 
@@ -827,46 +827,46 @@ void SceneRenderer::draw_labels(const world::SceneState& scene, const Eigen::Mat
   Impl& m = *impl_;
   if (!m.label_program) {
     m.label_program = build_program("scene labels", kLabelVertexShader, kLabelFragmentShader);
-    m.u_label_view_projection = glGetUniformLocation(m.label_program.id(), "u_view_projection");
+    m.u_label_view_projection = gl->GetUniformLocation(m.label_program.id(), "u_view_projection");
     m.label_buffer = Buffer::create();
-    glBindBuffer(GL_ARRAY_BUFFER, m.label_buffer.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertex_label.size() * sizeof(std::uint16_t)),
+    gl->BindBuffer(GL_ARRAY_BUFFER, m.label_buffer.id());
+    gl->BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertex_label.size() * sizeof(std::uint16_t)),
                  m.vertex_label.data(), GL_STATIC_DRAW);
     m.alone_index_buffer = Buffer::create();
     const auto stride = static_cast<GLsizei>(sizeof(GpuVertex));
     for (VertexArray* vao : {&m.label_vao, &m.alone_vao}) {
       *vao = VertexArray::create();
-      glBindVertexArray(vao->id());
-      glBindBuffer(GL_ARRAY_BUFFER, m.vertex_buffer.id());
-      glEnableVertexAttribArray(0);
-      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, position)));
-      glBindBuffer(GL_ARRAY_BUFFER, m.label_buffer.id());
-      glEnableVertexAttribArray(1);
-      glVertexAttribIPointer(1, 1, GL_UNSIGNED_SHORT, 0, nullptr);
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, vao == &m.label_vao ? m.index_buffer.id() : m.alone_index_buffer.id());
+      gl->BindVertexArray(vao->id());
+      gl->BindBuffer(GL_ARRAY_BUFFER, m.vertex_buffer.id());
+      gl->EnableVertexAttribArray(0);
+      gl->VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GpuVertex, position)));
+      gl->BindBuffer(GL_ARRAY_BUFFER, m.label_buffer.id());
+      gl->EnableVertexAttribArray(1);
+      gl->VertexAttribIPointer(1, 1, GL_UNSIGNED_SHORT, 0, nullptr);
+      gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, vao == &m.label_vao ? m.index_buffer.id() : m.alone_index_buffer.id());
     }
-    glBindVertexArray(0);
+    gl->BindVertexArray(0);
   }
   m.sync(scene);
-  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_BLEND);
+  gl->ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  gl->ClearDepth(1.0);
+  gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl->Enable(GL_DEPTH_TEST);
+  gl->DepthFunc(GL_LESS);
+  gl->Disable(GL_BLEND);
   if (m.lighting.cull_back_faces) {
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(mirrored ? GL_CW : GL_CCW);
+    gl->Enable(GL_CULL_FACE);
+    gl->CullFace(GL_BACK);
+    gl->FrontFace(mirrored ? GL_CW : GL_CCW);
   } else {
-    glDisable(GL_CULL_FACE);
+    gl->Disable(GL_CULL_FACE);
   }
-  glUseProgram(m.label_program.id());
-  glUniformMatrix4fv(m.u_label_view_projection, 1, GL_FALSE, view_projection.data());
+  gl->UseProgram(m.label_program.id());
+  gl->UniformMatrix4fv(m.u_label_view_projection, 1, GL_FALSE, view_projection.data());
   if (only_door < 0) {
     if (m.draw_count > 0) {
-      glBindVertexArray(m.label_vao.id());
-      glDrawElements(GL_TRIANGLES, m.draw_count, GL_UNSIGNED_INT, nullptr);
+      gl->BindVertexArray(m.label_vao.id());
+      gl->DrawElements(GL_TRIANGLES, m.draw_count, GL_UNSIGNED_INT, nullptr);
     }
   } else {
     m.alone_indices.clear();
@@ -878,13 +878,13 @@ void SceneRenderer::draw_labels(const world::SceneState& scene, const Eigen::Mat
       }
     }
     if (!m.alone_indices.empty()) {
-      glBindVertexArray(m.alone_vao.id());
-      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.alone_indices.size() * sizeof(std::uint32_t)),
+      gl->BindVertexArray(m.alone_vao.id());
+      gl->BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.alone_indices.size() * sizeof(std::uint32_t)),
                    m.alone_indices.data(), GL_STREAM_DRAW);
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.alone_indices.size()), GL_UNSIGNED_INT, nullptr);
+      gl->DrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.alone_indices.size()), GL_UNSIGNED_INT, nullptr);
     }
   }
-  glBindVertexArray(0);
+  gl->BindVertexArray(0);
 }
 
 world::SceneState SceneRenderer::start_state() const {
@@ -908,50 +908,50 @@ void SceneRenderer::draw(const world::SceneState& scene, const Eigen::Matrix4f& 
     if (l.shadows && !m.lights.empty() && (m.shadows_dirty || !scene.obstacles.empty()))
       m.draw_shadow_maps(scene.obstacles.empty() ? 0 : m.obstacle_vertices.size());
   }
-  glClearColor(l.background.r, l.background.g, l.background.b, 1.0f);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_BLEND);
+  gl->ClearColor(l.background.r, l.background.g, l.background.b, 1.0f);
+  gl->ClearDepth(1.0);
+  gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl->Enable(GL_DEPTH_TEST);
+  gl->DepthFunc(GL_LESS);
+  gl->Disable(GL_BLEND);
   if (l.cull_back_faces) {
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(mirrored ? GL_CW : GL_CCW);
+    gl->Enable(GL_CULL_FACE);
+    gl->CullFace(GL_BACK);
+    gl->FrontFace(mirrored ? GL_CW : GL_CCW);
   } else {
-    glDisable(GL_CULL_FACE);
+    gl->Disable(GL_CULL_FACE);
   }
   if (m.pixel) {
-    glUseProgram(m.pixel_program.id());
+    gl->UseProgram(m.pixel_program.id());
     m.set_pixel_uniforms(view_projection);
     if (l.shadows && m.shadow_map) {
-      glActiveTexture(GL_TEXTURE1);
-      glBindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, m.shadow_map.id());
-      glActiveTexture(GL_TEXTURE0);
+      gl->ActiveTexture(GL_TEXTURE1);
+      gl->BindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, m.shadow_map.id());
+      gl->ActiveTexture(GL_TEXTURE0);
     }
     if (m.draw_count > 0) {
-      glBindVertexArray(m.pixel_vao.id());
-      glDrawElements(GL_TRIANGLES, m.draw_count, GL_UNSIGNED_INT, nullptr);
+      gl->BindVertexArray(m.pixel_vao.id());
+      gl->DrawElements(GL_TRIANGLES, m.draw_count, GL_UNSIGNED_INT, nullptr);
     }
     if (!scene.obstacles.empty()) {
-      glBindVertexArray(m.obstacle_pixel_vao.id());
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.obstacle_vertices.size()));
+      gl->BindVertexArray(m.obstacle_pixel_vao.id());
+      gl->DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.obstacle_vertices.size()));
     }
-    glBindVertexArray(0);
+    gl->BindVertexArray(0);
     return;
   }
-  glUseProgram(m.program.id());
-  glUniformMatrix4fv(m.u_view_projection, 1, GL_FALSE, view_projection.data());
+  gl->UseProgram(m.program.id());
+  gl->UniformMatrix4fv(m.u_view_projection, 1, GL_FALSE, view_projection.data());
   if (m.draw_count > 0) {
-    glBindVertexArray(m.vao.id());
-    glDrawElements(GL_TRIANGLES, m.draw_count, GL_UNSIGNED_INT, nullptr);
-    glBindVertexArray(0);
+    gl->BindVertexArray(m.vao.id());
+    gl->DrawElements(GL_TRIANGLES, m.draw_count, GL_UNSIGNED_INT, nullptr);
+    gl->BindVertexArray(0);
   }
   if (!scene.obstacles.empty()) {
     m.build_obstacles(scene.obstacles);
-    glBindVertexArray(m.obstacle_vao.id());
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.obstacle_vertices.size()));
-    glBindVertexArray(0);
+    gl->BindVertexArray(m.obstacle_vao.id());
+    gl->DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.obstacle_vertices.size()));
+    gl->BindVertexArray(0);
   }
 }
 

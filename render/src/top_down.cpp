@@ -108,36 +108,36 @@ struct TopDownFigure::Impl {
     for (const auto& light : office.lights) light_marks.push_back(view.to_pixel(light.position.head<2>()));
     target = RenderTarget(view.width(), view.height(), o.samples);
     overlay = build_program("top-down overlay", kOverlayVertexShader, kOverlayFragmentShader);
-    u_size = glGetUniformLocation(overlay.id(), "u_size");
-    u_textured = glGetUniformLocation(overlay.id(), "u_textured");
-    u_glyphs = glGetUniformLocation(overlay.id(), "u_glyphs");
+    u_size = gl->GetUniformLocation(overlay.id(), "u_size");
+    u_textured = gl->GetUniformLocation(overlay.id(), "u_textured");
+    u_glyphs = gl->GetUniformLocation(overlay.id(), "u_glyphs");
     vao = VertexArray::create();
     vbo = Buffer::create();
-    glBindVertexArray(vao.id());
-    glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
+    gl->BindVertexArray(vao.id());
+    gl->BindBuffer(GL_ARRAY_BUFFER, vbo.id());
     const auto stride = static_cast<GLsizei>(sizeof(OverlayVertex));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(OverlayVertex, x)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(OverlayVertex, u)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+    gl->EnableVertexAttribArray(0);
+    gl->VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(OverlayVertex, x)));
+    gl->EnableVertexAttribArray(1);
+    gl->VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(OverlayVertex, u)));
+    gl->EnableVertexAttribArray(2);
+    gl->VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
                           reinterpret_cast<const void*>(offsetof(OverlayVertex, colour)));
-    glBindVertexArray(0);
+    gl->BindVertexArray(0);
     atlases[0] = detail::GlyphAtlas::build(0.5, 1);
     atlases[1] = detail::GlyphAtlas::build(0.75, 2);
     for (std::size_t i = 0; i < atlases.size(); ++i) {
       glyph_textures[i] = Texture::create();
-      glBindTexture(GL_TEXTURE_2D, glyph_textures[i].id());
-      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlases[i].width, atlases[i].height, 0, GL_RED, GL_UNSIGNED_BYTE,
+      gl->BindTexture(GL_TEXTURE_2D, glyph_textures[i].id());
+      gl->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      gl->TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlases[i].width, atlases[i].height, 0, GL_RED, GL_UNSIGNED_BYTE,
                    atlases[i].coverage.data());
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     }
-    glBindTexture(GL_TEXTURE_2D, 0);
+    gl->BindTexture(GL_TEXTURE_2D, 0);
   }
 
   ~Impl() {
@@ -246,26 +246,26 @@ struct TopDownFigure::Impl {
 
     Canvas canvas;
     build_overlay(canvas, trajectories, title);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glUseProgram(overlay.id());
-    glUniform2f(u_size, static_cast<float>(view.width()), static_cast<float>(view.height()));
-    glUniform1i(u_glyphs, 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindVertexArray(vao.id());
-    glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(canvas.vertices.size() * sizeof(OverlayVertex)),
+    gl->Disable(GL_DEPTH_TEST);
+    gl->Disable(GL_CULL_FACE);
+    gl->Enable(GL_BLEND);
+    gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl->UseProgram(overlay.id());
+    gl->Uniform2f(u_size, static_cast<float>(view.width()), static_cast<float>(view.height()));
+    gl->Uniform1i(u_glyphs, 0);
+    gl->ActiveTexture(GL_TEXTURE0);
+    gl->BindVertexArray(vao.id());
+    gl->BindBuffer(GL_ARRAY_BUFFER, vbo.id());
+    gl->BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(canvas.vertices.size() * sizeof(OverlayVertex)),
                  canvas.vertices.data(), GL_STREAM_DRAW);
     for (const auto& batch : canvas.batches) {
       if (batch.count <= 0) continue;
-      glUniform1i(u_textured, batch.atlas >= 0 ? 1 : 0);
-      if (batch.atlas >= 0) glBindTexture(GL_TEXTURE_2D, glyph_textures[static_cast<std::size_t>(batch.atlas)].id());
-      glDrawArrays(batch.mode, batch.first, batch.count);
+      gl->Uniform1i(u_textured, batch.atlas >= 0 ? 1 : 0);
+      if (batch.atlas >= 0) gl->BindTexture(GL_TEXTURE_2D, glyph_textures[static_cast<std::size_t>(batch.atlas)].id());
+      gl->DrawArrays(batch.mode, batch.first, batch.count);
     }
-    glBindVertexArray(0);
-    glDisable(GL_BLEND);
+    gl->BindVertexArray(0);
+    gl->Disable(GL_BLEND);
     Image image(view.width(), view.height());
     target.read_rgb(image.rgb.data());
     return image;

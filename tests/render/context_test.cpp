@@ -21,8 +21,8 @@ TEST(GlContext, IsCoreProfileOnLlvmpipe) {
   EXPECT_TRUE(context.is_llvmpipe()) << context.renderer();
   EXPECT_NE(context.version().find("Core Profile"), std::string::npos) << context.version();
   GLint major = 0, minor = 0;
-  glGetIntegerv(GL_MAJOR_VERSION, &major);
-  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  gl->GetIntegerv(GL_MAJOR_VERSION, &major);
+  gl->GetIntegerv(GL_MINOR_VERSION, &minor);
   EXPECT_GE(major * 10 + minor, 33);
   ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
   EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "0");
@@ -48,8 +48,8 @@ TEST(RenderTarget, SeveralSizesInOneContext) {
   for (const auto& [w, h] : {std::pair{80, 60}, std::pair{640, 480}, std::pair{33, 17}}) {
     RenderTarget target(w, h);
     target.bind();
-    glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl->ClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+    gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     Image image(w, h);
     target.read_rgb(image.rgb.data());
     for (int y : {0, h - 1})

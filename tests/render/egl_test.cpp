@@ -1,7 +1,8 @@
 // The EGL surfaceless backend (render/context.*, GlBackend::Egl): its context is the one OSMesa
-// gives, the gl* functions (libOSMesa's) reach it, it takes turns with OSMesa contexts in one
-// thread, and the golden scenes render through it to the same goldens (docs/rendering.md,
-// "Two backends").
+// gives, GL calls reach it through its own table (eglGetProcAddress; render/gl_api.hpp), it takes
+// turns with OSMesa contexts in one thread, and the golden scenes render through it to the same
+// goldens (docs/rendering.md, "Two backends"). Built and run without OSMesa too (the sub-build of
+// tests/render/no_osmesa_build_test.cmake): the tests that need an OSMesa context skip there.
 #include <gtest/gtest.h>
 
 #include <dlfcn.h>
@@ -9,7 +10,9 @@
 #include <cstdlib>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "officebot/render/bare_frame.hpp"
 #include "officebot/render/camera.hpp"
 #include "officebot/render/context.hpp"
 #include "officebot/render/gl_api.hpp"
@@ -54,6 +57,9 @@ Image corridor_frame(OsmesaCamera& camera) {
 // "osmesa" and "egl" name the backends; anything else is refused naming both; $OFFICEBOT_GL
 // chooses the default (unset or empty: OSMesa).
 TEST(GlBackend, NamesAndTheEnvironment) {
+  if (!gl_backend_built(GlBackend::OSMesa)) GTEST_SKIP() << "this build has no OSMesa backend";
+  EXPECT_TRUE(gl_backend_built(GlBackend::OSMesa));
+  EXPECT_EQ(default_gl_backend(), GlBackend::OSMesa);
   EXPECT_EQ(parse_gl_backend("osmesa"), GlBackend::OSMesa);
   EXPECT_EQ(parse_gl_backend("egl"), GlBackend::Egl);
   EXPECT_STREQ(gl_backend_name(GlBackend::Egl), "egl");
@@ -89,8 +95,65 @@ TEST(GlBackend, NamesAndTheEnvironment) {
   }
 }
 
+// A build without OSMesa (OFFICEBOT_WITH_OSMESA=OFF): EGL is the default, and OSMesa, asked by
+// name, in $OFFICEBOT_GL or in code, is refused saying that this build has none.
+TEST(GlBackend, WithoutOsmesaEglIsTheDefaultAndOsmesaIsRefused) {
+  if (gl_backend_built(GlBackend::OSMesa)) GTEST_SKIP() << "this build has OSMesa (NamesAndTheEnvironment covers it)";
+  const std::string no_osmesa =
+      "this build of officebot has no OSMesa backend (configured with OFFICEBOT_WITH_OSMESA=OFF): choose --gl egl";
+  EXPECT_EQ(default_gl_backend(), GlBackend::Egl);
+  EXPECT_TRUE(gl_backend_built(GlBackend::Egl));
+  EXPECT_EQ(parse_gl_backend("egl"), GlBackend::Egl);
+  try {
+    (void)parse_gl_backend("osmesa");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "'osmesa': " + no_osmesa);
+  }
+  try {
+    (void)parse_gl_backend("vulkan");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "'vulkan' is not a GL backend: expected egl (this build has no OSMesa)");
+  }
+  const char* saved = std::getenv("OFFICEBOT_GL");
+  const std::string before = saved ? saved : "";
+  ::unsetenv("OFFICEBOT_GL");
+  EXPECT_EQ(gl_backend_from_environment(), GlBackend::Egl);
+  {
+    GlContext context;  // the default: EGL
+    EXPECT_EQ(context.backend(), GlBackend::Egl);
+    EXPECT_TRUE(context.is_current());
+  }
+  ::setenv("OFFICEBOT_GL", "osmesa", 1);
+  try {
+    (void)gl_backend_from_environment();
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "OFFICEBOT_GL: 'osmesa': " + no_osmesa);
+  }
+  if (saved) {
+    ::setenv("OFFICEBOT_GL", before.c_str(), 1);
+  } else {
+    ::unsetenv("OFFICEBOT_GL");
+  }
+  try {
+    GlContext osmesa(GlBackend::OSMesa);
+    FAIL() << "expected GlError";
+  } catch (const GlError& e) {
+    EXPECT_EQ(std::string(e.what()), no_osmesa);
+  }
+  try {
+    BareFrame bare(test::builtin_office(), robot::CameraIntrinsics{}, benchmark_view(), GlBackend::OSMesa);
+    FAIL() << "expected GlError";
+  } catch (const GlError& e) {
+    EXPECT_EQ(std::string(e.what()), no_osmesa);
+  }
+}
+
 // EGL gives what OSMesa gives: a core context of the same version from llvmpipe.
 TEST(EglContext, IsTheSameCoreContextAsOsmesa) {
+  if (!gl_backend_built(GlBackend::OSMesa)) GTEST_SKIP() << "this build has no OSMesa backend";
   std::string osmesa_version, osmesa_renderer;
   {
     GlContext osmesa(GlBackend::OSMesa);
@@ -104,34 +167,48 @@ TEST(EglContext, IsTheSameCoreContextAsOsmesa) {
   EXPECT_EQ(context.version(), osmesa_version);
   EXPECT_EQ(context.renderer(), osmesa_renderer);
   GLint major = 0, minor = 0, profile = 0;
-  glGetIntegerv(GL_MAJOR_VERSION, &major);
-  glGetIntegerv(GL_MINOR_VERSION, &minor);
-  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+  gl->GetIntegerv(GL_MAJOR_VERSION, &major);
+  gl->GetIntegerv(GL_MINOR_VERSION, &minor);
+  gl->GetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
   EXPECT_EQ(major * 10 + minor, 45);
   EXPECT_EQ(profile, GL_CONTEXT_CORE_PROFILE_BIT);
   ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
 }
 
-// The symbol-dispatch fact the EGL backend rests on, and the link-order trap: the gl* functions
-// this program calls are libOSMesa's (with libGL earlier on the link line they would be libGL's
-// and do nothing), and through Mesa's shared dispatch (libglapi) they reach an EGL context: a
-// clear to (0.2, 0.4, 0.6) reads back as exactly (51, 102, 153) on both backends.
-TEST(EglContext, OsmesaGlFunctionsReachTheEglContext) {
+// The library a function pointer lies in ("" if dladdr cannot tell).
+std::string library_of(GlProc f) {
   Dl_info info{};
-  ASSERT_NE(::dladdr(reinterpret_cast<void*>(&glClear), &info), 0);
-  ASSERT_NE(info.dli_fname, nullptr);
-  EXPECT_NE(std::string(info.dli_fname).find("libOSMesa.so"), std::string::npos) << info.dli_fname;
-  ASSERT_NE(::dladdr(reinterpret_cast<void*>(&glReadPixels), &info), 0);
-  EXPECT_NE(std::string(info.dli_fname).find("libOSMesa.so"), std::string::npos) << info.dli_fname;
-  for (const GlBackend backend : {GlBackend::Egl, GlBackend::OSMesa}) {
+  if (::dladdr(reinterpret_cast<void*>(f), &info) == 0 || info.dli_fname == nullptr) return "";
+  return info.dli_fname;
+}
+
+// Each backend's GL calls go through its own table: EGL's from eglGetProcAddress (glvnd's
+// dispatch, not libOSMesa: a build without OSMesa works the same way), OSMesa's from
+// OSMesaGetProcAddress (Mesa's libglapi). A clear to (0.2, 0.4, 0.6) reads back as exactly
+// (51, 102, 153) on both, through the thread's table `gl`, with no GL error.
+TEST(EglContext, EachBackendCallsGlThroughItsOwnTable) {
+  std::vector<GlBackend> backends{GlBackend::Egl};
+  if (gl_backend_built(GlBackend::OSMesa)) backends.push_back(GlBackend::OSMesa);
+  for (const GlBackend backend : backends) {
     GlContext context(backend);
+    const GlApi& table = context.gl_api();
+    EXPECT_EQ(gl.operator->(), &table) << gl_backend_name(backend);  // the thread's table is the context's
+    const std::string library = library_of(reinterpret_cast<GlProc>(table.Clear));
+    if (backend == GlBackend::Egl) {
+      EXPECT_STREQ(table.source(), "eglGetProcAddress");
+      EXPECT_EQ(library.find("libOSMesa"), std::string::npos) << library;
+    } else {
+      EXPECT_STREQ(table.source(), "OSMesaGetProcAddress");
+    }
+    EXPECT_EQ(library.find("libGL.so"), std::string::npos) << library;  // the platform note's trap
+    ::testing::Test::RecordProperty(std::string(gl_backend_name(backend)) + "_glClear_library", library);
     RenderTarget target(8, 6);
     target.bind();
-    glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl->ClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+    gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     Image image(8, 6);
     target.read_rgb(image.rgb.data());
-    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    EXPECT_EQ(gl->GetError(), static_cast<GLenum>(GL_NO_ERROR));
     for (int y : {0, 5})
       for (int x : {0, 7}) {
         EXPECT_EQ(image.at(x, y)[0], 51) << gl_backend_name(backend);
@@ -139,6 +216,56 @@ TEST(EglContext, OsmesaGlFunctionsReachTheEglContext) {
         EXPECT_EQ(image.at(x, y)[2], 153) << gl_backend_name(backend);
       }
   }
+}
+
+// Why a table per backend: EGL's functions (glvnd's stubs) reach only a context glvnd made
+// current, so with an OSMesa context current its clear does nothing, while OSMesa's table (the
+// thread's `gl`) clears.
+TEST(EglContext, TheEglTableDoesNotReachAnOsmesaContext) {
+  if (!gl_backend_built(GlBackend::OSMesa)) GTEST_SKIP() << "this build has no OSMesa backend";
+  GlContext egl(GlBackend::Egl);
+  const GlApi& egl_table = egl.gl_api();
+  GlContext osmesa(GlBackend::OSMesa);
+  ASSERT_TRUE(osmesa.is_current());
+  ASSERT_NE(gl.operator->(), &egl_table);
+  RenderTarget target(4, 4);
+  target.bind();
+  gl->ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  gl->Clear(GL_COLOR_BUFFER_BIT);
+  egl_table.ClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+  egl_table.Clear(GL_COLOR_BUFFER_BIT);
+  Image image(4, 4);
+  target.read_rgb(image.rgb.data());
+  EXPECT_EQ(image.at(2, 2)[0], 0);
+  EXPECT_EQ(image.at(2, 2)[2], 0);
+  gl->ClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+  gl->Clear(GL_COLOR_BUFFER_BIT);
+  target.read_rgb(image.rgb.data());
+  EXPECT_EQ(image.at(2, 2)[0], 51);
+  EXPECT_EQ(image.at(2, 2)[2], 153);
+}
+
+// A lookup that lacks a function is an error naming it and where it was looked up; so is a GL
+// call in a thread that never had a context.
+TEST(GlApi, MissingFunctionsAndNoContextAreClearErrors) {
+  static const auto lookup = [](const char* name) -> GlProc {
+    return std::string(name) == "glBlitFramebuffer" ? nullptr : reinterpret_cast<GlProc>(&library_of);
+  };
+  try {
+    GlApi table("testGetProcAddress", lookup);
+    FAIL() << "expected GlError";
+  } catch (const GlError& e) {
+    EXPECT_STREQ(e.what(), "testGetProcAddress gives no glBlitFramebuffer (an OpenGL 3.3 core function)");
+  }
+  std::string error;
+  std::thread([&] {
+    try {
+      (void)gl->GetError();
+    } catch (const GlError& e) {
+      error = e.what();
+    }
+  }).join();
+  EXPECT_EQ(error, "a GL call in a thread where no GlContext was made current (make a GlContext, or call make_current, first)");
 }
 
 // Moves keep the EGL context; a moved-from one owns nothing.
@@ -162,6 +289,7 @@ TEST(EglContext, MovesKeepTheContext) {
 // reaches its own context (only it is current afterwards), and the two cameras' frames are the
 // same bytes before and after the turns.
 TEST(EglContext, TakesTurnsWithOsmesaInOneThread) {
+  if (!gl_backend_built(GlBackend::OSMesa)) GTEST_SKIP() << "this build has no OSMesa backend";
   const auto& office = test::builtin_office();
   const Eigen::Isometry3d pose = test::camera_pose({0.30, 0.62, 0.03}, {1.0, 0.15});
   OsmesaCamera egl(office, Lighting{}, GlBackend::Egl);
@@ -189,6 +317,7 @@ TEST(EglContext, TakesTurnsWithOsmesaInOneThread) {
 // One EGL context per thread, as the runner's workers have: two threads render the frame byte
 // for byte as this thread does on OSMesa.
 TEST(EglContext, OneContextPerThreadRendersAsOsmesa) {
+  if (!gl_backend_built(GlBackend::OSMesa)) GTEST_SKIP() << "this build has no OSMesa backend";
   const auto& office = test::builtin_office();
   const Eigen::Isometry3d pose = test::camera_pose({0.30, 0.62, 0.03}, {1.0, 0.15});
   auto render = [&](GlBackend backend) {

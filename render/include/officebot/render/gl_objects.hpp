@@ -52,32 +52,32 @@ class GlObject {
 
 namespace gl_traits {
 struct Buffer {
-  static GLuint create() { GLuint id = 0; glGenBuffers(1, &id); return id; }
-  static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
+  static GLuint create() { GLuint id = 0; gl->GenBuffers(1, &id); return id; }
+  static void destroy(GLuint id) { gl->DeleteBuffers(1, &id); }
 };
 struct VertexArray {
-  static GLuint create() { GLuint id = 0; glGenVertexArrays(1, &id); return id; }
-  static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
+  static GLuint create() { GLuint id = 0; gl->GenVertexArrays(1, &id); return id; }
+  static void destroy(GLuint id) { gl->DeleteVertexArrays(1, &id); }
 };
 struct Framebuffer {
-  static GLuint create() { GLuint id = 0; glGenFramebuffers(1, &id); return id; }
-  static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
+  static GLuint create() { GLuint id = 0; gl->GenFramebuffers(1, &id); return id; }
+  static void destroy(GLuint id) { gl->DeleteFramebuffers(1, &id); }
 };
 struct Renderbuffer {
-  static GLuint create() { GLuint id = 0; glGenRenderbuffers(1, &id); return id; }
-  static void destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
+  static GLuint create() { GLuint id = 0; gl->GenRenderbuffers(1, &id); return id; }
+  static void destroy(GLuint id) { gl->DeleteRenderbuffers(1, &id); }
 };
 struct Texture {
-  static GLuint create() { GLuint id = 0; glGenTextures(1, &id); return id; }
-  static void destroy(GLuint id) { glDeleteTextures(1, &id); }
+  static GLuint create() { GLuint id = 0; gl->GenTextures(1, &id); return id; }
+  static void destroy(GLuint id) { gl->DeleteTextures(1, &id); }
 };
 struct Shader {
-  static GLuint create(GLenum type) { return glCreateShader(type); }
-  static void destroy(GLuint id) { glDeleteShader(id); }
+  static GLuint create(GLenum type) { return gl->CreateShader(type); }
+  static void destroy(GLuint id) { gl->DeleteShader(id); }
 };
 struct Program {
-  static GLuint create() { return glCreateProgram(); }
-  static void destroy(GLuint id) { glDeleteProgram(id); }
+  static GLuint create() { return gl->CreateProgram(); }
+  static void destroy(GLuint id) { gl->DeleteProgram(id); }
 };
 }  // namespace gl_traits
 
