@@ -79,7 +79,7 @@ class GlContext {
   [[nodiscard]] const std::string& version() const noexcept { return version_; }
   [[nodiscard]] bool is_llvmpipe() const noexcept;
   /// The GL table GL calls go through while this context is current (its backend's: loaded with
-  /// OSMesaGetProcAddress or eglGetProcAddress, GlApi::source()).
+  /// OSMesaGetProcAddress or eglGetProcAddress, GlApi::source()). Not on a moved-from context.
   [[nodiscard]] const GlApi& gl_api() const noexcept { return *gl_; }
 
  private:
