@@ -81,7 +81,7 @@ render::Lighting lighting_option(const world::OfficeModel& office, const std::st
 CLI::Option* add_gl_option(CLI::App& cmd, std::string& value) {
   return cmd.add_option("--gl", value,
                         "Off-screen GL backend: osmesa or egl (EGL surfaceless, Mesa's llvmpipe); "
-                        "default: $OFFICEBOT_GL, else osmesa");
+                        "default: $OFFICEBOT_GL, else " + std::string(render::gl_backend_name(render::default_gl_backend())));
 }
 
 render::GlBackend gl_option(const std::string& value) {

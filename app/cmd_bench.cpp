@@ -459,6 +459,10 @@ void print_table(const std::vector<Row>& rows) {
 // rounds, so its ratio is EGL / OSMesa. Contexts of both backends take turns in this thread.
 void backend_rows(const Loaded& loaded, const world::World& world, bool quick, const std::function<void(Row)>& add) {
   const std::string section = "GL backends (160x120 frame, draw + read-back; thread CPU time, interleaved rounds)";
+  if (!render::gl_backend_built(render::GlBackend::OSMesa)) {
+    add({section, "OSMesa backend", 0, "", "", 0, "not measured: this build has no OSMesa (OFFICEBOT_WITH_OSMESA=OFF)"});
+    return;
+  }
   double first_egl_ms = 0;
   try {
     const auto t0 = Clock::now();

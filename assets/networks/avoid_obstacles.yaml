@@ -14,6 +14,14 @@ selection:
   maes: {threshold: 45, reduction: 0.1, max_reductions: 1}
 goal: [path-clear]
 behaviours:
+  - name: wait-for-person
+    doc: >-
+      The obstacle is a person close in front: stand still. People give way to a robot that waits
+      (they step back and let it by); turning away from one loses the doorway being approached.
+    preconditions: [person-ahead]
+    add: [path-clear]
+    delete: [person-ahead]
+    action: {primitive: stop}
   - name: turn-from-left
     doc: Obstacle on the left; turn right.
     preconditions: [obstacle-left]

@@ -1,7 +1,7 @@
 # The monolithic configuration, for the ablation the paper's argument implies (modular vs one
 # network): every behaviour of the five modules of paper.yaml in ONE flat network, with no
 # arbitration between modules. The planner still activates a task module per sub-goal, so the set
-# holds the flat network twice, under the names the planner binds: the same 17 behaviours and
+# holds the flat network twice, under the names the planner binds: the same 19 behaviours and
 # links, differing only in the goal that injects energy (the sub-goal's proposition plus the common
 # modules' path-clear and moving) and in the parameter the planner binds. `done_when` keeps the
 # sub-goals ending exactly as in the modular set. Delegating behaviours (go-to-room's find-door)

@@ -15,7 +15,7 @@ detector:
   floor_strip: 0.15         # bottom fraction of the image read as "the floor ahead" (about 0.11 m ahead)
   floor_saturation_min: 0.12  # pale room floors lie in this saturation band
   floor_saturation_max: 0.55
-  grey_saturation: 0.08     # the corridor floor is greyer than this ...
+  grey_saturation: 0.045    # the corridor floor is greyer than this (a person, 0.065, is not floor) ...
   grey_value_max: 0.75      # ... and darker than this (walls are brighter)
   floor_majority: 0.5       # share of the strip one class needs to decide
   floor_cell: 5             # pixels: the strip is box-averaged over cells this wide before it is classified (camera noise)
@@ -23,6 +23,12 @@ detector:
   lamp_value: 0.10          # ... and this bright (a dark lamp is dim) ...
   lamp_strip: 0.5           # ... in this top fraction of the image (above the horizon: no floor there)
   lamp_lit: 0.75            # a lamp blob this bright is alight (the light sensors' to follow); a dimmer one is dark
+  person_hue: 40            # people (the faults' walkers: pale beige) ...
+  person_hue_tolerance: 15  # ... this hue ± this many degrees,
+  person_saturation_min: 0.045  # ... saturated in this band (above the corridor's grey, below the room floors;
+  person_saturation_max: 0.11   #     the walls are greyer) ...
+  person_value: 0.15        # ... and this bright,
+  person_min_area: 0.03     # ... in a blob of at least this fraction of the image (576 pixels: a person close by)
 propositions:
   # The wanted door: estimated position from bearing + ground-plane range of the blob's lower edge.
   door_reach: 0.45          # m: door-seen once the frame's two edges are triangulated and the door is this close,
@@ -76,6 +82,8 @@ propositions:
   obstacle_beside: 1000     # the sensors across the heading (0, 5) count only this close (about 10 mm): a post passing beside is no danger
   corridor_ahead_share: 0.5 # corridor-ahead: the corridor's grey fills this share of the floor strip ...
   corridor_ahead_clear: 100 # ... and the front sensors read less than this (about 80 mm), in a room not the wanted one
+  person_ahead_width: 0.4   # person-ahead: an IR obstacle while a person this wide (image fraction, about 8 cm away) is in view,
+  person_wait_steps: 100    #   for at most this many updates in a row (a person standing on is then turned from)
   wall: 85                  # about 95 mm from a side sensor: wall-left/right
   object_near: 400          # front sensors 2, 3: the object is within grip reach
   object_seen: 100          # front arc 1-4: steer to the object by IR

@@ -35,6 +35,7 @@ propositions:
   - {name: wall-right, source: ir, doc: "a wall is in following range on the right (sensor 5), not dangerously close"}
   # Progress.
   - {name: corridor-ahead, source: camera, doc: "in a room that is not the wanted one, the floor ahead is mostly the corridor's (seen through the doorway) and the front IR sees nothing near: the way out lies straight ahead"}
+  - {name: person-ahead, source: camera, doc: "the IR senses an obstacle near while the camera shows a person close by (the people's colour, a blob at least person_ahead_width wide): a person, who steps aside when waited for"}
   - {name: stuck, source: odometry, doc: "going to a room, the odometry has hardly moved for a while (pinned, rocking between behaviours): escape towards the most open side"}
   # Derived.
   - {name: path-clear, derived: {none_of: [obstacle-front, obstacle-left, obstacle-right]}, doc: "no obstacle near"}

@@ -63,5 +63,5 @@ discussion: |
     (a) it drives west straight to room 1's door, and in (b) west straight to room 3's: no leg
     away from the destination (before issue 15 (a) first drove east; until 0db011c (b) crossed
     the corridor and followed its north wall east). The driven length over the oracle's is in the
-    results (path_ratio): 1.27 and 1.20. Both runs begin with a detour into room 3's doorway,
+    results (path_ratio): 1.26 and 1.25. Both runs begin with a detour into room 3's doorway,
     before the first leg's wanted door has been seen.

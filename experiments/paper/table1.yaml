@@ -85,8 +85,11 @@ discussion: |
     drives at most 0.15 m/s (docs/robot.md); the behaviours cruise at 0.04-0.05 m/s, so the 1.6 m
     corridor alone takes about 1,000 steps. The paper's Webots step length and speeds are not
     given, so only ratios compare.
-  - The paper reports every episode complete; ours now finish all seven tasks in 30 of 30 seeds
-    in both variants (docs/experiments.md). A run that gives a task up (the planner's budgets,
+  - The paper reports every episode complete; ours finish all seven tasks in 29 of 30 seeds
+    without adjustment and 30 of 30 with it (docs/experiments.md). The one left (seed index 12,
+    no adjustment) stays in room 4 after its fourth task: its exit, remembered in the odometry
+    frame after 15,000 steps of drift, lies on the doorway's west post, and leave-room and the
+    turn from the post alternate until each go-to-room budget ends (docs/reliability.md). A run that gives a task up (the planner's budgets,
     docs/planner.md) counts at its end step; the outcomes table gives the counts.
   - The reduction is a paired comparison over 30 seeds (start jitter and sensor noise); the paper
     gives one run per variant and no interval.

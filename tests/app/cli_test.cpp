@@ -148,11 +148,11 @@ TEST(Cli, BadPoseAndUnknownOptionExitTwo) {
 }
 
 // officebot networks: the shipped set's modules and links listed; --dot writes the Graphviz graph
-// (one cluster per module, one box per behaviour: 19); an unknown module is refused.
+// (one cluster per module, one box per behaviour: 20); an unknown module is refused.
 TEST(Cli, NetworksListsTheSetAndWritesItsDotGraph) {
   Outcome r = officebot("networks");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("paper: 5 modules, 26 propositions"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("paper: 5 modules, 27 propositions"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("go-to-room       task    5 behaviours,  6 successor,  6 predecessor,  1 conflictor links"),
             std::string::npos)
       << r.output;
@@ -165,7 +165,7 @@ TEST(Cli, NetworksListsTheSetAndWritesItsDotGraph) {
   std::size_t boxes = 0, clusters = 0;
   for (std::size_t at = dot.find("shape=box"); at != std::string::npos; at = dot.find("shape=box", at + 1)) ++boxes;
   for (std::size_t at = dot.find("subgraph \"cluster_"); at != std::string::npos; at = dot.find("subgraph \"cluster_", at + 1)) ++clusters;
-  EXPECT_EQ(boxes, 19u);
+  EXPECT_EQ(boxes, 20u);
   EXPECT_EQ(clusters, 5u);
   for (const char* args : {"networks --dot - --module fly", "networks --module fly"}) {
     r = officebot(args);

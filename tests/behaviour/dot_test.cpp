@@ -43,10 +43,11 @@ TEST(Dot, ThePaperSetHasANodePerBehaviourAndAnEdgePerLink) {
     }
     EXPECT_EQ(count(dot, "subgraph \"cluster_" + m.name() + "\""), 1u) << m.name();
   }
-  // The paper set: 19 behaviours in five modules; 19 successor and 5 conflictor links (step-out
-  // and leave-room each delete the other's in-other-room).
+  // The paper set: 20 behaviours in five modules; 19 successor and 5 conflictor links (step-out
+  // and leave-room each delete the other's in-other-room; wait-for-person's path-clear is no
+  // behaviour's precondition, and it deletes only its own person-ahead).
   EXPECT_EQ(set.modules().size(), 5u);
-  EXPECT_EQ(behaviours, 19u);
+  EXPECT_EQ(behaviours, 20u);
   EXPECT_EQ(successors, 19u);
   EXPECT_EQ(conflictors, 5u);
   EXPECT_EQ(count(dot, "shape=box"), behaviours);

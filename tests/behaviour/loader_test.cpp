@@ -27,7 +27,7 @@ TEST(ShippedFiles, PaperSetLoadsWithItsFourModulesAndEscape) {
       {"go-to-room", ModuleRole::Task, 5},
       {"find-objects", ModuleRole::Task, 7},
       {"navigate", ModuleRole::Common, 3},
-      {"avoid-obstacles", ModuleRole::Common, 3},
+      {"avoid-obstacles", ModuleRole::Common, 4},
       {"escape", ModuleRole::Common, 1},
   };
   for (std::size_t i = 0; i < 5; ++i) {
@@ -75,7 +75,7 @@ TEST(ShippedFiles, MonolithicHasTheUnionOfTheModulesBehaviours) {
     }
     links += m.network.links();
   }
-  EXPECT_EQ(expected.size(), 18u);
+  EXPECT_EQ(expected.size(), 19u);
   // The flat network twice, under the task modules' names; one rule, no common modules.
   ASSERT_EQ(mono.modules().size(), 2u);
   EXPECT_EQ(mono.rules().size(), 1u);
@@ -95,7 +95,7 @@ TEST(ShippedFiles, MonolithicHasTheUnionOfTheModulesBehaviours) {
     EXPECT_EQ(m.name(), want[k].name);
     EXPECT_EQ(m.role, ModuleRole::Task);
     EXPECT_EQ(names(m.network), expected);
-    EXPECT_EQ(m.network.size(), 18u);
+    EXPECT_EQ(m.network.size(), 19u);
     EXPECT_EQ(m.network.goal(), want[k].goal);
     EXPECT_EQ(m.sub_goal(), want[k].done);
     // Only the parameter the module declares: the merged one of the other task module is left out.
@@ -152,7 +152,7 @@ TEST(ModuleFiles, OverridesSetEveryModulesWeightsAndRefuseOutOfRange) {
 
 TEST(ShippedFiles, EveryModuleFileLoadsAlone) {
   const auto vocab = test::shipped_vocabulary();
-  EXPECT_EQ(vocab->propositions.size(), 26u);
+  EXPECT_EQ(vocab->propositions.size(), 27u);
   EXPECT_EQ(vocab->primitives.size(), 10u);
   for (const char* file : {"go_to_room.yaml", "find_objects.yaml", "navigate.yaml", "avoid_obstacles.yaml", "escape.yaml"}) {
     const Module m = load_module(test::networks_dir() / file, vocab);

@@ -95,7 +95,7 @@ endif()
 # OFFICEBOT_ASSETS overrides the prefix's folder.
 run("officebot networks with OFFICEBOT_ASSETS" ${CMAKE_COMMAND} -E env "OFFICEBOT_ASSETS=${root}/usr/share/officebot/assets.away"
   "${bin}" networks)
-if(NOT run_out MATCHES "^paper: 5 modules, 26 propositions\n")
+if(NOT run_out MATCHES "^paper: 5 modules, 27 propositions\n")
   message(FATAL_ERROR "officebot networks with OFFICEBOT_ASSETS printed:\n${run_out}")
 endif()
 

@@ -172,6 +172,56 @@ TEST(Doors, TheFloorAheadHoldsUnderCameraNoise) {
   EXPECT_EQ(raw_right, 12);  // of 15: the rooms' pale floors hold, the corridor's grey is lost in all three
 }
 
+// The people of the faults (sim/faults.cpp: pale beige 0.93, 0.91, 0.87, saturation 0.065, hue
+// 40°) are seen as people and are not the corridor's floor, in light or shade: with the grey band
+// at saturation 0.08 a person filling the floor strip read as corridor (issue 15: in a room, a
+// person ahead made the robot believe it was in the corridor). The corridor's grey (0.55,
+// neutral) stays the corridor under the same shading and the camera noise of the faults study,
+// though its noisiest, darkest cells now fall out of the narrower band (share >= 0.7, was 0.98).
+TEST(Doors, APersonAheadIsSeenAndNotTakenForTheCorridorsFloor) {
+  Rig& r = rig();
+  const render::CameraEffects effects = render::parse_effects("gaussian_sigma=4,shot_gain=0.5");
+  DetectorConfig old_band;
+  old_band.grey_saturation = 0.08;
+  const DoorDetector old_detector(r.office, r.khepera.camera, old_band);
+  const auto uniform = [](double red, double green, double blue, double shade) {
+    Image frame(160, 120);
+    const double c[3] = {red, green, blue};
+    for (std::size_t i = 0; i < frame.rgb.size(); ++i) {
+      frame.rgb[i] = static_cast<std::uint8_t>(std::lround(255.0 * shade * c[i % 3]));
+    }
+    return frame;
+  };
+  int old_corridor = 0;
+  double least_share = 1.0;
+  for (const double shade : {0.3, 0.4, 0.5, 0.6, 0.7, 0.8}) {
+    const Image person = uniform(0.93, 0.91, 0.87, shade);
+    const Findings f = r.detector.detect(person);
+    EXPECT_NE(f.floor_room, 0) << "shade " << shade;
+    EXPECT_EQ(f.corridor_share, 0.0) << "shade " << shade;
+    ASSERT_TRUE(f.person) << "shade " << shade;
+    EXPECT_EQ(f.person->area, 160 * 120);
+    EXPECT_NEAR(f.person->right - f.person->left, 1.0, 1e-12);
+    old_corridor += old_detector.detect(person).floor_room == 0 ? 1 : 0;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      Image grey = uniform(0.55, 0.55, 0.55, std::min(1.0, shade + 0.3));
+      Rng noise(seed);
+      render::apply_effects(effects, grey, noise);
+      const Findings g = r.detector.detect(grey);
+      EXPECT_EQ(g.floor_room, 0) << "shade " << shade << " seed " << seed;
+      EXPECT_FALSE(g.person) << "shade " << shade << " seed " << seed;  // noise: scattered pixels, no blob
+      least_share = std::min(least_share, g.corridor_share);
+      EXPECT_GE(old_detector.detect(grey).corridor_share, 0.98) << "shade " << shade << " seed " << seed;
+    }
+  }
+  EXPECT_NEAR(r.detector.config().grey_saturation, 0.045, 1e-12);
+  // Each of the six shades (value 0.28 to 0.74, under the grey band's 0.75) was corridor before.
+  EXPECT_EQ(old_corridor, 6);
+  // Measured: 0.711 at value 0.165 (shade 0.3), 0.95 and more from value 0.33.
+  EXPECT_GE(least_share, 0.70);
+  EXPECT_LE(least_share, 0.80);
+}
+
 // A lamp's body is found by its colour (the office's lamp material) above the horizon, lit or
 // dark, with the bearing of its centre; the floors of the same hue below the horizon are not it.
 TEST(Doors, ALampIsSeenLitOrDarkWithItsBearing) {

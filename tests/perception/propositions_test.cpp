@@ -94,6 +94,44 @@ TEST(Perceiver, RefusesAVocabularyWithAPropositionItCannotCompute) {
   EXPECT_THROW(Perceiver(v, r.khepera, r.config), std::invalid_argument);
 }
 
+// person-ahead: an IR obstacle while the frame shows a person at least person_ahead_width (0.4)
+// of the image wide, for at most person_wait_steps (100) updates in a row; not for a narrower
+// (farther) person, nor without the IR; a person standing on is then an obstacle like any other.
+TEST(Perceiver, APersonCloseAheadIsWaitedForAHundredUpdatesAtMost) {
+  Rig& r = rig();
+  EXPECT_DOUBLE_EQ(r.config.thresholds.person_ahead_width, 0.4);
+  EXPECT_EQ(r.config.thresholds.person_wait_steps, 100);
+  Perceiver p(*r.vocab, r.khepera, r.config);
+  p.set_target({Target::Kind::GoToRoom, 2, false});
+  Findings f;
+  f.person = PersonSighting{0.0, 0.25, 0.70, 1.0, 5000};  // 0.45 of the image wide
+  SensorInput in = quiet();
+  in.findings = &f;
+  in.ir = {0, 0, 600, 600, 0, 0, 0, 0};  // obstacle-front
+  int held = 0;
+  for (int k = 0; k < 150; ++k) {
+    p.update(in);
+    ASSERT_TRUE(r.is(p, "obstacle-front"));
+    if (r.is(p, "person-ahead")) ++held;
+    else break;
+  }
+  EXPECT_EQ(held, 100);
+  EXPECT_FALSE(r.is(p, "person-ahead"));  // standing on: turned from as an obstacle
+  in.ir = {0, 0, 0, 0, 0, 0, 0, 0};      // clear: the count starts again
+  p.update(in);
+  EXPECT_FALSE(r.is(p, "person-ahead"));
+  in.ir = {0, 600, 0, 0, 0, 0, 0, 0};    // an obstacle on the left (the 45° sensor)
+  p.update(in);
+  EXPECT_TRUE(r.is(p, "obstacle-left"));
+  EXPECT_TRUE(r.is(p, "person-ahead"));
+  f.person = PersonSighting{0.0, 0.40, 0.75, 1.0, 3000};  // 0.35 wide: farther than the IR's obstacle
+  p.update(in);
+  EXPECT_FALSE(r.is(p, "person-ahead"));
+  f.person.reset();
+  p.update(in);
+  EXPECT_FALSE(r.is(p, "person-ahead"));
+}
+
 // IR thresholds: obstacle at 450 (≈ 20 mm), walls in following range from 85 up to 450.
 TEST(Perceiver, ObstaclesAndWallsFromIr) {
   Rig& r = rig();

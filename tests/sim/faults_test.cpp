@@ -371,7 +371,7 @@ TEST(FaultsEpisode, NoFaultsLeaveTheGoldenTraceUnchanged) {
   test::Rig rig;
   Faults faults(FaultConfig{}, rig.world, 1, 1500);
   FixedSubGoals goals = FixedSubGoals::delivery(2, 1);
-  EXPECT_EQ(lab::sha256_hex(deliver_2_to_1(rig, faults, goals, 1500).trace), "bcd1ce7abebbf6b6971033f45df0cf61e8de907b93d516aa7c0bb8ea682e04e2");
+  EXPECT_EQ(lab::sha256_hex(deliver_2_to_1(rig, faults, goals, 1500).trace), "7c750e7e1e1ad228e13017b265ab516f415e430d26bf09bf61fc1eccd74badcf");
 }
 
 // Room 2's parcel is gone: find-objects fetch searches under the light for its budget, then the

@@ -18,14 +18,14 @@ TEST(GoldenTrace, ADeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(2, 1, 1, 1500);
   EXPECT_EQ(std::count(run.trace.begin(), run.trace.end(), '\n'), 1501);
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "bcd1ce7abebbf6b6971033f45df0cf61e8de907b93d516aa7c0bb8ea682e04e2")
+            "7c750e7e1e1ad228e13017b265ab516f415e430d26bf09bf61fc1eccd74badcf")
       << "the 1,500-step trace of delivery 2 -> 1, seed 1 changed";
 }
 
 TEST(GoldenTrace, AFromARoomDeliveryHasItsRecordedHash) {
   const test::Run run = test::deliver(3, 1, 9, 1500, "room-4");
   EXPECT_EQ(lab::sha256_hex(run.trace),
-            "57372a6824c9344b597057ab4a94ee4b680272581f59fdbdf4285001576fc85d")
+            "90624695cb2e67e07dfa6809c2e7c625938a898b682bd8334ced3ed2f5958acf")
       << "the 1,500-step trace of delivery 3 -> 1 from room 4, seed 9 changed";
 }
 

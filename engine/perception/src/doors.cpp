@@ -121,6 +121,8 @@ DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::Camera
   std::vector<ClassBand> frame, floor;
   for (double hue : hues_) frame.push_back(hue_band(hue, c.hue_tolerance, c.door_saturation, 1.0, c.door_value, 1.0));
   frame.push_back(any_hue(0, 255, 0, c.black_value * 255.0));
+  frame.push_back(hue_band(c.person_hue, c.person_hue_tolerance, c.person_saturation_min, c.person_saturation_max,
+                           c.person_value, 1.0));
   // The lamps: one band around the first lamp body's hue (the office's lamps share a material).
   for (const auto& part : office.parts) {
     if (part.role != world::PartRole::Lamp) continue;
@@ -341,9 +343,11 @@ Findings DoorDetector::detect(const Image& frame) const {
   // Bearing of a column: positive to the left of the optical axis.
   const auto bearing = [&](double cx) { return std::atan2(0.5 - (cx + 0.5) / w, focal_px_per_width_); };
 
-  // Doors: each room's colour, then black. A class with fewer pixels than the smallest blob
-  // cannot hold one: its blobs are not sought.
+  // Doors: each room's colour, then black, then people. A class with fewer pixels than the
+  // smallest blob cannot hold one: its blobs are not sought.
   const std::size_t rooms = room_ids_.size();
+  const std::size_t person = rooms + 1, lamp = rooms + 2;
+  const int min_person = std::max(min_area, static_cast<int>(config_.person_min_area * w * h));
   std::array<int, 8> count{};
   for (std::size_t t = 0; t < frame_tables_.size(); ++t) {
     const ClassTable& table = frame_tables_[t];
@@ -351,10 +355,13 @@ Findings DoorDetector::detect(const Image& frame) const {
     for (int c = 0; c < table.classes; ++c) {
       const std::size_t k = t * 8 + static_cast<std::size_t>(c);
       if (count[static_cast<std::size_t>(c)] < min_area) continue;
-      if (k == rooms + 1) continue;  // the lamps: below
+      if (k == lamp) continue;  // the lamps: below
+      if (k == person && count[static_cast<std::size_t>(c)] < min_person) continue;
       const Blob b = largest_blob(s, 1 << c);
-      if (b.area < min_area) continue;
-      if (k < rooms) {
+      if (b.area < (k == person ? min_person : min_area)) continue;
+      if (k == person) {
+        out.person = PersonSighting{bearing(b.cx), b.box.x / w, (b.box.x + b.box.width) / w, (b.box.y + b.box.height) / h, b.area};
+      } else if (k < rooms) {
         out.doors.push_back({room_ids_[k], bearing(b.cx), b.box.width / w, b.box.height / h, b.area,
                              (b.box.y + b.box.height) / h, b.box.x / w, (b.box.x + b.box.width) / w, b.bottom_left / h,
                              b.bottom_right / h});
@@ -366,8 +373,8 @@ Findings DoorDetector::detect(const Image& frame) const {
   // A lamp body: its class's largest blob in the top lamp_strip of the image (no floor there).
   // (Not sought when the class has fewer pixels than the smallest blob, as for the doors.)
   // The lamps are the last class, so s.bits still holds their table's bits.
-  if (lamp_class_ && count[(rooms + 1) % 8] >= min_area) {
-    const std::size_t k = rooms + 1;
+  if (lamp_class_ && count[lamp % 8] >= min_area) {
+    const std::size_t k = lamp;
     const int rows = std::clamp(static_cast<int>(config_.lamp_strip * h), 1, frame.height);
     s.bits.rowRange(rows, frame.height).setTo(0);
     const Blob b = largest_blob(s, 1 << (k % 8));
@@ -433,6 +440,8 @@ std::vector<std::uint8_t> DoorDetector::mask(const Image& frame, PixelClass what
     k = rooms;
   } else if (what == PixelClass::Lamp) {
     if (!lamp_class_) throw std::invalid_argument("the detector's office has no lamp colour to look for");
+    k = rooms + 2;
+  } else if (what == PixelClass::Person) {
     k = rooms + 1;
   }
   const bool floor = what == PixelClass::CorridorFloor || what == PixelClass::RoomFloor;

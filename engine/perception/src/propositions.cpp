@@ -35,7 +35,7 @@ constexpr std::string_view kNames[] = {
     "door-seen",  "door-centred", "door-near",      "door-closed",    "door-passed",   "in-corridor",   "in-room",
     "at-goal-room", "light-seen", "light-ahead",    "under-light",    "object-near",   "object-held",   "arm-down",
     "object-handled", "obstacle-front", "obstacle-left", "obstacle-right", "wall-left", "wall-right",
-    "stuck", "corridor-ahead",
+    "stuck", "corridor-ahead", "person-ahead",
 };
 
 PerceptionConfig read_config(const YamlDoc& doc) {
@@ -47,7 +47,9 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   if (const YAML::Node d = root["detector"]) {
     doc.expect_map(d, {"door_saturation", "door_value", "hue_tolerance", "black_value", "min_area", "floor_strip",
                        "floor_saturation_min", "floor_saturation_max", "grey_saturation", "grey_value_max",
-                       "floor_majority", "floor_cell", "lamp_saturation", "lamp_value", "lamp_strip", "lamp_lit"});
+                       "floor_majority", "floor_cell", "lamp_saturation", "lamp_value", "lamp_strip", "lamp_lit",
+                       "person_hue", "person_hue_tolerance", "person_saturation_min", "person_saturation_max",
+                       "person_value", "person_min_area"});
     DetectorConfig& k = c.detector;
     k.door_saturation = doc.number_in_or(d, "door_saturation", 0, 1, k.door_saturation);
     k.door_value = doc.number_in_or(d, "door_value", 0, 1, k.door_value);
@@ -65,6 +67,15 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     k.lamp_value = doc.number_in_or(d, "lamp_value", 0, 1, k.lamp_value);
     k.lamp_strip = doc.number_in_or(d, "lamp_strip", 0.01, 1, k.lamp_strip);
     k.lamp_lit = doc.number_in_or(d, "lamp_lit", 0, 1, k.lamp_lit);
+    k.person_hue = doc.number_in_or(d, "person_hue", 0, 360, k.person_hue);
+    k.person_hue_tolerance = doc.number_in_or(d, "person_hue_tolerance", 1, 90, k.person_hue_tolerance);
+    k.person_saturation_min = doc.number_in_or(d, "person_saturation_min", 0, 1, k.person_saturation_min);
+    k.person_saturation_max = doc.number_in_or(d, "person_saturation_max", 0, 1, k.person_saturation_max);
+    k.person_value = doc.number_in_or(d, "person_value", 0, 1, k.person_value);
+    k.person_min_area = doc.number_in_or(d, "person_min_area", 0, 1, k.person_min_area);
+    if (k.person_saturation_min > k.person_saturation_max) {
+      doc.fail(d["person_saturation_min"], "person_saturation_min must not exceed person_saturation_max");
+    }
     if (k.floor_saturation_min > k.floor_saturation_max) {
       doc.fail(d["floor_saturation_min"], "floor_saturation_min must not exceed floor_saturation_max");
     }
@@ -76,7 +87,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
                        "floor_sample_spacing", "clear_distance", "light_seen", "under_light", "object_zone",
                        "lamp_range", "lamp_ahead", "lamp_under", "lamp_zone",
                        "obstacle", "obstacle_release", "obstacle_beside", "corridor_ahead_share",
-                       "corridor_ahead_clear", "wall", "object_near", "object_seen", "stuck_steps",
+                       "corridor_ahead_clear", "person_ahead_width", "person_wait_steps", "wall", "object_near", "object_seen", "stuck_steps",
                        "stuck_distance", "stuck_turn", "escape_distance"});
     PropositionThresholds& t = c.thresholds;
     t.door_reach = doc.number_in_or(p, "door_reach", 0.01, 10, t.door_reach);
@@ -124,6 +135,8 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     t.obstacle_beside = doc.number_in_or(p, "obstacle_beside", 1, 1023, t.obstacle_beside);
     t.corridor_ahead_share = doc.number_in_or(p, "corridor_ahead_share", 0, 1, t.corridor_ahead_share);
     t.corridor_ahead_clear = doc.number_in_or(p, "corridor_ahead_clear", 0, 1023, t.corridor_ahead_clear);
+    t.person_ahead_width = doc.number_in_or(p, "person_ahead_width", 0, 1, t.person_ahead_width);
+    t.person_wait_steps = static_cast<int>(doc.number_in_or(p, "person_wait_steps", 0, 100000, t.person_wait_steps));
     t.wall = doc.number_in_or(p, "wall", 0, 1023, t.wall);
     t.object_near = doc.number_in_or(p, "object_near", 0, 1023, t.object_near);
     t.object_seen = doc.number_in_or(p, "object_seen", 0, 1023, t.object_seen);
@@ -511,7 +524,7 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   // Something ahead (the front IR) during a passage: the doorway is not where the estimate puts
   // it (a post, the wall beside it). At the end of the door_bumps-th such passage the estimate is
   // dropped (a doorway known from odometry too: it drifted) and the door sought again by colour.
-  if (m.passing && obstacle_[0] && !m.bumped) {
+  if (m.passing && obstacle_[0] && !person_ahead_ && !m.bumped) {
     m.bumped = true;
     ++m.bumps;
   }
@@ -832,6 +845,13 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   set(Id::ObstacleFront, obstacle_[0]);
   set(Id::ObstacleLeft, obstacle_[1]);
   set(Id::ObstacleRight, obstacle_[2]);
+  // A person close in view while the IR senses something near: the person, who gives way.
+  const PersonSighting* person = in.findings != nullptr && in.findings->person ? &*in.findings->person : nullptr;
+  const bool person_close = (obstacle_[0] || obstacle_[1] || obstacle_[2]) && person != nullptr &&
+                            person->right - person->left >= t.person_ahead_width;
+  person_steps_ = person_close ? person_steps_ + 1 : 0;
+  person_ahead_ = person_close && person_steps_ <= t.person_wait_steps;
+  set(Id::PersonAhead, person_ahead_);
   if (std::max(ir[0], ir[1]) >= t.wall) wall_seen_at_[0] = travelled_;
   if (std::max(ir[5], ir[4]) >= t.wall) wall_seen_at_[1] = travelled_;
   percept_.wall_since = {travelled_ - wall_seen_at_[0], travelled_ - wall_seen_at_[1]};

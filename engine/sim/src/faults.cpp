@@ -21,8 +21,9 @@ constexpr double kStartClearance = 0.15;   // people start this far from the rob
 constexpr int kDraws = 100;                // redraws of a point before the last one is kept
 constexpr std::size_t kBehind = 4;         // waypoints a person remembers passing (to give way along)
 
-// The people's colour: a pale, unsaturated beige, far from every door colour and from black
-// (a black blob is a closed door to perception), like the walls to the detector.
+// The people's colour: a pale, barely saturated beige (saturation 0.065, hue 40°), far from every
+// door colour and from black (a black blob is a closed door to perception); the detector's person
+// band (assets/networks/perception.yaml, person_*) is drawn round it.
 constexpr world::Rgb kPersonColour{0.93f, 0.91f, 0.87f};
 constexpr world::Rgb kBoxColour{0.80f, 0.78f, 0.74f};
 

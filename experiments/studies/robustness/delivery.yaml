@@ -96,7 +96,10 @@ discussion: |
     about half the steps of a traced failing run, each dodge restarts the door approach, and people
     hide doors from the camera. A person kept waiting by the robot gives way (steps back along its
     way); the patient variant's people never do, and a robot and a person then wait for each
-    other face to face in a doorway (docs/reliability.md, "Where the people runs fail"). In a room, a person between the robot and the lamp makes
+    other face to face in a doorway (docs/reliability.md, "Where the people runs fail"). The
+    camera tells a person from a wall (the detector's person class): with one close ahead,
+    avoid-obstacles' wait-for-person stands still for up to 100 steps rather than turning away
+    (docs/networks.md, "a person close ahead is waited for"). In a room, a person between the robot and the lamp makes
     avoid-obstacles turn it away and face-light turn it back, for the whole fetch budget in a traced
     run (people wait while the robot is in their way), so find-objects can give up "object not
     found" with the parcel in its place.
@@ -106,7 +109,8 @@ discussion: |
     hysteresis, and a reading 10 % off moves a wall's distance by millimetres.
   - **Camera noise** at the perception datasets' low level, where the door detector keeps its full
     recall, used to break the episodes: noise lifted the corridor's grey pixels out of the grey
-    band (saturation below 0.08), so the robot never knew which room it was in. The floor strip is
+    band (then saturation below 0.08; now 0.045, so that the people's beige is not floor), so the
+    robot never knew which room it was in. The floor strip is
     now box-averaged over floor_cell (5) pixels square before it is classified, which cuts the
     noise five-fold and keeps a one-coloured floor's colour (docs/episode.md, "Where the robot is").
   - **Wheel slip.** Door estimates, stand-off points and the passage latch live in the odometry

@@ -56,10 +56,20 @@ struct LampSighting {
   bool lit = false;
 };
 
+/// A person standing in view: the largest blob of the people's colour (DetectorConfig's person
+/// band), when it is at least person_min_area of the image: a person near enough to matter.
+struct PersonSighting {
+  double bearing = 0;          ///< radians of the blob's centre from the optical axis, positive left
+  double left = 0, right = 0;  ///< edges of the bounding box, fractions of the width (0 = left edge)
+  double bottom = 0;           ///< lower edge of the bounding box, fraction of the height (1 = the bottom)
+  int area = 0;                ///< pixels in the blob
+};
+
 struct Findings {
   std::vector<DoorSighting> doors;        ///< at most one per room: its largest blob
   std::vector<ClosedDoorSighting> closed; ///< largest first
   std::optional<LampSighting> lamp;       ///< a lamp body (lit or dark), when the office's lamps have a colour
+  std::optional<PersonSighting> person;   ///< the largest person in view, when near enough (person_min_area)
   /// The floor just ahead: a room id, 0 for the (grey) corridor, -1 when undecided.
   int floor_room = -1;
   /// The corridor's grey in that strip: the share of its pixels, and the bearing (radians, positive
@@ -77,7 +87,9 @@ struct DetectorConfig {
   double min_area = 0.002;         ///< smallest blob, as a fraction of the image
   double floor_strip = 0.15;       ///< bottom fraction of the image read as "the floor ahead"
   double floor_saturation_min = 0.12, floor_saturation_max = 0.55;  ///< pale room floors
-  double grey_saturation = 0.08;   ///< the corridor floor is greyer than this
+  /// The corridor floor is greyer than this (its neutral grey reads 0 to 0.02 under camera
+  /// noise, box-averaged; the people of the faults read 0.065 and must not pass for it).
+  double grey_saturation = 0.045;
   double grey_value_max = 0.75;    ///< ... and darker than this (walls are brighter)
   double floor_majority = 0.5;     ///< share of the strip one class needs to decide
   /// The strip is box-averaged over this many pixels square before its pixels are classified, so
@@ -90,6 +102,18 @@ struct DetectorConfig {
   double lamp_value = 0.10;
   double lamp_strip = 0.5;
   double lamp_lit = 0.75;          ///< a lamp blob at least this bright is alight
+  /// People (the faults' walkers, sim/faults.cpp): a pale, barely saturated colour of hue
+  /// person_hue ± person_hue_tolerance, saturation in [person_saturation_min, person_saturation_max]
+  /// (above the corridor's grey, below the pale room floors; the walls are greyer still), at
+  /// least person_value bright, in a blob of at least person_min_area of the image (a person a
+  /// few centimetres away fills a good part of the frame; camera noise on the walls makes only
+  /// scattered pixels of the band).
+  double person_hue = 40;
+  double person_hue_tolerance = 15;
+  double person_saturation_min = 0.045;
+  double person_saturation_max = 0.11;
+  double person_value = 0.15;
+  double person_min_area = 0.03;
 };
 
 struct ClassBand;  // doors.cpp: a class of pixels as bands on the HSV channels
@@ -113,7 +137,7 @@ class DoorDetector {
   void prepare() const;
 
   /// The pixel classes detect() reads.
-  enum class PixelClass { Door, Closed, CorridorFloor, RoomFloor, Lamp };
+  enum class PixelClass { Door, Closed, CorridorFloor, RoomFloor, Lamp, Person };
   /// The pixels of one class over the whole frame, row-major, 255 in it and 0 elsewhere: a door
   /// band or a floor band of room `room` (an id), black, or the corridor's grey. For looking at
   /// what perception sees (and for its tests). Throws std::invalid_argument for an unknown room.
@@ -138,7 +162,7 @@ class DoorDetector {
   std::shared_ptr<ColourPlanes> planes_;
   std::vector<int> room_ids_;
   std::vector<double> hues_;
-  std::vector<ClassTable> frame_tables_;  ///< classes: each room's door band, black, then the lamps' band
+  std::vector<ClassTable> frame_tables_;  ///< classes: each room's door band, black, the people's band, then the lamps' band
   bool lamp_class_ = false;               ///< the office's lamps have a colour to look for
   double lamp_underside_ = 0;             ///< the lowest lamp body's underside, m
   double lamp_half_depth_ = 0;            ///< half the first lamp body's smaller horizontal side, m

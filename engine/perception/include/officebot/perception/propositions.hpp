@@ -89,6 +89,13 @@ struct PropositionThresholds {
   double corridor_ahead_share = 0.5;
   /// ... and the front sensors (2, 3) read less than this (≈ 80 mm: no wall in the strip's way).
   double corridor_ahead_clear = 100;
+  /// person-ahead: an obstacle sensed by the IR (obstacle-front/left/right) while the last frame
+  /// shows a person at least this wide (image fraction; ≈ 8 cm from the camera): the obstacle is
+  /// a person, who steps aside when waited for, not a wall to turn from.
+  double person_ahead_width = 0.4;
+  /// ... for at most this many updates in a row: a person who stands on (paused where it was
+  /// going, or waiting itself) is an obstacle to turn from, until it is out of the way.
+  int person_wait_steps = 100;
   double wall = 85;                  ///< reading for wall-left/right (≈ 95 mm from the side sensor)
   double object_near = 400;          ///< front reading (sensors 2, 3) for object-near (object within grip reach)
   double object_seen = 100;          ///< front-arc reading (sensors 1-4) to steer to the object by IR
@@ -197,7 +204,7 @@ class Perceiver {
   enum class Id : std::uint8_t {
     DoorSeen, DoorCentred, DoorNear, DoorClosed, DoorPassed, InCorridor, InRoom, AtGoalRoom, LightSeen,
     LightAhead, UnderLight, ObjectNear, ObjectHeld, ArmDown, ObjectHandled, ObstacleFront, ObstacleLeft,
-    ObstacleRight, WallLeft, WallRight, Stuck, CorridorAhead, Count
+    ObstacleRight, WallLeft, WallRight, Stuck, CorridorAhead, PersonAhead, Count
   };
   void set(Id id, bool value);
   void update_place(const SensorInput& in);
@@ -333,6 +340,8 @@ class Perceiver {
   bool released_here_ = false;         ///< deliver: released while under the light
   bool was_held_ = false;
   std::array<bool, 3> obstacle_{};    ///< front, left, right (with hysteresis)
+  bool person_ahead_ = false;         ///< person-ahead as last set
+  int person_steps_ = 0;              ///< updates in a row with a person close ahead (person-ahead's condition)
 };
 
 }  // namespace officebot::perception
