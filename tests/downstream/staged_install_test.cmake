@@ -4,19 +4,8 @@
 # cmake -DBUILD=<build tree> -DSOURCE=<source tree> -DSTAGE=<prefix> -DWORK=<folder>
 #       -DCXX=<compiler> [-DLAUNCHER=<ccache>] -DBINDIR=.. -DLIBDIR=.. -DINCLUDEDIR=.. -DDATADIR=..
 #       -P staged_install_test.cmake   (the last four: the build's CMAKE_INSTALL_<dir>)
-foreach(v BUILD SOURCE STAGE WORK CXX BINDIR LIBDIR INCLUDEDIR DATADIR)
-  if(NOT DEFINED ${v})
-    message(FATAL_ERROR "staged_install_test.cmake: -D${v}=... is required")
-  endif()
-endforeach()
-
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(run_out "${out}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/../cmake/script_support.cmake")
+require_defines(staged_install_test.cmake BUILD SOURCE STAGE WORK CXX BINDIR LIBDIR INCLUDEDIR DATADIR)
 
 file(REMOVE_RECURSE "${STAGE}" "${WORK}")
 run("cmake --install" ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${STAGE}")

@@ -14,19 +14,8 @@
 # cmake -DSOURCE=<source tree> -DWORK=<folder> -DCXX=<compiler> [-DLAUNCHER=<ccache>]
 #       -DPARENT_RENDER_LIB=<libofficebot_render.a with OSMesa> -P no_osmesa_build_test.cmake
 # WORK is kept between runs (an incremental build; with ccache a cold one is quick too).
-foreach(v SOURCE WORK CXX PARENT_RENDER_LIB)
-  if(NOT DEFINED ${v})
-    message(FATAL_ERROR "no_osmesa_build_test.cmake: -D${v}=... is required")
-  endif()
-endforeach()
-
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(run_out "${out}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/../cmake/script_support.cmake")
+require_defines(no_osmesa_build_test.cmake SOURCE WORK CXX PARENT_RENDER_LIB)
 
 find_program(NM nm REQUIRED)
 find_program(READELF readelf REQUIRED)

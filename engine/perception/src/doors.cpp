@@ -120,7 +120,9 @@ DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::Camera
   const DetectorConfig& c = config_;
   std::vector<ClassBand> frame, floor;
   for (double hue : hues_) frame.push_back(hue_band(hue, c.hue_tolerance, c.door_saturation, 1.0, c.door_value, 1.0));
+  closed_class_ = frame.size();
   frame.push_back(any_hue(0, 255, 0, c.black_value * 255.0));
+  person_class_ = frame.size();
   frame.push_back(hue_band(c.person_hue, c.person_hue_tolerance, c.person_saturation_min, c.person_saturation_max,
                            c.person_value, 1.0));
   // The lamps: one band around the first lamp body's hue (the office's lamps share a material).
@@ -134,6 +136,7 @@ DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::Camera
     double h = 0, s = 0, v = 0;
     rgb_to_hsv(part.colour.r, part.colour.g, part.colour.b, h, s, v);
     if (s < c.lamp_saturation) break;
+    lamp_class_index_ = frame.size();
     frame.push_back(hue_band(h, c.hue_tolerance, c.lamp_saturation, std::max(c.lamp_saturation, c.door_saturation - 1.0 / 255),
                              c.lamp_value, 1.0));
     lamp_class_ = true;
@@ -346,7 +349,7 @@ Findings DoorDetector::detect(const Image& frame) const {
   // Doors: each room's colour, then black, then people. A class with fewer pixels than the
   // smallest blob cannot hold one: its blobs are not sought.
   const std::size_t rooms = room_ids_.size();
-  const std::size_t person = rooms + 1, lamp = rooms + 2;
+  const std::size_t person = person_class_, lamp = lamp_class_ ? lamp_class_index_ : frame_tables_.size() * 8;
   const int min_person = std::max(min_area, static_cast<int>(config_.person_min_area * w * h));
   std::array<int, 8> count{};
   for (std::size_t t = 0; t < frame_tables_.size(); ++t) {
@@ -365,7 +368,7 @@ Findings DoorDetector::detect(const Image& frame) const {
         out.doors.push_back({room_ids_[k], bearing(b.cx), b.box.width / w, b.box.height / h, b.area,
                              (b.box.y + b.box.height) / h, b.box.x / w, (b.box.x + b.box.width) / w, b.bottom_left / h,
                              b.bottom_right / h});
-      } else {
+      } else if (k == closed_class_) {
         out.closed.push_back({bearing(b.cx), b.box.width / w, b.box.height / h, b.area});
       }
     }
@@ -431,18 +434,17 @@ Findings DoorDetector::detect(const Image& frame) const {
 
 std::vector<std::uint8_t> DoorDetector::mask(const Image& frame, PixelClass what, int room) const {
   std::size_t k = 0;
-  const std::size_t rooms = room_ids_.size();
   if (what == PixelClass::Door || what == PixelClass::RoomFloor) {
     const auto it = std::find(room_ids_.begin(), room_ids_.end(), room);
     if (it == room_ids_.end()) throw std::invalid_argument("no room " + std::to_string(room) + " in the detector's office");
     k = static_cast<std::size_t>(it - room_ids_.begin()) + (what == PixelClass::RoomFloor ? 1 : 0);
   } else if (what == PixelClass::Closed) {
-    k = rooms;
+    k = closed_class_;
   } else if (what == PixelClass::Lamp) {
     if (!lamp_class_) throw std::invalid_argument("the detector's office has no lamp colour to look for");
-    k = rooms + 2;
+    k = lamp_class_index_;
   } else if (what == PixelClass::Person) {
-    k = rooms + 1;
+    k = person_class_;
   }
   const bool floor = what == PixelClass::CorridorFloor || what == PixelClass::RoomFloor;
   const std::size_t t = (floor ? frame_tables_.size() : 0) + k / 8;

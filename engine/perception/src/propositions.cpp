@@ -524,6 +524,8 @@ Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, co
   // Something ahead (the front IR) during a passage: the doorway is not where the estimate puts
   // it (a post, the wall beside it). At the end of the door_bumps-th such passage the estimate is
   // dropped (a doorway known from odometry too: it drifted) and the door sought again by colour.
+  // (A person ahead, who steps aside, is no sign of that; person-ahead as the last update set it:
+  // the IR's propositions of this update come after the doors'.)
   if (m.passing && obstacle_[0] && !person_ahead_ && !m.bumped) {
     m.bumped = true;
     ++m.bumps;

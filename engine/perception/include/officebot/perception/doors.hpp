@@ -163,6 +163,9 @@ class DoorDetector {
   std::vector<int> room_ids_;
   std::vector<double> hues_;
   std::vector<ClassTable> frame_tables_;  ///< classes: each room's door band, black, the people's band, then the lamps' band
+  std::size_t closed_class_ = 0;          ///< the frame classes' indices (bit k % 8 of table k / 8): black,
+  std::size_t person_class_ = 0;          ///< ... the people's band,
+  std::size_t lamp_class_index_ = 0;      ///< ... the lamps' band (when lamp_class_), set where the bands are made
   bool lamp_class_ = false;               ///< the office's lamps have a colour to look for
   double lamp_underside_ = 0;             ///< the lowest lamp body's underside, m
   double lamp_half_depth_ = 0;            ///< half the first lamp body's smaller horizontal side, m
