@@ -52,7 +52,11 @@ discussion: |
   - Issue 15's target is 90 % delivered under three people walking. At 0174381: 225 of 270
     (83.3 %), the sets 74, 78 and 73 of 90 (docs/reliability.md, "People waited for"). Of the 45
     lost: go-to-room not reached 35, find-objects deliver not reached 5, object not found 4, the
-    step cap during a go-to-room 1.
+    step cap during a go-to-room 1. Three more sets (seeds 2015-2017, the same build): 217 of 270;
+    over the six, 442 of 540 (81.9 %). The target is missed by about 8 points.
+  - Where they fail (docs/reliability.md, "Where the 45 fail"): about half are the robot and a
+    person meeting in a doorway, each waiting for the other and then stepping back along the same
+    line (15 at the wanted door, 9 leaving the departure room); 9 in find-objects, 7 in the search.
   - The people walk the same 0.28 m corridor and doorways as the robot. With one close ahead the
     robot waits (wait-for-person, up to 100 steps), and people kept waiting give way. Most failing
     runs spend their go-to-room budget in the corridor: the approach to the wanted door is cut short
