@@ -257,7 +257,9 @@ void Network::step_paper(const PropositionTable& truth, NetworkState& state) con
   auto& reports = state.report.behaviours;
   std::vector<double>& cur = state.scratch_current;
   std::vector<double>& next = state.scratch_next;
-  std::vector<double>& inhibition = state.scratch_pull;
+  // Σ_j C_{i,j} A_j per behaviour i (C_{i,j} = 1 on the open conflictor link j → i), gathered
+  // from the links' side before each round's sums of P and S.
+  std::vector<double>& sum_c = state.scratch_pull;
 
   // Eq. (1): induction from the environment and the goal, over what carries over.
   for (std::size_t i = 0; i < n; ++i) {
@@ -276,22 +278,25 @@ void Network::step_paper(const PropositionTable& truth, NetworkState& state) con
   // Eq. (2): synchronous exchange; every round reads only the previous round's activations.
   open_links(truth, state);
   for (int round = 0; round < w.rounds; ++round) {
-    std::fill(inhibition.begin(), inhibition.end(), 0.0);
+    std::fill(sum_c.begin(), sum_c.end(), 0.0);
     for (std::size_t k = 0; k < conflictors_.size(); ++k) {
-      if (state.scratch_open_conflictor[k]) inhibition[conflictors_[k].to] += cur[conflictors_[k].from];
+      if (state.scratch_open_conflictor[k]) sum_c[conflictors_[k].to] += cur[conflictors_[k].from];
     }
     for (std::size_t i = 0; i < n; ++i) {
-      double backward = 0;
+      // Σ_j P_{i,j} A_j: P_{i,j} = 1 on i's open successor link i → j (j sends energy back to
+      // the behaviour that would enable it, along its predecessor link: hence w_p).
+      double sum_p = 0;
       for (std::uint32_t k = successor_begin_[i]; k < successor_begin_[i + 1]; ++k) {
-        if (state.scratch_open_successor[k]) backward += cur[successors_[k].to];
+        if (state.scratch_open_successor[k]) sum_p += cur[successors_[k].to];
       }
-      double forward = 0;
+      // Σ_j S_{i,j} A_j: S_{i,j} = 1 on i's open predecessor link i → j (j executable).
+      double sum_s = 0;
       for (std::uint32_t k = predecessor_begin_[i]; k < predecessor_begin_[i + 1]; ++k) {
-        if (state.scratch_open_predecessor[k]) forward += cur[predecessors_[k].to];
+        if (state.scratch_open_predecessor[k]) sum_s += cur[predecessors_[k].to];
       }
-      const double p = w.predecessor * backward;
-      const double s = w.successor * forward;
-      const double c = -w.conflictor * inhibition[i];
+      const double p = w.predecessor * sum_p;
+      const double s = w.successor * sum_s;
+      const double c = -w.conflictor * sum_c[i];
       ActivationParts& parts = reports[i].parts;
       parts.predecessors += p;
       parts.successors += s;

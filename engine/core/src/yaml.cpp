@@ -137,11 +137,6 @@ std::string YamlDoc::as_string(const YAML::Node& node, std::string_view what) co
 
 double YamlDoc::number(const YAML::Node& map, std::string_view key) const { return as_number(child(map, key), key); }
 
-double YamlDoc::number_or(const YAML::Node& map, std::string_view key, double fallback) const {
-  YAML::Node v = map[std::string(key)];
-  return (v.IsDefined() && !v.IsNull()) ? as_number(v, key) : fallback;
-}
-
 double YamlDoc::number_in(const YAML::Node& map, std::string_view key, double lo, double hi) const {
   const double v = number(map, key);
   if (v < lo || v > hi) {

@@ -38,7 +38,6 @@ class YamlDoc {
   [[nodiscard]] YAML::Node child(const YAML::Node& map, std::string_view key) const;
 
   [[nodiscard]] double number(const YAML::Node& map, std::string_view key) const;
-  [[nodiscard]] double number_or(const YAML::Node& map, std::string_view key, double fallback) const;
   /// A number in [lo, hi].
   [[nodiscard]] double number_in(const YAML::Node& map, std::string_view key, double lo, double hi) const;
   [[nodiscard]] double number_in_or(const YAML::Node& map, std::string_view key, double lo, double hi,

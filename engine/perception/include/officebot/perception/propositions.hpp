@@ -197,8 +197,6 @@ class Perceiver {
   [[nodiscard]] const behaviour::PropositionTable& propositions() const { return table_; }
   [[nodiscard]] const Percept& percept() const { return percept_; }
   [[nodiscard]] const PerceptionConfig& config() const { return config_; }
-  /// Where, ahead of the robot's centre (robot frame, m), the camera's floor strip looks.
-  [[nodiscard]] const Eigen::Vector2d& floor_look_ahead() const { return look_ahead_; }
 
  private:
   enum class Id : std::uint8_t {

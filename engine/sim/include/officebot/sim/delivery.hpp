@@ -4,9 +4,10 @@
 ///
 /// Each step has fixed, named phases:
 ///
-///   sense     -> IR, light, gripper sensor, and a camera frame (every step)
-///   perceive  -> door detection on the frame; the Perceiver sets the propositions
-///   check     -> the sub-goal source (a fixed list now, the planner later) hears whether the
+///   sense     -> IR, light, gripper sensor, and a camera frame (every camera_every-th step)
+///   perceive  -> door detection on a fresh frame (between frames the last one's findings); the
+///                Perceiver sets the propositions
+///   check     -> the sub-goal source (a delivery's fixed list, or the planner) hears whether the
 ///                active module's goal holds and answers which task module runs, bound how
 ///   decide    -> ModuleSet::step: the behaviour networks and their arbitration
 ///   act       -> the winning behaviour's motor primitive becomes wheel and gripper commands
@@ -84,8 +85,8 @@ struct SubGoalUpdate {
   std::string failure;
 };
 
-/// Who sequences the task modules. The fixed list of a delivery implements it now; the
-/// deliberative planner (engine/planner) will implement it through an adapter.
+/// Who sequences the task modules: a delivery's fixed list (FixedSubGoals, below), or the
+/// deliberative planner (engine/planner) through its adapter, PlannerSubGoals (planned.hpp).
 class SubGoalSource {
  public:
   virtual ~SubGoalSource() = default;

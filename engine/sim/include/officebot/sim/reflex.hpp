@@ -1,6 +1,6 @@
 #pragma once
-/// \file A reflex controller on the IR sensors: follows the wall on its left.
-/// The later issues replace it with the behaviour networks; it stays as the smoke-test driver.
+/// \file A reflex controller on the IR sensors: follows the wall on its left. It drives `officebot
+/// drive` and the step loop's tests; deliveries are driven by the behaviour networks (delivery.hpp).
 #include "officebot/sim/step.hpp"
 
 namespace officebot::sim {

@@ -30,8 +30,8 @@ struct Command {
   double left = 0, right = 0;    ///< wheel speeds, rad/s
 };
 
-/// A controller: readings in, commands out. The behaviour networks will be one; the reflex wall
-/// follower (reflex.hpp) is the first.
+/// A controller: readings in, commands out: the reflex wall follower (reflex.hpp) of `officebot
+/// drive`. Deliveries are driven by the behaviour networks in run_delivery (delivery.hpp).
 using Controller = std::function<Command(const Senses&)>;
 
 /// Everything known about one step, for observers.
