@@ -15,10 +15,8 @@ namespace officebot::perception {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// m: closer than this to a door's wall line, which side the robot is on is not trusted.
-constexpr double kWallSideBand = 0.03;
 
-double wrap(double a) { return std::remainder(a, 2 * kPi); }
+using detail::wrap;
 
 // A bearing to steer by, kept on the side it was last on while the target stays nearly behind
 // the robot: wrapped to (-pi, pi] it would flip sign each step and the robot would rock on the spot.
@@ -165,7 +163,7 @@ Perceiver::Perceiver(const behaviour::Vocabulary& vocabulary, const robot::Robot
   ambient_ = robot_.light_ambient;
   focal_ = 0.5 * robot_.camera.width / std::tan(0.5 * robot_.camera.horizontal_fov);
   const double strip = std::max(1, static_cast<int>(config_.detector.floor_strip * robot_.camera.height));
-  if (auto p = floor_point(0.5, 1.0 - 0.5 * strip / robot_.camera.height)) look_ahead_ = *p;
+  if (auto p = view().floor_point(0.5, 1.0 - 0.5 * strip / robot_.camera.height)) look_ahead_ = *p;
 
   const auto& props = vocabulary.propositions;
   ids_.fill(-1);
@@ -186,8 +184,8 @@ Perceiver::Perceiver(const behaviour::Vocabulary& vocabulary, const robot::Robot
 void Perceiver::set_target(const Target& target) {
   target_ = target;
   search_side_.reset();
-  door_ = {};
-  exit_ = {};
+  door_.reset();
+  exit_.reset();
   lamp_.reset();
   search_start_ = travelled_;
   recent_.clear();
@@ -201,24 +199,27 @@ void Perceiver::set_target(const Target& target) {
   released_here_ = false;
 }
 
+TrackView Perceiver::view() const {
+  TrackView v;
+  v.thresholds = &config_.thresholds;
+  v.robot = &robot_;
+  v.focal = focal_;
+  v.odo = odo_;
+  v.frame_odo = frame_odo_;
+  v.fresh = fresh_;
+  v.travelled = travelled_;
+  v.place_since = place_since_;
+  v.place = place_;
+  v.obstacle_front = obstacle_[0];
+  v.obstacle_left = obstacle_[1];
+  v.obstacle_right = obstacle_[2];
+  v.person_ahead = person_ahead_;
+  return v;
+}
+
 void Perceiver::set(Id id, bool value) {
   const int k = ids_[static_cast<std::size_t>(id)];
   if (k >= 0) table_.set(static_cast<behaviour::PropositionId>(k), value);
-}
-
-std::optional<Eigen::Vector2d> Perceiver::floor_point(double u, double v) const { return point_at_height(u, v, 0.0); }
-
-std::optional<Eigen::Vector2d> Perceiver::point_at_height(double u, double v, double z) const {
-  // The ray through (u, v) in the camera frame (x optical axis, y left, z up), into the robot
-  // frame, to the plane at height z (the floor: z = 0 in the robot frame).
-  const double w = robot_.camera.width, h = robot_.camera.height;
-  const Eigen::Vector3d ray((1.0), (0.5 - u) * w / focal_, (0.5 - v) * h / focal_);
-  const Eigen::Vector3d dir = robot_.camera_mount.linear() * ray;
-  const Eigen::Vector3d origin = robot_.camera_mount.translation();
-  const double rise = z - origin.z();
-  if (rise * dir.z() <= 0 || std::abs(dir.z()) < 1e-6) return std::nullopt;
-  const double t = rise / dir.z();
-  return Eigen::Vector2d(origin.x() + t * dir.x(), origin.y() + t * dir.y());
 }
 
 void Perceiver::update_lamp(const SensorInput& in) {
@@ -232,34 +233,12 @@ void Perceiver::update_lamp(const SensorInput& in) {
   if (l.bottom >= config_.detector.lamp_strip - 1.0 / robot_.camera.height) return;
   if (l.left <= t.door_edge_margin || l.right >= 1.0 - t.door_edge_margin) return;
   const double u = 0.5 - std::tan(l.bearing) * focal_ / robot_.camera.width;
-  const auto edge = point_at_height(u, l.bottom, l.underside);
+  const auto edge = view().point_at_height(u, l.bottom, l.underside);
   if (!edge || edge->norm() > t.lamp_range) return;
   // The lower edge seen is the underside's near side: the centre is half the body further on.
   const Eigen::Vector2d from_camera = *edge - robot_.camera_mount.translation().head<2>();
   const Eigen::Vector2d centre = *edge + l.half_depth * from_camera.normalized();
-  lamp_ = to_odometry(centre);
-}
-
-bool Perceiver::cut_left(const DoorSighting& s) const { return s.left <= config_.thresholds.door_edge_margin; }
-bool Perceiver::cut_right(const DoorSighting& s) const { return s.right >= 1.0 - config_.thresholds.door_edge_margin; }
-
-bool Perceiver::whole_in_view(const DoorSighting& s) const {
-  const double aspect = (s.width * robot_.camera.width) / std::max(1e-9, s.height * robot_.camera.height);
-  return !cut_left(s) && !cut_right(s) && aspect >= config_.thresholds.door_min_aspect;
-}
-
-Eigen::Vector2d Perceiver::to_odometry(const Eigen::Vector2d& p) const {
-  const double c = std::cos(frame_odo_.theta), s = std::sin(frame_odo_.theta);
-  return {frame_odo_.x + c * p.x() - s * p.y(), frame_odo_.y + s * p.x() + c * p.y()};
-}
-
-double Perceiver::now_bearing(double frame_bearing) const {
-  return fresh_ ? frame_bearing : wrap(frame_bearing - wrap(odo_.theta - frame_odo_.theta));
-}
-
-std::pair<double, double> Perceiver::bearing_range(const Eigen::Vector2d& q) const {
-  const Eigen::Vector2d d = q - Eigen::Vector2d(odo_.x, odo_.y);
-  return {wrap(std::atan2(d.y(), d.x()) - odo_.theta), d.norm()};
+  lamp_ = view().to_odometry(centre);
 }
 
 void Perceiver::update_place(const SensorInput& in) {
@@ -268,7 +247,7 @@ void Perceiver::update_place(const SensorInput& in) {
   if (in.findings != nullptr && in.findings->floor_room >= 0) {
     const int seen = in.findings->floor_room;
     // The floor strip's class, stored at the odometry point it was seen at (once per frame).
-    const Eigen::Vector2d q = to_odometry(look_ahead_);
+    const Eigen::Vector2d q = view().to_odometry(look_ahead_);
     const bool changed = !floor_.empty() && floor_[(floor_next_ + floor_.size() - 1) % floor_.size()].room != seen;
     if (fresh_ && (!last_sample_ || (q - *last_sample_).norm() >= t.floor_sample_spacing || changed)) {
       if (floor_.size() < static_cast<std::size_t>(t.floor_memory)) {
@@ -297,9 +276,9 @@ void Perceiver::update_place(const SensorInput& in) {
         // crossed by chance) says nothing about where the door is: the way out is then found by
         // its colour.
         entered_by_[s.room].reset();
-        if (s.room == target_.room && door_.at && (*door_.at - here).norm() <= 2 * t.door_near_range + 0.1) {
-          if (const auto normal = door_.passing_normal ? door_.passing_normal : door_normal(door_)) {
-            entered_by_[s.room] = Entry{*door_.at, normal->dot(heading) >= 0 ? *normal : Eigen::Vector2d(-*normal)};
+        if (s.room == target_.room && door_.at() && (*door_.at() - here).norm() <= 2 * t.door_near_range + 0.1) {
+          if (const auto normal = door_.passing_normal() ? door_.passing_normal() : door_.wall_normal(view())) {
+            entered_by_[s.room] = Entry{*door_.at(), normal->dot(heading) >= 0 ? *normal : Eigen::Vector2d(-*normal)};
           }
         }
       }
@@ -321,310 +300,58 @@ void Perceiver::update_place(const SensorInput& in) {
   }
 }
 
-std::optional<Eigen::Vector2d> Perceiver::door_normal(const DoorMemory& m) const {
-  if (!m.at) return std::nullopt;
-  // A doorway known from odometry keeps the normal it was passed with: from inside the doorway
-  // the floor under the posts (the frame half out of view) gives no usable wall direction.
-  if (m.fixed_normal) return m.fixed_normal;
-  Eigen::Vector2d along;
-  if (m.frame_close && m.frame_edges) {
-    along = (*m.frame_edges)[1] - (*m.frame_edges)[0];
-  } else if (m.edge[0] && m.edge[1]) {
-    along = *m.edge[1] - *m.edge[0];
-  } else if (m.frame_edges) {
-    along = (*m.frame_edges)[1] - (*m.frame_edges)[0];
-  } else {
-    return std::nullopt;
-  }
-  if (along.norm() < 1e-3) return std::nullopt;
-  Eigen::Vector2d n(-along.y(), along.x());
-  n.normalize();
-  // Towards the robot's side of the wall. Near the wall's line that side is uncertain: there the last normal's side is kept,
-  // or the waypoint in front of the door would jump across the wall as the robot turns.
-  const double side = n.dot(Eigen::Vector2d(odo_.x, odo_.y) - *m.at);
-  if (std::abs(side) < kWallSideBand && m.last_normal) {
-    if (n.dot(*m.last_normal) < 0) n = -n;
-  } else if (side < 0) {
-    n = -n;
-  }
-  return n;
-}
-
-Perceiver::Track Perceiver::track(DoorMemory& m, int room, bool commit_rules, const SensorInput& in) {
-  const PropositionThresholds& t = config_.thresholds;
-  const double w = robot_.camera.width;
-  Track out;
-  // The wanted door is taken in only from outside other rooms: seen from inside one, through its
-  // doorway, the floor under the blob lies beyond walls the camera cannot tell from floor.
-  const bool blind = commit_rules && place_ > 0 && place_ != target_.room;
-  const DoorSighting* s = (in.findings != nullptr && room > 0 && !blind) ? in.findings->door(room) : nullptr;
-  out.sighting = s;
-  std::optional<double> whole;  // bearing of the frame's centre, when all of it is in view
-  if (s != nullptr) {
-    const double c = 0.5 * (s->left + s->right);
-    const double bc = now_bearing(std::atan((0.5 - c) * w / focal_));
-    m.side = bc >= 0 ? 1 : -1;
-    if (whole_in_view(*s)) whole = bc;
-  }
-  // What the frame says of where the door is: once per frame (an earlier frame's sighting
-  // between frames only steers, its bearing turned by the odometry since).
-  if (s != nullptr && fresh_) {
-    const double c = 0.5 * (s->left + s->right);
-    m.seen_at = travelled_;
-    // The floor point under a blob's lower edge, only when that edge is in view: a blob cut by
-    // the image's bottom (a post seen from close by) stands on floor nearer than the image shows,
-    // and its "foot" put the door right in front of the camera (issue 15: leaving a room from
-    // beside its door, the exit was placed under the robot and the passage latched into the wall).
-    const auto foot = [&](double u, double v) -> std::optional<Eigen::Vector2d> {
-      if (v >= 1.0 - t.door_edge_margin) return std::nullopt;
-      return floor_point(u, v);
-    };
-    const auto ground = m.fixed_normal ? std::nullopt : foot(c, s->bottom);
-    // A blob cut by the image's side shows part of the door: the floor under its middle is not
-    // under the door's (issue 15: from beside a room's door, the exit was placed on a post and
-    // the passage latched into it). It gives no first estimate; the robot turns to see it whole.
-    const bool cut = cut_left(*s) || cut_right(*s);
-    if (whole && m.fixed_normal) {
-      // Position from odometry memory; the wall's direction from the floor under the posts.
-      const auto gl = foot(s->left, s->bottom_left);
-      const auto gr = foot(s->right, s->bottom_right);
-      if (gl && gr) m.frame_edges = std::array<Eigen::Vector2d, 2>{to_odometry(*gl), to_odometry(*gr)};
-      m.frame_close = gl && gr && 0.5 * (gl->norm() + gr->norm()) <= t.door_ground_range;
-    }
-    if (whole && !m.fixed_normal) {
-      // Bearing rays from the camera to the frame's outer edges (fixed points of the wall): a
-      // moving robot's rays to each meet there; the door is midway, its wall runs through both.
-      const Eigen::Vector2d o = to_odometry(robot_.camera_mount.translation().head<2>());
-      const double edge[2] = {s->left, s->right};
-      for (std::size_t k = 0; k < 2; ++k) {
-        const double phi = frame_odo_.theta + std::atan((0.5 - edge[k]) * w / focal_);
-        const Eigen::Vector2d n(-std::sin(phi), std::cos(phi));
-        // A ray far from this edge's estimate saw something else (a post alone, another blob).
-        if (m.edge[k] && m.spread_hi[k] - m.spread_lo[k] >= 2.5 * t.door_spread &&
-            std::abs(n.dot(*m.edge[k] - o)) > t.door_ray_gate) {
-          continue;
-        }
-        // Older rays fade (odometry drifts, near rays are better).
-        const Eigen::Matrix2d nn = n * n.transpose();
-        m.normal[k] = t.door_ray_fade * m.normal[k] + nn;
-        m.rhs[k] = t.door_ray_fade * m.rhs[k] + nn * o;
-        if (!m.first_ray[k]) m.first_ray[k] = phi;
-        const double rel = wrap(phi - *m.first_ray[k]);
-        m.spread_lo[k] = std::min(m.spread_lo[k], rel);
-        m.spread_hi[k] = std::max(m.spread_hi[k], rel);
-        if (m.spread_hi[k] - m.spread_lo[k] >= t.door_spread && std::abs(m.normal[k].determinant()) > 1e-12) {
-          m.edge[k] = m.normal[k].inverse() * m.rhs[k];
-        }
-      }
-      // The floor under each post in this frame (ground-plane range): one frame's wall line.
-      const auto gl = foot(s->left, s->bottom_left);
-      const auto gr = foot(s->right, s->bottom_right);
-      if (gl && gr) m.frame_edges = std::array<Eigen::Vector2d, 2>{to_odometry(*gl), to_odometry(*gr)};
-      // Close by, the floor under the posts is the better estimate (its error grows with the
-      // square of the range); farther away, the triangulated edges.
-      const bool close = gl && gr && 0.5 * (gl->norm() + gr->norm()) <= t.door_ground_range;
-      m.frame_close = close;
-      if (close) {
-        m.at = 0.5 * ((*m.frame_edges)[0] + (*m.frame_edges)[1]);
-      } else if (m.edge[0] && m.edge[1]) {
-        m.at = 0.5 * (*m.edge[0] + *m.edge[1]);
-      } else if (m.frame_edges) {
-        m.at = 0.5 * ((*m.frame_edges)[0] + (*m.frame_edges)[1]);
-      } else if (ground) {
-        m.at = to_odometry(*ground);
-      }
-    } else if (!m.at && ground && !cut) {
-      m.at = to_odometry(*ground);
-    }
-  }
-  if (m.at && !m.fixed_normal && s == nullptr && travelled_ - m.seen_at > t.door_memory) {
-    m = DoorMemory{};
-  }
-  std::optional<std::pair<double, double>> predicted;
-  if (m.at) predicted = bearing_range(*m.at);
-  // An estimate the camera should see now (within reach, well inside the view) but has not seen
-  // for door_miss_frames fresh frames is wrong (a blob taken for the door, a far rough guess):
-  // it is dropped and the door sought again. A doorway known from odometry is kept.
-  if (predicted && fresh_ && !m.fixed_normal && !m.passing && !blind) {
-    const bool in_view = predicted->second <= t.door_reach &&
-                         std::abs(predicted->first) <= 0.3 * robot_.camera.horizontal_fov;
-    m.missed = s != nullptr ? 0 : m.missed + (in_view ? 1 : 0);
-    // Seen whole, but not where the estimate says (its bearing from the camera off the frame's by
-    // more than door_bearing_gate): the estimate came from something else, and is made anew.
-    if (whole) {
-      const Eigen::Vector2d camera = Eigen::Vector2d(odo_.x, odo_.y) +
-                                     Eigen::Rotation2Dd(odo_.theta) * robot_.camera_mount.translation().head<2>();
-      const Eigen::Vector2d d = *m.at - camera;
-      const double off = std::abs(wrap(std::atan2(d.y(), d.x()) - odo_.theta - *whole));
-      m.astray = off > t.door_bearing_gate ? m.astray + 1 : 0;
-    }
-    if (m.missed >= t.door_miss_frames || m.astray >= t.door_miss_frames) {
-      const int side = m.side;
-      m = DoorMemory{};
-      m.side = side;
-      predicted.reset();
-    }
-  }
-  const auto normal = door_normal(m);
-  if (normal) m.last_normal = normal;
-  // First to the stand-off point on the door's normal (once its edges are triangulated), so
-  // that the robot faces the doorway squarely; then at the door itself.
-  bool to_waypoint = false;
-  m.waypoint.reset();
-  // Off the door's normal line by more than door_lateral (knocked aside, or the estimate moved),
-  // or close to the doorway (within half the stand-off) without facing it: the final approach
-  // would hit a post, so the stand-off point is approached again.
-  if (m.waypoint_done && !m.passing && normal) {
-    const Eigen::Vector2d along(-normal->y(), normal->x());
-    const Eigen::Vector2d rel = Eigen::Vector2d(odo_.x, odo_.y) - *m.at;
-    const bool aside = std::abs(along.dot(rel)) > t.door_lateral;
-    const bool askew = normal->dot(rel) < 0.5 * t.door_standoff &&
-                       std::abs(wrap(odo_.theta - std::atan2(-normal->y(), -normal->x()))) > t.door_align;
-    if (aside || askew) m.waypoint_done = false;
-  }
-  if (!m.passing && !m.waypoint_done && normal) {
-    m.waypoint = *m.at + t.door_standoff * *normal;
-    const auto [b, r] = bearing_range(*m.waypoint);
-    if (r <= t.waypoint_radius || (r <= 2 * t.waypoint_radius && std::abs(b) > 0.5 * kPi)) {
-      m.waypoint_done = true;
-    } else {
-      to_waypoint = true;
-      out.steer = b;
-      out.centred = std::abs(b) <= t.door_centred;
-    }
-  }
-  if (!to_waypoint) {
-    // From the stand-off point, along the door's normal: steer at a point on the normal half a
-    // stand-off beyond the doorway, so that the robot stays on the line through the door's
-    // centre. Without a normal: by the camera while the whole frame is in view, else by the estimate.
-    if (normal && m.waypoint_done) {
-      out.steer = bearing_range(*m.at - 0.5 * t.door_standoff * *normal).first;
-    } else if (whole) {
-      out.steer = whole;
-    } else if (predicted) {
-      out.steer = predicted->first;
-    } else if (s != nullptr) {
-      // Cut by one side of the image: towards that side, until the whole frame is in view.
-      const double half = 0.5 * robot_.camera.horizontal_fov;
-      out.steer = now_bearing(cut_left(*s) != cut_right(*s) ? (cut_left(*s) ? half : -half) : s->bearing);
-    }
-    out.centred = (s != nullptr || m.fixed_normal) && out.steer && std::abs(*out.steer) <= t.door_centred;
-    bool near = out.centred && ((s != nullptr && s->width >= t.door_near_width) || (predicted && predicted->second <= t.door_near_range));
-    // Only straight at the doorway: the heading within door_align of the normal into it.
-    if (near && normal) near = std::abs(wrap(odo_.theta - std::atan2(-normal->y(), -normal->x()))) <= t.door_align;
-    if (near && !m.passing) {
-      m.passing = true;
-      m.passing_since = travelled_;
-      m.passing_heading = odo_.theta;
-      m.passing_normal = normal;
-      m.passing_place = place_;
-      m.nudged = false;
-    }
-  }
-  // Something ahead (the front IR) during a passage: the doorway is not where the estimate puts
-  // it (a post, the wall beside it). At the end of the door_bumps-th such passage the estimate is
-  // dropped (a doorway known from odometry too: it drifted) and the door sought again by colour.
-  // (A person ahead, who steps aside, is no sign of that; person-ahead as the last update set it:
-  // the IR's propositions of this update come after the doors'.)
-  if (m.passing && obstacle_[0] && !person_ahead_ && !m.bumped) {
-    m.bumped = true;
-    ++m.bumps;
-  }
-  // A post felt on one side during a passage through a doorway known from odometry memory (issue
-  // 15: leaving a room from beside its door, an exit remembered 3.5 cm off the doorway's centre
-  // latched passage after passage into the post, each ended by the turn from it, for the whole
-  // budget; sightings do not move such an estimate): the doorway's centre lies further to the
-  // other side. The estimate moves door_nudge along the wall, away from the post, once per
-  // passage; the stand-off point and the line through the door follow it. (An estimate from
-  // sightings is made anew by the next frame.)
-  if (m.passing && !m.nudged && m.fixed_normal && obstacle_[1] != obstacle_[2] && m.at && m.passing_normal) {
-    const Eigen::Vector2d along(-m.passing_normal->y(), m.passing_normal->x());
-    const Eigen::Vector2d away = obstacle_[1] ? Eigen::Vector2d(std::sin(odo_.theta), -std::cos(odo_.theta))
-                                              : Eigen::Vector2d(-std::sin(odo_.theta), std::cos(odo_.theta));
-    const double sign = along.dot(away) >= 0 ? 1.0 : -1.0;
-    *m.at += sign * t.door_nudge * along;
-    m.nudged = true;
-  }
-  // The passage ends after door_pass_distance, or when something (avoiding an obstacle) turned
-  // the robot off its line: then the approach starts again from the stand-off point.
-  if (m.passing && (travelled_ - m.passing_since > t.door_pass_distance ||
-                    std::abs(wrap(odo_.theta - m.passing_heading)) > t.door_align)) {
-    if (travelled_ - m.passing_since <= t.door_pass_distance) m.waypoint_done = false;
-    // Driven its whole length without the place changing: no doorway was crossed (an estimate
-    // with a wrong wall direction sent the robot along the room's wall, lap after lap).
-    if (travelled_ - m.passing_since > t.door_pass_distance && place_ == m.passing_place && !m.bumped) ++m.bumps;
-    m.passing = false;
-    m.bumped = false;
-    if (m.bumps >= t.door_bumps) {
-      const int side = m.side;
-      m = DoorMemory{};
-      m.side = side;
-      out = Track{s, std::nullopt, false};
-      return out;
-    }
-  }
-  if (m.passing) out.steer = whole ? *whole : 0.0;
-  // Not while still in a doorway: only once the robot is clear_distance into the corridor (or room).
-  const bool clear = travelled_ - place_since_ >= t.clear_distance;
-  if (commit_rules && !m.committed && predicted && clear) {
-    // Committed once the frame's edges are known (triangulated, or the floor under its posts).
-    const bool known = (m.edge[0] || m.frame_edges) && predicted->second <= t.door_reach;
-    const bool facing = s != nullptr && s->width >= t.door_facing_width && out.steer && std::abs(*out.steer) <= 3 * t.door_centred;
-    if (known || facing) m.committed = true;
-  }
-  if (m.committed && (!predicted || predicted->second > 1.5 * t.door_reach)) m.committed = false;
-  return out;
-}
-
 void Perceiver::update_doors(const SensorInput& in) {
   const PropositionThresholds& t = config_.thresholds;
   // The wanted door (the target room's).
-  const Track d = track(door_, target_.room, true, in);
-  const DoorSighting* s = d.sighting;
+  // The wanted door is taken in only from outside other rooms: seen from inside one, through its
+  // doorway, the floor under the blob lies beyond walls the camera cannot tell from floor.
+  const bool blind = place_ > 0 && place_ != target_.room;
+  const DoorSighting* s = (in.findings != nullptr && target_.room > 0 && !blind) ? in.findings->door(target_.room) : nullptr;
+  const DoorTracker::Track d = door_.update(s, true, blind, view());
   percept_.door = steady(d.steer, percept_.door);
-  percept_.door_side = d.steer ? (*d.steer >= 0 ? 1 : -1) : door_.side;
-  set(Id::DoorSeen, door_.committed || door_.passing);
-  set(Id::DoorCentred, door_.passing || (door_.committed && d.centred));
-  set(Id::DoorNear, door_.passing);
+  percept_.door_side = d.steer ? (*d.steer >= 0 ? 1 : -1) : door_.side();
+  set(Id::DoorSeen, door_.committed() || door_.passing());
+  set(Id::DoorCentred, door_.passing() || (door_.committed() && d.centred));
+  set(Id::DoorNear, door_.passing());
 
   // The way out of the room the robot is in (its own door, by the room's colour), for
   // leave-room: first to the stand-off point in front of it, then through it.
   if (place_ > 0 && place_ != target_.room) {
     if (exit_room_ != place_) {
-      exit_ = {};
+      exit_.reset();
       exit_room_ = place_;
       // Came in by this room's door: leave by the same doorway, known from odometry.
       if (static_cast<std::size_t>(exit_room_) < entered_by_.size() && entered_by_[exit_room_]) {
         const Entry& e = *entered_by_[exit_room_];
-        exit_.at = e.at;
-        exit_.fixed_normal = e.into;
+        exit_.remember(e.at, e.into);
       }
     }
-    const Track e = track(exit_, exit_room_, false, in);
+    const DoorSighting* es = (in.findings != nullptr && exit_room_ > 0) ? in.findings->door(exit_room_) : nullptr;
+    const DoorTracker::Track e = exit_.update(es, false, false, view());
     const std::optional<double> bearing = steady(e.steer, percept_.exit);
-    percept_.exit_waypoint = exit_.waypoint;
+    percept_.exit_waypoint = exit_.waypoint();
     percept_.exit = bearing;
-    percept_.exit_side = bearing ? (*bearing >= 0 ? 1 : -1) : exit_.side;
+    percept_.exit_side = bearing ? (*bearing >= 0 ? 1 : -1) : exit_.side();
   } else {
     percept_.exit.reset();
     percept_.exit_waypoint.reset();
     exit_room_ = -1;
-    exit_.passing = false;
+    exit_.end_passage();
   }
-  percept_.passing = door_.passing || exit_.passing;
-  percept_.door_at = door_.at;
-  percept_.door_waypoint = door_.waypoint;
-  percept_.exit_at = exit_room_ > 0 ? exit_.at : std::nullopt;
+  percept_.passing = door_.passing() || exit_.passing();
+  percept_.door_at = door_.at();
+  percept_.door_waypoint = door_.waypoint();
+  percept_.exit_at = exit_room_ > 0 ? exit_.at() : std::nullopt;
 
   // A closed (black) door faced closely while looking for the wanted one, once the search has
   // gone door_closed_search through the corridor without the wanted colour in view: a black door
   // has no colour to tell which it is, and before that it is more likely another room's.
   bool closed = false;
-  const double searched = travelled_ - std::max(search_start_, door_.seen_at);
+  const double searched = travelled_ - std::max(search_start_, door_.seen_at());
   if (in.findings != nullptr && !in.findings->closed.empty() && s == nullptr && target_.kind == Target::Kind::GoToRoom &&
       place_ == 0 && searched >= t.door_closed_search) {
     const ClosedDoorSighting& c = in.findings->closed.front();
-    closed = c.width >= t.door_closed_width && std::abs(now_bearing(c.bearing)) <= t.door_closed_bearing;
+    closed = c.width >= t.door_closed_width && std::abs(view().now_bearing(c.bearing)) <= t.door_closed_bearing;
   }
   set(Id::DoorClosed, closed);
 }
@@ -639,7 +366,7 @@ void Perceiver::update_corridor_ahead(const SensorInput& in) {
   const bool ahead = place_ > 0 && place_ != target_.room && in.findings != nullptr &&
                      in.findings->corridor_share >= t.corridor_ahead_share &&
                      std::max(in.ir[2], in.ir[3]) < t.corridor_ahead_clear;
-  if (ahead) percept_.corridor = now_bearing(in.findings->corridor_bearing);
+  if (ahead) percept_.corridor = view().now_bearing(in.findings->corridor_bearing);
   set(Id::CorridorAhead, ahead);
 }
 
@@ -650,12 +377,12 @@ void Perceiver::update_doorways(const SensorInput& in) {
   const PropositionThresholds& t = config_.thresholds;
   if (in.findings != nullptr && fresh_ && place_ == 0) {
     for (const DoorSighting& s : in.findings->doors) {
-      if (s.room <= 0 || !whole_in_view(s)) continue;
+      if (s.room <= 0 || !view().whole_in_view(s)) continue;
       if (s.bottom_left >= 1.0 - t.door_edge_margin || s.bottom_right >= 1.0 - t.door_edge_margin) continue;
-      const auto gl = floor_point(s.left, s.bottom_left), gr = floor_point(s.right, s.bottom_right);
+      const auto gl = view().floor_point(s.left, s.bottom_left), gr = view().floor_point(s.right, s.bottom_right);
       if (!gl || !gr || 0.5 * (gl->norm() + gr->norm()) > t.doorway_range) continue;
       if (doorways_.size() <= static_cast<std::size_t>(s.room)) doorways_.resize(s.room + 1);
-      doorways_[s.room] = to_odometry(0.5 * (*gl + *gr));
+      doorways_[s.room] = view().to_odometry(0.5 * (*gl + *gr));
     }
   }
   // The search's side, once per target, when the robot first stands in the corridor: towards
@@ -663,7 +390,7 @@ void Perceiver::update_doorways(const SensorInput& in) {
   if (!search_side_ && place_ == 0 && target_.room > 0) {
     search_side_ = -1;
     const auto r = static_cast<std::size_t>(target_.room);
-    if (r < doorways_.size() && doorways_[r]) search_side_ = bearing_range(*doorways_[r]).first >= 0 ? 1 : -1;
+    if (r < doorways_.size() && doorways_[r]) search_side_ = view().bearing_range(*doorways_[r]).first >= 0 ? 1 : -1;
   }
   percept_.search_side = search_side_.value_or(-1);
   percept_.doorway_beside = {false, false};
@@ -717,8 +444,8 @@ void Perceiver::update_stuck(const SensorInput& in) {
       }
       if (spread < t.stuck_distance && turn < t.stuck_turn) {
         // A passage in progress ends: the approach starts again from the stand-off point.
-        door_.passing = false;
-        exit_.passing = false;
+        door_.end_passage();
+        exit_.end_passage();
         // Away from what the IR sees (the readings' vector sum, reversed), fixed in the odometry
         // frame for the whole escape; nothing in range: back the way it came.
         Eigen::Vector2d push(0, 0);
@@ -731,8 +458,8 @@ void Perceiver::update_stuck(const SensorInput& in) {
         recent_.clear();
         recent_next_ = 0;
         // The approach starts afresh from wherever the escape ends.
-        door_.waypoint_done = false;
-        exit_.waypoint_done = false;
+        door_.approach_again();
+        exit_.approach_again();
       }
     }
   } else if (!escape_) {
@@ -764,7 +491,7 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
     entered_at_.reset();
   } else if (!entered_at_) {
     entered_at_ = travelled_;
-    if (door_.passing) door_passed_ = true;
+    if (door_.passing()) door_passed_ = true;
   }
   set(Id::InCorridor, place_ == 0);
   set(Id::InRoom, in_room);
@@ -804,7 +531,7 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   update_lamp(in);
   percept_.light_by_camera = false;
   if (!light_seen && lamp_ && target_.kind == Target::Kind::FindObjects) {
-    const auto [b, r] = bearing_range(*lamp_);
+    const auto [b, r] = view().bearing_range(*lamp_);
     const Eigen::Vector2d grip = Eigen::Vector2d(odo_.x, odo_.y) + Eigen::Rotation2Dd(odo_.theta) * robot_.grip_point;
     const double below = (grip - *lamp_).norm();
     percept_.light = b;
@@ -826,7 +553,7 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   // The sensors across the heading count only closer (obstacle_beside), on the obstacle scale;
   // in the corridor, outside a doorway's passage, the side of the wall the search follows keeps
   // its sensor at obstacle (the follower's guard along that wall).
-  const bool doorway = place_ > 0 || door_.passing || exit_.passing;
+  const bool doorway = place_ > 0 || door_.passing() || exit_.passing();
   const bool follows_right = search_side_.value_or(-1) < 0;
   const double beside = t.obstacle / t.obstacle_beside;
   const double left = zone ? ir[0] : std::max((doorway || follows_right ? beside : 1.0) * ir[0], ir[1]);

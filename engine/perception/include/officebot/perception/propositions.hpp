@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "officebot/behaviour/vocabulary.hpp"
+#include "officebot/perception/door_tracker.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/robot/robot.hpp"
 
@@ -209,71 +210,15 @@ class Perceiver {
   void update_doors(const SensorInput& in);
   /// corridor-ahead and Percept::corridor.
   void update_corridor_ahead(const SensorInput& in);
-  /// The floor point (robot frame) seen at image coordinates (fractions of width and height).
-  [[nodiscard]] std::optional<Eigen::Vector2d> floor_point(double u, double v) const;
-  /// The same for the plane at height z (robot frame): where the ray meets it, ahead.
-  [[nodiscard]] std::optional<Eigen::Vector2d> point_at_height(double u, double v, double z) const;
+  /// This update's state and the camera's geometry, as the door trackers read them.
+  [[nodiscard]] TrackView view() const;
   /// A lamp in view while finding objects: its centre in the odometry frame (lamp_).
   void update_lamp(const SensorInput& in);
-  /// The blob touches the image's left / right side (within door_edge_margin): cut off there.
-  [[nodiscard]] bool cut_left(const DoorSighting& s) const;
-  [[nodiscard]] bool cut_right(const DoorSighting& s) const;
-  /// The whole frame is in view: cut off on neither side, and wide enough for its height.
-  [[nodiscard]] bool whole_in_view(const DoorSighting& s) const;
-  /// A robot-frame point seen in the frame into the odometry frame (by the pose of the frame).
-  [[nodiscard]] Eigen::Vector2d to_odometry(const Eigen::Vector2d& robot_frame) const;
-  /// A bearing measured in the frame, from where the robot heads now.
-  [[nodiscard]] double now_bearing(double frame_bearing) const;
-  /// Bearing (rad, positive left) and range of an odometry-frame point from the robot.
-  [[nodiscard]] std::pair<double, double> bearing_range(const Eigen::Vector2d& odometry_point) const;
 
   struct FloorSample {
     Eigen::Vector2d at;                ///< odometry-frame point the floor was seen at
     int room = 0;
   };
-  /// A door remembered in the odometry frame.
-  struct DoorMemory {
-    std::optional<Eigen::Vector2d> at; ///< estimated position (none: not seen)
-    /// Bearing rays to the frame's two outer edges (fixed points of the wall), triangulated
-    /// separately: Σ n nᵀ and Σ n nᵀ o per edge; the door is midway between them.
-    std::array<Eigen::Matrix2d, 2> normal{Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Zero()};
-    std::array<Eigen::Vector2d, 2> rhs{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
-    std::array<std::optional<double>, 2> first_ray;  ///< per edge: direction of its first ray (rad)
-    std::array<double, 2> spread_lo{0, 0}, spread_hi{0, 0};  ///< per edge: ray directions relative to the first
-    std::array<std::optional<Eigen::Vector2d>, 2> edge;  ///< triangulated outer edges (left, right in the image)
-    /// The outer edges from the floor under the posts in the last frame that showed all of it.
-    std::optional<std::array<Eigen::Vector2d, 2>> frame_edges;
-    bool frame_close = false;          ///< the last whole frame was within door_ground_range
-    /// Set from odometry memory (the doorway the robot came in by): sightings do not move it.
-    std::optional<Eigen::Vector2d> fixed_normal;
-    /// The normal of the last step (its side is kept while the robot is near the wall's line).
-    std::optional<Eigen::Vector2d> last_normal;
-    double seen_at = 0;                ///< travelled when last seen
-    int side = 1;
-    bool committed = false;            ///< door-seen was given: keep it while the estimate holds
-    bool passing = false;              ///< a near, centred door: its passage is latched
-    double passing_since = 0;
-    double passing_heading = 0;        ///< odometry heading when the passage latched
-    std::optional<Eigen::Vector2d> passing_normal;  ///< the door's normal when the passage latched
-    bool waypoint_done = false;        ///< the stand-off point in front of it was reached
-    std::optional<Eigen::Vector2d> waypoint;  ///< the stand-off point (odometry frame)
-    int missed = 0;                    ///< fresh frames in a row without the door where it should be in view
-    int astray = 0;                    ///< fresh frames in a row that saw it whole off its estimate's bearing
-    int bumps = 0;                     ///< passages that met an obstacle ahead
-    bool bumped = false;               ///< the passage latched now met one
-    int passing_place = -1;            ///< the believed place when the passage latched
-    bool nudged = false;               ///< this passage already moved the estimate away from a post
-  };
-
-  struct Track {
-    const DoorSighting* sighting = nullptr;
-    std::optional<double> steer;       ///< bearing to steer by
-    bool centred = false;              ///< seen and centred
-  };
-  Track track(DoorMemory& m, int room, bool commit_rules, const SensorInput& in);
-  /// Unit normal of a door's wall (from its two triangulated edges), pointing to the robot's side.
-  [[nodiscard]] std::optional<Eigen::Vector2d> door_normal(const DoorMemory& m) const;
-
   PerceptionConfig config_;
   robot::RobotModel robot_;
   double focal_ = 1;                   ///< pixels
@@ -315,7 +260,7 @@ class Perceiver {
   std::vector<std::optional<Entry>> entered_by_;
 
   // Per target.
-  DoorMemory door_, exit_;
+  DoorTracker door_, exit_;
   std::optional<Eigen::Vector2d> lamp_;  ///< a lamp's centre as last seen (odometry frame), while finding objects
   int exit_room_ = -1;
   double search_start_ = 0;            ///< travelled when the target was set
