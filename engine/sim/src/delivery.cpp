@@ -131,213 +131,216 @@ int place_of_room(const world::OfficeModel& office, int room) {
 
 // --- the episode ------------------------------------------------------------------------------
 
-DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const DeliveryConfig& config,
-                            const std::vector<DeliveryObserver*>& observers) {
-  const world::OfficeModel& office = parts.world.office();
-  DeliveryResult result;
+DeliveryEpisode::DeliveryEpisode(DeliveryParts parts, const DeliveryTask& task, const DeliveryConfig& config)
+    : parts_(parts),
+      config_(config),
+      ir_noise_(Rng(config.seed).derive("ir")),
+      light_noise_(Rng(config.seed).derive("light")),
+      before_(parts.modules.vocabulary().propositions.size()) {
+  const world::OfficeModel& office = parts_.world.office();
   // DeliveryTask{} names no single task: the sub-goal source judges (planner episodes).
-  const bool judged = task.from != 0 || task.to != 0;
-  result.object = judged ? object_of_room(office, task.from) : -1;
-  const int place = judged ? place_of_room(office, task.to) : -1;
-  if (judged && result.object < 0) throw std::invalid_argument("room " + std::to_string(task.from) + " has no object to fetch");
-  if (judged && place < 0) throw std::invalid_argument("room " + std::to_string(task.to) + " has no place to deliver to");
-  const Eigen::Vector2d place_at = judged ? office.places[place].position : Eigen::Vector2d::Zero();
-  result.place_radius = judged ? office.places[place].radius : 0.0;
-
-  const Rng seed(config.seed);
-  Rng ir_noise = seed.derive("ir");
-  Rng light_noise = seed.derive("light");
-  const auto& vocab = parts.modules.vocabulary().propositions;
-  const robot::RobotModel& model = parts.robot.model();
+  judged_ = task.from != 0 || task.to != 0;
+  result_.object = judged_ ? object_of_room(office, task.from) : -1;
+  place_ = judged_ ? place_of_room(office, task.to) : -1;
+  if (judged_ && result_.object < 0) throw std::invalid_argument("room " + std::to_string(task.from) + " has no object to fetch");
+  if (judged_ && place_ < 0) throw std::invalid_argument("room " + std::to_string(task.to) + " has no place to deliver to");
+  place_at_ = judged_ ? office.places[place_].position : Eigen::Vector2d::Zero();
+  result_.place_radius = judged_ ? office.places[place_].radius : 0.0;
   // Parameters of domain "rooms" (go-to-room's room) take this office's room ids, whatever they are.
   std::vector<std::string> room_ids;
   for (const auto& r : office.rooms) room_ids.push_back(std::to_string(r.id));
-  parts.modules.set_domain("rooms", std::move(room_ids));
+  parts_.modules.set_domain("rooms", std::move(room_ids));
 
-  result.final_pose = parts.robot.pose();
-  result.path.emplace_back(result.final_pose.x, result.final_pose.y);
-  Image frame;
-  behaviour::PropositionTable before(vocab.size());
-  std::optional<SubGoal> active;
-  bool door_closed_reported = false;
-  long away_steps = 0;                 // find-objects running while believed outside its room
-  bool was_held = parts.robot.gripper().held >= 0;
+  result_.final_pose = parts_.robot.pose();
+  result_.path.emplace_back(result_.final_pose.x, result_.final_pose.y);
+  was_held_ = parts_.robot.gripper().held >= 0;
+  if (config_.camera_every < 1) throw std::invalid_argument("camera_every must be at least 1");
+  ended_ = config_.max_steps < 1;
+}
 
-  if (config.camera_every < 1) throw std::invalid_argument("camera_every must be at least 1");
-  perception::Findings findings;
-  robot::Pose2 frame_odometry;  // the odometry when `findings`' frame was taken
-  // Phase times (config.profile): lap(p) adds the time since the last lap to phase p.
-  using Clock = std::chrono::steady_clock;
-  Clock::time_point lap_start;
-  const auto lap = [&](StepProfile::Phase p) {
-    if (config.profile == nullptr) return;
-    const Clock::time_point now = Clock::now();
-    config.profile->seconds[p] += std::chrono::duration<double>(now - lap_start).count();
-    lap_start = now;
-  };
+void DeliveryEpisode::lap(StepProfile::Phase phase) {
+  if (config_.profile == nullptr) return;
+  const auto now = std::chrono::steady_clock::now();
+  config_.profile->seconds[phase] += std::chrono::duration<double>(now - lap_start_).count();
+  lap_start_ = now;
+}
 
-  for (long step = 1; step <= config.max_steps; ++step) {
-    if (config.profile != nullptr) lap_start = Clock::now();
-    DeliveryRecord rec;
-    rec.step = step;
-    perception::SensorInput in;
-    const bool framed = (step - 1) % config.camera_every == 0;
-    // The world's faults for this step (doors, light, people) before anything senses it.
-    if (config.faults != nullptr) config.faults->before_step(step, parts.robot, rec.events);
-    // Sense.
-    {
-      in.ir = parts.robot.read_ir(ir_noise);
-      in.light = parts.robot.read_light(light_noise);
-      const robot::GripperState& g = parts.robot.gripper();
-      in.arm_down = g.arm_down;
-      in.grip_closed = g.closed;
-      in.object_present = g.object_present;
-      in.odometry = parts.robot.odometry();
-      lap(StepProfile::Sensors);
-      if (framed) {
-        parts.camera.capture_into(parts.world.scene(), parts.robot.camera_pose(), model.camera, frame);
-        if (config.profile != nullptr) ++config.profile->frames;
-      }
-      lap(StepProfile::Camera);
+void DeliveryEpisode::sense(bool framed, perception::SensorInput& in) {
+  in.ir = parts_.robot.read_ir(ir_noise_);
+  in.light = parts_.robot.read_light(light_noise_);
+  const robot::GripperState& g = parts_.robot.gripper();
+  in.arm_down = g.arm_down;
+  in.grip_closed = g.closed;
+  in.object_present = g.object_present;
+  in.odometry = parts_.robot.odometry();
+  lap(StepProfile::Sensors);
+  if (framed) {
+    parts_.camera.capture_into(parts_.world.scene(), parts_.robot.camera_pose(), parts_.robot.model().camera, frame_);
+    if (config_.profile != nullptr) ++config_.profile->frames;
+  }
+  lap(StepProfile::Camera);
+}
+
+void DeliveryEpisode::perceive(bool framed, perception::SensorInput& in) {
+  if (framed) {
+    findings_ = parts_.detector.detect(frame_);
+    frame_odometry_ = in.odometry;
+  }
+  lap(StepProfile::Detect);
+  in.findings = &findings_;
+  in.fresh_frame = framed;
+  in.frame_odometry = frame_odometry_;
+  parts_.perceiver.update(in);
+  lap(StepProfile::Perceive);
+}
+
+bool DeliveryEpisode::check(const perception::SensorInput& in, DeliveryRecord& rec) {
+  const auto& vocab = parts_.modules.vocabulary().propositions;
+  SubGoalCheck check;
+  check.step = step_;
+  check.room = parts_.perceiver.percept().room;
+  if (active_) {
+    const auto index = parts_.modules.find(active_->module);
+    bool achieved = index.has_value();
+    if (index) {
+      behaviour::PropositionTable truth = parts_.perceiver.propositions();
+      vocab.derive(truth);
+      for (behaviour::PropositionId g : parts_.modules.module(*index).sub_goal()) achieved = achieved && truth[g];
     }
-    // Perceive.
-    {
-      if (framed) {
-        findings = parts.detector.detect(frame);
-        frame_odometry = in.odometry;
-      }
-      lap(StepProfile::Detect);
-      in.findings = &findings;
-      in.fresh_frame = framed;
-      in.frame_odometry = frame_odometry;
-      parts.perceiver.update(in);
-      lap(StepProfile::Perceive);
-    }
-    // Check: does the active module's goal hold? The source answers what runs now.
-    bool finished = false;
-    {
-      SubGoalCheck check;
-      check.step = step;
-      check.room = parts.perceiver.percept().room;
-      if (active) {
-        const auto index = parts.modules.find(active->module);
-        bool achieved = index.has_value();
-        if (index) {
-          behaviour::PropositionTable truth = parts.perceiver.propositions();
-          vocab.derive(truth);
-          for (behaviour::PropositionId g : parts.modules.module(*index).sub_goal()) achieved = achieved && truth[g];
-        }
-        if (achieved) check.events.push_back({SubGoalEvent::Kind::Achieved, active->room});
-        // Finding objects away from the room (believed elsewhere for kLeftRoomSteps in a row).
-        away_steps = !achieved && active->module == "find-objects" && check.room >= 0 && check.room != active->room
-                         ? away_steps + 1
-                         : 0;
-        if (away_steps == kLeftRoomSteps) check.events.push_back({SubGoalEvent::Kind::LeftRoom, active->room});
-        const auto closed = vocab.find("door-closed");
-        if (!achieved && active->module == "go-to-room" && closed && parts.perceiver.propositions()[*closed]) {
-          if (!door_closed_reported) check.events.push_back({SubGoalEvent::Kind::DoorClosed, active->room});
-          door_closed_reported = true;
-        }
-      }
-      SubGoalUpdate update = parts.goals.check(check);
-      for (auto& r : update.records) rec.events.push_back(std::move(r));
-      finished = update.finished;
-      if (!update.failure.empty()) result.failure = update.failure;
-      if (update.changed) {
-        active = update.active;
-        door_closed_reported = false;
-        away_steps = 0;
-        if (active) {
-          parts.modules.activate(active->module, active->bindings());
-          parts.perceiver.set_target(active->target());
-          result.modules.push_back({step, active->label()});
-        } else {
-          parts.modules.deactivate();
-          parts.perceiver.set_target({});
-        }
-        // The propositions are relative to the target: perceive again for the new one.
-        parts.perceiver.update(in);
-      }
-    }
-    lap(StepProfile::Check);
-    // Decide.
-    const behaviour::Decision& decision = parts.modules.step(parts.perceiver.propositions());
-    result.selection_work += decision.work;
-    lap(StepProfile::Networks);
-    // Act.
-    rec.command = finished ? MotorCommand{}
-                           : parts.primitives.execute(decision.action, {in.ir, in.light, parts.perceiver.percept()});
-    rec.command.apply(parts.robot);
-    lap(StepProfile::Act);
-    // Physics.
-    {
-      parts.world.step();
-      parts.robot.after_step();
-    }
-    lap(StepProfile::Physics);
-    // Record.
-    {
-      rec.time = parts.world.time();
-      rec.pose = parts.robot.pose();
-      rec.odometry = parts.robot.odometry();
-      rec.room = office.room_at({rec.pose.x, rec.pose.y});
-      rec.believed_room = parts.perceiver.percept().room;
-      rec.subgoal = active ? active->label() : "";
-      if (decision.module) {
-        const auto& m = parts.modules.module(*decision.module);
-        rec.module = m.name();
-        rec.behaviour = m.network.behaviour(*decision.behaviour).name;
-        rec.why = std::string(decision.why);
-      }
-      rec.ir = in.ir;
-      rec.light = in.light;
-      rec.modules = &parts.modules;
-      rec.percept = &parts.perceiver.percept();
-      rec.frame = &frame;
-      rec.last = finished || step == config.max_steps;
-      const behaviour::PropositionTable& now = parts.modules.propositions();
-      for (behaviour::PropositionId p = 0; p < vocab.size(); ++p) {
-        if (now[p] == before[p]) continue;
-        if (!rec.changed.empty()) rec.changed += ' ';
-        rec.changed += (now[p] ? '+' : '-');
-        rec.changed += vocab.name(p);
-      }
-      before = now;
-      const bool held = parts.robot.gripper().held >= 0;
-      rec.held = held;
-      if (held != was_held) {
-        const int obj = held ? parts.robot.gripper().held : -1;
-        rec.events.push_back(held ? "gripped " + office.objects[obj].id : std::string("released"));
-      }
-      was_held = held;
-      const Eigen::Vector2d at(rec.pose.x, rec.pose.y);
-      result.path_length += (at - result.path.back()).norm();
-      result.path.push_back(at);
-      result.path_module.push_back(active ? static_cast<int>(result.modules.size()) - 1 : -1);
-      for (DeliveryObserver* o : observers) o->on_step(rec);
-    }
-    lap(StepProfile::Record);
-    if (config.profile != nullptr) ++config.profile->steps;
-    result.steps = step;
-    result.final_pose = rec.pose;
-    if (finished) {
-      result.finished = true;
-      break;
+    if (achieved) check.events.push_back({SubGoalEvent::Kind::Achieved, active_->room});
+    // Finding objects away from the room (believed elsewhere for kLeftRoomSteps in a row).
+    away_steps_ = !achieved && active_->module == "find-objects" && check.room >= 0 && check.room != active_->room
+                      ? away_steps_ + 1
+                      : 0;
+    if (away_steps_ == kLeftRoomSteps) check.events.push_back({SubGoalEvent::Kind::LeftRoom, active_->room});
+    const auto closed = vocab.find("door-closed");
+    if (!achieved && active_->module == "go-to-room" && closed && parts_.perceiver.propositions()[*closed]) {
+      if (!door_closed_reported_) check.events.push_back({SubGoalEvent::Kind::DoorClosed, active_->room});
+      door_closed_reported_ = true;
     }
   }
+  SubGoalUpdate update = parts_.goals.check(check);
+  for (auto& r : update.records) rec.events.push_back(std::move(r));
+  if (!update.failure.empty()) result_.failure = update.failure;
+  if (update.changed) {
+    active_ = update.active;
+    door_closed_reported_ = false;
+    away_steps_ = 0;
+    if (active_) {
+      parts_.modules.activate(active_->module, active_->bindings());
+      parts_.perceiver.set_target(active_->target());
+      result_.modules.push_back({step_, active_->label()});
+    } else {
+      parts_.modules.deactivate();
+      parts_.perceiver.set_target({});
+    }
+    // The propositions are relative to the target: perceive again for the new one.
+    parts_.perceiver.update(in);
+  }
+  return update.finished;
+}
 
+void DeliveryEpisode::record(const behaviour::Decision& decision, const perception::SensorInput& in, bool finished,
+                             DeliveryRecord& rec, const std::vector<DeliveryObserver*>& observers) {
+  const world::OfficeModel& office = parts_.world.office();
+  const auto& vocab = parts_.modules.vocabulary().propositions;
+  rec.time = parts_.world.time();
+  rec.pose = parts_.robot.pose();
+  rec.odometry = parts_.robot.odometry();
+  rec.room = office.room_at({rec.pose.x, rec.pose.y});
+  rec.believed_room = parts_.perceiver.percept().room;
+  rec.subgoal = active_ ? active_->label() : "";
+  if (decision.module) {
+    const auto& m = parts_.modules.module(*decision.module);
+    rec.module = m.name();
+    rec.behaviour = m.network.behaviour(*decision.behaviour).name;
+    rec.why = std::string(decision.why);
+  }
+  rec.ir = in.ir;
+  rec.light = in.light;
+  rec.modules = &parts_.modules;
+  rec.percept = &parts_.perceiver.percept();
+  rec.frame = &frame_;
+  rec.last = finished || step_ == config_.max_steps;
+  const behaviour::PropositionTable& now = parts_.modules.propositions();
+  for (behaviour::PropositionId p = 0; p < vocab.size(); ++p) {
+    if (now[p] == before_[p]) continue;
+    if (!rec.changed.empty()) rec.changed += ' ';
+    rec.changed += (now[p] ? '+' : '-');
+    rec.changed += vocab.name(p);
+  }
+  before_ = now;
+  const bool held = parts_.robot.gripper().held >= 0;
+  rec.held = held;
+  if (held != was_held_) {
+    const int obj = held ? parts_.robot.gripper().held : -1;
+    rec.events.push_back(held ? "gripped " + office.objects[obj].id : std::string("released"));
+  }
+  was_held_ = held;
+  const Eigen::Vector2d at(rec.pose.x, rec.pose.y);
+  result_.path_length += (at - result_.path.back()).norm();
+  result_.path.push_back(at);
+  result_.path_module.push_back(active_ ? static_cast<int>(result_.modules.size()) - 1 : -1);
+  for (DeliveryObserver* o : observers) o->on_step(rec);
+}
+
+bool DeliveryEpisode::step(const std::vector<DeliveryObserver*>& observers) {
+  if (ended_) return false;
+  ++step_;
+  if (config_.profile != nullptr) lap_start_ = std::chrono::steady_clock::now();
+  DeliveryRecord rec;
+  rec.step = step_;
+  perception::SensorInput in;
+  const bool framed = (step_ - 1) % config_.camera_every == 0;
+  // The world's faults for this step (doors, light, people) before anything senses it.
+  if (config_.faults != nullptr) config_.faults->before_step(step_, parts_.robot, rec.events);
+  sense(framed, in);
+  perceive(framed, in);
+  // Check: does the active module's goal hold? The source answers what runs now.
+  const bool finished = check(in, rec);
+  lap(StepProfile::Check);
+  // Decide.
+  const behaviour::Decision& decision = parts_.modules.step(parts_.perceiver.propositions());
+  result_.selection_work += decision.work;
+  lap(StepProfile::Networks);
+  // Act.
+  rec.command = finished ? MotorCommand{}
+                         : parts_.primitives.execute(decision.action, {in.ir, in.light, parts_.perceiver.percept()});
+  rec.command.apply(parts_.robot);
+  lap(StepProfile::Act);
+  // Physics.
+  parts_.world.step();
+  parts_.robot.after_step();
+  lap(StepProfile::Physics);
+  record(decision, in, finished, rec, observers);
+  lap(StepProfile::Record);
+  if (config_.profile != nullptr) ++config_.profile->steps;
+  result_.steps = step_;
+  result_.final_pose = rec.pose;
+  if (finished) result_.finished = true;
+  ended_ = finished || step_ >= config_.max_steps;
+  return !ended_;
+}
+
+DeliveryResult DeliveryEpisode::finish() {
+  const world::OfficeModel& office = parts_.world.office();
+  const DeliveryConfig& config = config_;
+  const bool judged = judged_;
+  const int place = place_;
+  const Eigen::Vector2d place_at = place_at_;
+  DeliveryResult& result = result_;
   if (!judged) {
     result.success = result.finished && result.failure.empty();
     result.outcome = !result.failure.empty() ? "gave up: " + result.failure
                      : result.finished      ? "the sub-goal source has nothing left to do"
                                             : "step cap " + std::to_string(config.max_steps) + " reached";
-    return result;
+    return std::move(result);
   }
   // Judge from the world: the departure room's object, released, within the place's radius.
-  const Eigen::Isometry3d obj = parts.world.object_pose(result.object);
+  const Eigen::Isometry3d obj = parts_.world.object_pose(result.object);
   result.object_position = obj.translation().head<2>();
   result.object_distance = (result.object_position - place_at).norm();
-  const bool carried = parts.world.object_carried(result.object);
+  const bool carried = parts_.world.object_carried(result.object);
   result.success = result.finished && result.failure.empty() && !carried && result.object_distance <= result.place_radius;
   char text[200];
   if (result.success) {
@@ -355,7 +358,15 @@ DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const
                   office.places[place].id.c_str(), result.place_radius);
   }
   result.outcome = text;
-  return result;
+  return std::move(result);
+}
+
+DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const DeliveryConfig& config,
+                            const std::vector<DeliveryObserver*>& observers) {
+  DeliveryEpisode episode(parts, task, config);
+  while (episode.step(observers)) {
+  }
+  return episode.finish();
 }
 
 // --- trace ------------------------------------------------------------------------------------

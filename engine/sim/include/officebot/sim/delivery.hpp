@@ -16,6 +16,7 @@
 ///
 /// The true pose is used only for the record and to judge success, never for the propositions.
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <ostream>
@@ -27,6 +28,7 @@
 
 #include "officebot/behaviour/module_set.hpp"
 #include "officebot/core/image.hpp"
+#include "officebot/core/rng.hpp"
 #include "officebot/perception/doors.hpp"
 #include "officebot/perception/propositions.hpp"
 #include "officebot/robot/robot.hpp"
@@ -233,8 +235,55 @@ struct DeliveryResult {
   std::uint64_t selection_work = 0;    ///< Σ over steps of behaviour::Decision::work
 };
 
-/// Runs one delivery until the sub-goal source finishes or `config.max_steps`. Deterministic for
-/// a seed. Throws std::invalid_argument when the task's rooms have no object or place.
+/// One delivery in progress, stepped by its caller (Box2D's b2World_Step: the caller owns the
+/// loop). Each step() runs the phases of this file's header once and tells the observers;
+/// finish() judges the episode from the world. The parts must outlive it.
+class DeliveryEpisode {
+ public:
+  /// Throws std::invalid_argument when the task's rooms have no object or place, or when
+  /// config.camera_every < 1.
+  DeliveryEpisode(DeliveryParts parts, const DeliveryTask& task, const DeliveryConfig& config);
+  /// One control step; false once the episode has ended (the sub-goal source finished, or
+  /// config.max_steps): then step() does nothing and finish() gives the result.
+  bool step(const std::vector<DeliveryObserver*>& observers = {});
+  [[nodiscard]] bool ended() const { return ended_; }
+  /// The result: success and the outcome judged from the world (the object's place), once.
+  DeliveryResult finish();
+
+ private:
+  void sense(bool framed, perception::SensorInput& in);
+  void perceive(bool framed, perception::SensorInput& in);
+  /// The check phase: the active module's goal and events, the source's answer; true when the
+  /// source has finished.
+  bool check(const perception::SensorInput& in, DeliveryRecord& rec);
+  void record(const behaviour::Decision& decision, const perception::SensorInput& in, bool finished,
+              DeliveryRecord& rec, const std::vector<DeliveryObserver*>& observers);
+  /// Phase times (config.profile): adds the time since the last lap to phase p.
+  void lap(StepProfile::Phase phase);
+
+  DeliveryParts parts_;
+  DeliveryConfig config_;
+  DeliveryResult result_;
+  bool judged_ = false;                ///< a single task: the world judges its success
+  int place_ = -1;                     ///< the destination's place (judged tasks)
+  Eigen::Vector2d place_at_{0, 0};
+  Rng ir_noise_, light_noise_;
+  Image frame_;
+  behaviour::PropositionTable before_;
+  std::optional<SubGoal> active_;
+  bool door_closed_reported_ = false;
+  long away_steps_ = 0;                ///< find-objects running while believed outside its room
+  bool was_held_ = false;
+  perception::Findings findings_;
+  robot::Pose2 frame_odometry_;        ///< the odometry when findings_' frame was taken
+  std::chrono::steady_clock::time_point lap_start_;
+  long step_ = 0;                      ///< steps done
+  bool ended_ = false;
+};
+
+/// Runs one delivery until the sub-goal source finishes or `config.max_steps`: a
+/// DeliveryEpisode stepped to its end. Deterministic for a seed. Throws std::invalid_argument
+/// when the task's rooms have no object or place.
 DeliveryResult run_delivery(DeliveryParts parts, const DeliveryTask& task, const DeliveryConfig& config,
                             const std::vector<DeliveryObserver*>& observers = {});
 
