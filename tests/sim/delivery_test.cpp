@@ -176,16 +176,22 @@ TEST(Delivery, EachRecordCarriesItsStepsCameraFrameAndTheLastIsMarked) {
   EXPECT_EQ(check.lasts, std::vector<long>{40});
 }
 
-TEST(Delivery, AProfiledRunIsTheSameRunWithEachPhaseTimed) {
+// Profiling changes nothing of the run, and the profile counts what the run did: 300 steps with a
+// frame every step, then into the same profile (its counts add up, as DeliveryConfig::profile
+// says) 300 steps with a frame at steps 1, 5, ..., 297: ceil(300 / 4) = 75. The phases' times
+// are not asserted: speed is the bench's business.
+TEST(Delivery, AProfiledRunIsTheSameRunAndCountsItsStepsAndFrames) {
   const test::Run plain = test::deliver(4, 3, 7, 300);
   StepProfile profile;
   const test::Run timed = test::deliver(4, 3, 7, 300, "corridor", &profile);
   EXPECT_EQ(timed.trace, plain.trace);
   EXPECT_EQ(profile.steps, 300);
   EXPECT_EQ(profile.frames, 300);
-  // Every phase took time; the camera frame and the physics take more than the decision.
-  for (std::size_t p = 0; p < StepProfile::kPhases; ++p) EXPECT_GT(profile.seconds[p], 0.0) << StepProfile::kNames[p];
-  EXPECT_GT(profile.seconds[StepProfile::Camera], profile.seconds[StepProfile::Networks]);
+  const test::Run plain4 = test::deliver(4, 3, 7, 300, "corridor", nullptr, 4);
+  const test::Run timed4 = test::deliver(4, 3, 7, 300, "corridor", &profile, 4);
+  EXPECT_EQ(timed4.trace, plain4.trace);
+  EXPECT_EQ(profile.steps, 600);
+  EXPECT_EQ(profile.frames, 300 + 75);
 }
 
 TEST(Delivery, TheCameraEveryKthStepLooksOnceInKSteps) {
