@@ -23,6 +23,7 @@
 #include "officebot/sim/yardstick.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
+#include "sim/delivery_support.hpp"
 #include "trajectory_figure.hpp"
 #include "fault_params.hpp"
 #include "officebot/sim/faults.hpp"
@@ -122,14 +123,29 @@ TEST_F(DeliveryKind, ACappedDeliveryReportsTheCapTheModulesAndThePath) {
     EXPECT_EQ(path.labels, std::vector<std::string>{"go-to-room 2"});
     EXPECT_EQ(path.starts, std::vector<long>{1});
     EXPECT_EQ(path.office, office().name);
+    // The path starts at the experiment's start, the office's corridor start (0.10, 0.60).
     EXPECT_NEAR(path.points[0].x(), 0.10, 1e-6);
-    // The metric's path length is the polyline's (points are rounded to micrometres).
-    double length = 0;
-    for (std::size_t k = 1; k < path.points.size(); ++k) length += (path.points[k] - path.points[k - 1]).norm();
-    EXPECT_NEAR(m.at("path_length").get<double>(), length, 1e-3);
-    // At most the wheels' top speed: 20 rad/s x 7.5 mm = 0.15 m/s for 600 x 32 ms = 2.88 m.
-    EXPECT_GT(length, 0.2);
-    EXPECT_LT(length, 2.88);
+    EXPECT_NEAR(path.points[0].y(), 0.60, 1e-6);
+    // The same delivery run here straight through the engine from the experiment's parameters
+    // (2 -> 1, the corridor start, the trial's seed, 600 steps, a frame every step): the kind's
+    // metric is its path length, and path.json its path rounded to micrometres.
+    const sim::test::Run direct = sim::test::deliver(2, 1, t.at("seed").get<std::uint64_t>(), 600);
+    EXPECT_EQ(direct.result.steps, 600);
+    EXPECT_NEAR(m.at("path_length").get<double>(), direct.result.path_length, 1e-9);
+    ASSERT_EQ(direct.result.path.size(), path.points.size());
+    double worst = 0;
+    for (std::size_t k = 0; k < path.points.size(); ++k) {
+      worst = std::max(worst, (path.points[k] - direct.result.path[k]).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(worst, 0.5e-6 + 1e-12);
+    // No step is longer than the wheels' top speed allows: 20 rad/s x 7.5 mm = 0.15 m/s for 32 ms
+    // = 4.8 mm (2.88 m over 600 steps), plus the micrometre rounding of both ends.
+    double longest = 0;
+    for (std::size_t k = 1; k < path.points.size(); ++k) {
+      longest = std::max(longest, (path.points[k] - path.points[k - 1]).norm());
+    }
+    EXPECT_LE(longest, 0.0048 + 2e-6);
+    EXPECT_LT(m.at("path_length").get<double>(), 2.88);
   }
   // Selection cost: go-to-room was active in every step, beside the three common modules.
   const behaviour::ModuleSet paper = behaviour::load_module_set(officebot::test::asset("networks/paper.yaml"));
