@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "fixtures.hpp"
 #include "officebot/behaviour/network.hpp"
@@ -255,9 +256,70 @@ TEST(NetworkSelection, TiesGoToTheBehaviourDeclaredFirst) {
   EXPECT_EQ(ba.behaviour(*rb.selected).name, "b");
 }
 
-// The report's parts add up to the activation for every behaviour of a random network over
-// random states, in both variants, with carry-over and several rounds.
-TEST(NetworkReport, PartsSumToTheActivation) {
+// A reference of the paper's variant written from docs/model.md alone, dense and slow: Eq. (1),
+// then R synchronous rounds of Eq. (2) with the link indicators tested pair by pair from the
+// lists, never from Network's derived links. `last` is A(t−1); returns each behaviour's parts.
+bool holds(const PropositionList& list, PropositionId p) { return std::find(list.begin(), list.end(), p) != list.end(); }
+
+std::vector<ActivationParts> reference_step(const std::vector<Behaviour>& bs, const Goal& goal, const PaperParams& w,
+                                            const PropositionTable& truth, const std::vector<double>& last) {
+  const std::size_t n = bs.size();
+  const auto executable = [&](std::size_t j) {
+    return std::all_of(bs[j].preconditions.begin(), bs[j].preconditions.end(), [&](PropositionId p) { return truth[p]; });
+  };
+  // Does some p of `a` ∩ `b` make the link count now (gate: `wanted` is the truth it needs)?
+  const auto link = [&](const PropositionList& a, const PropositionList& b, bool wanted) {
+    for (PropositionId p : a) {
+      if (holds(b, p) && (!w.gate_by_state || truth[p] == wanted)) return true;
+    }
+    return false;
+  };
+  std::vector<ActivationParts> parts(n);
+  std::vector<double> a(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double e = 0, g = 0;
+    for (PropositionId p : bs[i].preconditions) e += truth[p] ? 1 : 0;          // E_{i,n}
+    for (PropositionId m : goal) g += !truth[m] && holds(bs[i].add_list, m) ? 1 : 0;  // G_{i,m}
+    parts[i].carried = w.carry_over * last[i];
+    parts[i].environment = w.environment * e;
+    parts[i].goal = w.goal * g;
+    a[i] = parts[i].carried + parts[i].environment + parts[i].goal;
+  }
+  for (int r = 0; r < w.rounds; ++r) {
+    std::vector<double> next(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      double p = 0, sc = 0, c = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        if (link(bs[i].add_list, bs[j].preconditions, false)) p += a[j];                   // P: add_i ∩ pre_j, false
+        if (executable(j) && link(bs[i].preconditions, bs[j].add_list, false)) sc += a[j];  // S: pre_i ∩ add_j, false
+        if (link(bs[j].preconditions, bs[i].delete_list, true)) c += a[j];                 // C: pre_j ∩ del_i, true
+      }
+      parts[i].predecessors += w.predecessor * p;
+      parts[i].successors += w.successor * sc;
+      parts[i].conflictors -= w.conflictor * c;
+      next[i] = a[i] + w.predecessor * p + w.successor * sc - w.conflictor * c;
+    }
+    a = next;
+  }
+  return parts;
+}
+
+// The reference itself against the hand-worked two-round step above: [1.125, 0.5, 2, 4].
+TEST(NetworkReport, TheReferenceMatchesTheHandWorkedValues) {
+  const auto vocab = test::tiny_vocabulary();
+  const auto parts = reference_step(four(), {G}, weights(2).paper, vocab->propositions.table({"p", "s"}), {0, 0, 0, 0});
+  const double expected[] = {1.125, 0.5, 2.0, 4.0};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(parts[i].total(), expected[i], 1e-12) << "b" << i;
+  EXPECT_NEAR(parts[1].conflictors, -2.0, 1e-12);
+}
+
+// Each behaviour's activation and every part of it, against the reference, for a random network
+// of 60 behaviours over 40 propositions and 20 random states in turn, with carry-over 0.5, three
+// rounds and distinct weights (a swapped weight or link kind shows), gated and ungated. The
+// exchange weights are small so that activations stay moderate over the 20 steps (at most about
+// 70 gated, 3,600 ungated); the tolerance is relative to each value.
+TEST(NetworkReport, EveryActivationAndPartMatchesAReferenceOfEquationsOneAndTwo) {
   auto vocab = std::make_shared<Vocabulary>();
   for (int k = 0; k < 40; ++k) vocab->propositions.add(Proposition{numbered("x", k), "", "", {}, {}});
   vocab->primitives.add(Primitive{"idle", "", {}});
@@ -277,21 +339,45 @@ TEST(NetworkReport, PartsSumToTheActivation) {
     b.action.primitive = 0;
     bs.push_back(std::move(b));
   }
-  for (Variant v : {Variant::Paper, Variant::Maes}) {
+  const Goal goal{bs[0].add_list.front(), bs[1].add_list.front()};
+  for (bool gate : {true, false}) {
+    SCOPED_TRACE(gate ? "gated" : "ungated");
     NetworkParams np;
-    np.variant = v;
-    np.paper.rounds = 3;
-    np.paper.carry_over = 0.7;
-    np.selection = default_selection(v);
-    const Network net(vocab, "random", bs, {bs[0].add_list.front()}, np);
+    np.paper = PaperParams{1.0, 2.0, 0.1, 0.05, 0.08, 3, 0.5, gate};
+    const Network net(vocab, "random", bs, goal, np);
     NetworkState state = net.make_state();
     const void* buffer = state.report.behaviours.data();
+    std::vector<double> last(bs.size(), 0.0);
     PropositionTable truth(40);
+    int compared = 0, with_p = 0, with_s = 0, with_c = 0;
     for (int step = 0; step < 20; ++step) {
       for (PropositionId p = 0; p < 40; ++p) truth.set(p, rng.uniform() < 0.5);
+      const auto want = reference_step(bs, net.goal(), np.paper, truth, last);
       const StepReport& r = net.step(truth, state);
-      for (const BehaviourReport& b : r.behaviours) ASSERT_NEAR(b.parts.total(), b.activation, 1e-12);
+      for (std::size_t i = 0; i < bs.size(); ++i) {
+        const ActivationParts& got = r.behaviours[i].parts;
+        const double tol = 1e-9 * std::max(1.0, std::abs(want[i].total()));
+        ASSERT_NEAR(r.behaviours[i].activation, want[i].total(), tol) << "step " << step << " b" << i;
+        EXPECT_NEAR(got.carried, want[i].carried, tol);
+        EXPECT_NEAR(got.environment, want[i].environment, tol);
+        EXPECT_NEAR(got.goal, want[i].goal, tol);
+        EXPECT_NEAR(got.predecessors, want[i].predecessors, tol);
+        EXPECT_NEAR(got.successors, want[i].successors, tol);
+        EXPECT_NEAR(got.conflictors, want[i].conflictors, tol);
+        EXPECT_EQ(got.protection, 0.0);
+        EXPECT_EQ(got.normalisation, 0.0);
+        last[i] = want[i].total();
+        ++compared;
+        with_p += want[i].predecessors != 0;
+        with_s += want[i].successors != 0;
+        with_c += want[i].conflictors != 0;
+      }
     }
+    EXPECT_EQ(compared, 20 * 60);
+    // Every kind of exchange carried energy in many of the 1,200 comparisons (none is vacuous).
+    EXPECT_GT(with_p, 100);
+    EXPECT_GT(with_s, 100);
+    EXPECT_GT(with_c, 100);
     // The report is written in place: the buffers of the first step serve every step.
     EXPECT_EQ(static_cast<const void*>(state.report.behaviours.data()), buffer);
   }
