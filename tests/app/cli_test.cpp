@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <map>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -18,10 +20,24 @@ namespace {
 using officebot::test::officebot;
 using officebot::test::Outcome;
 
-// officebot bench --quick: every phase of the control step is measured and the bare limits sit
-// beside the camera, detection and physics phases (the figures themselves are not asserted:
-// speed is the bench's business, never a test's).
-TEST(Cli, BenchMeasuresEveryPhaseBesideItsBareLimit) {
+// The number a bench note starts with after `prefix` ("phases add up to 205.1 us" -> 205.1), and
+// half the last printed digit (app/cmd_bench.cpp's number(): 2 decimals below 10, 1 below 1,000).
+std::pair<double, double> noted(const std::string& note, const std::string& prefix) {
+  if (note.rfind(prefix, 0) != 0) return {-1, 0};
+  const double v = std::stod(note.substr(prefix.size()));
+  return {v, v >= 1000 ? 0.5 : v >= 10 ? 0.05 : 0.005};
+}
+
+// officebot bench --quick: the rows are the ones asked for and every figure that follows from the
+// runs' inputs or from other rows holds; the times themselves are not asserted (speed is the
+// bench's business, never a test's).
+// - Both control-step episodes stop at --quick's cap of 2,000 steps: the delivery 2 -> 1 takes
+//   about 3,700 (docs/experiments.md, Fig. 4), and each has the nine phases of StepProfile.
+// - steps/s x us per step = 10^6; the real-time factor is steps/s x 32 ms (the simulated time of
+//   a step); the phases' sum in the note is the sum of the nine phase rows.
+// - The video: 200 steps filmed every 4th step are 50 frames (steps 1, 5, ..., 197), one round.
+// - A ratio is value / limit; the EGL rows' limits are their OSMesa twins.
+TEST(Cli, BenchReportsItsRowsAndTheFiguresThatFollowFromItsRuns) {
   const auto dir = test::scratch("bench_cli");
   const auto json_file = dir / "bench.json";
   const Outcome r = officebot("bench --quick --no-throughput --json " + json_file.string());
@@ -29,78 +45,108 @@ TEST(Cli, BenchMeasuresEveryPhaseBesideItsBareLimit) {
   const nlohmann::json j = nlohmann::json::parse(test::read_file(json_file));
   EXPECT_EQ(j.at("format"), "officebot-bench/1");
   std::map<std::string, nlohmann::json> rows;
-  for (const auto& row : j.at("rows")) rows[row.at("what").get<std::string>()] = row;
-  for (const char* phase : {"sensors", "camera", "detect", "perceive", "check", "networks", "act", "physics", "record"}) {
-    const auto it = rows.find(std::string("phase ") + phase);
-    ASSERT_NE(it, rows.end()) << phase;
-    EXPECT_GT(it->second.at("value").get<double>(), 0.0) << phase;
+  std::map<std::string, int> per_section;
+  for (const auto& row : j.at("rows")) {
+    rows[row.at("what").get<std::string>()] = row;
+    ++per_section[row.at("section").get<std::string>()];
   }
-  // The same phases with the camera every 4th step (the paper's experiments' rate): a frame's
-  // camera and detect cost spread over four steps, so the whole step is cheaper than every step.
-  for (const char* phase : {"sensors", "camera", "detect", "perceive", "check", "networks", "act", "physics", "record"}) {
-    const auto it = rows.find(std::string("phase ") + phase + ", camera every 4th step");
-    ASSERT_NE(it, rows.end()) << phase;
-    EXPECT_GT(it->second.at("value").get<double>(), 0.0) << phase;
+  const auto value = [&](const std::string& what) { return rows.at(what).at("value").get<double>(); };
+  const std::vector<std::string> phases{"sensors", "camera", "detect", "perceive", "check",
+                                        "networks", "act", "physics", "record"};
+  // Every step: nine phases, Bullet's share, the whole step and steps/s; every 4th: nine, two.
+  const std::string every = "control step (delivery 2 -> 1, 160x120 every step, 2000 steps)";
+  const std::string fourth = "control step (delivery 2 -> 1, 160x120 every 4th step, 2000 steps)";
+  EXPECT_EQ(per_section[every], 9 + 3);
+  EXPECT_EQ(per_section[fourth], 9 + 2);
+  double sum = 0;
+  for (const std::string& p : phases) {
+    ASSERT_TRUE(rows.count("phase " + p)) << p;
+    EXPECT_EQ(rows.at("phase " + p).at("section"), every) << p;
+    EXPECT_EQ(rows.at("phase " + p + ", camera every 4th step").at("section"), fourth) << p;
+    sum += value("phase " + p);
   }
-  EXPECT_LT(rows.at("whole step, camera every 4th step (wall / steps)").at("ratio").get<double>(), 1.0);
-  EXPECT_LT(rows.at("phase camera, camera every 4th step").at("value").get<double>(),
-            rows.at("phase camera").at("value").get<double>());
-  for (const char* limited : {"phase camera", "phase detect", "sensors + physics (Bullet: 16 rays, 4 sub-steps)",
-                              "whole step (wall / steps)", "whole step, camera every 4th step (wall / steps)"}) {
-    EXPECT_GT(rows.at(limited).at("limit_value").get<double>(), 0.0) << limited;
-    EXPECT_NEAR(rows.at(limited).at("ratio").get<double>(),
-                rows.at(limited).at("value").get<double>() / rows.at(limited).at("limit_value").get<double>(), 1e-9);
-  }
+  const auto [noted_sum, sum_digit] = noted(rows.at("whole step (wall / steps)").at("note"), "phases add up to ");
+  EXPECT_NEAR(noted_sum, sum, sum_digit + 1e-9);
+  EXPECT_NEAR(value("control steps/s (one core)") * value("whole step (wall / steps)"), 1e6, 1e-3);
+  EXPECT_NEAR(value("control steps/s, camera every 4th step (one core)") *
+                  value("whole step, camera every 4th step (wall / steps)"),
+              1e6, 1e-3);
+  // The camera-every-4th row's limit is the every-step whole step of the same run.
+  EXPECT_DOUBLE_EQ(rows.at("whole step, camera every 4th step (wall / steps)").at("limit_value").get<double>(),
+                   value("whole step (wall / steps)"));
+  // Four camera sizes and rates, each at steps/s x 0.032 s times real time.
+  EXPECT_EQ(per_section["throughput (one core)"], 4);
   for (const char* rate : {"camera 80x60 every step", "camera 160x120 every step", "camera 320x240 every step",
                            "camera 160x120 every 4th step"}) {
     ASSERT_TRUE(rows.count(rate)) << rate;
-    EXPECT_GT(rows.at(rate).at("value").get<double>(), 0.0) << rate;
+    const std::string note = rows.at(rate).at("note");
+    const auto [factor, digit] = noted(note, "");
+    EXPECT_TRUE(note.ends_with("x real time")) << rate << ": " << note;
+    EXPECT_NEAR(factor, value(rate) * 0.032, digit + 1e-9) << rate;
   }
-  // Every lighting preset's frame, beside the bare frame of the same run.
-  for (const char* preset : {"default", "flat", "lambert", "headlight", "shadows", "specular", "dim"}) {
+  // Three camera frame sizes (width x 3/4), each against the bare frame of its size.
+  for (const char* size : {"80x60", "160x120", "320x240"}) {
+    EXPECT_TRUE(rows.count(std::string("camera frame ") + size + " (draw + read-back)")) << size;
+  }
+  EXPECT_EQ(per_section["camera"], 3);
+  for (const char* limited : {"phase camera", "phase detect", "sensors + physics (Bullet: 16 rays, 4 sub-steps)",
+                              "whole step (wall / steps)", "whole step, camera every 4th step (wall / steps)"}) {
+    EXPECT_NEAR(rows.at(limited).at("ratio").get<double>(),
+                value(limited) / rows.at(limited).at("limit_value").get<double>(), 1e-9) << limited;
+  }
+  // Every lighting preset's frame, and two with a door toggled, each beside the one bare frame
+  // of the same rounds.
+  const std::string presets = "lighting presets (160x120 frame, draw + read-back; thread CPU time, interleaved rounds)";
+  EXPECT_EQ(per_section[presets], 7 + 2);
+  const double bare = rows.at("preset default").at("limit_value").get<double>();
+  for (const char* preset : {"default", "flat", "lambert", "headlight", "shadows", "specular", "dim",
+                             "default, a door opened or closed every frame", "shadows, a door opened or closed every frame"}) {
     const auto it = rows.find(std::string("preset ") + preset);
     ASSERT_NE(it, rows.end()) << preset;
-    EXPECT_NEAR(it->second.at("ratio").get<double>(),
-                it->second.at("value").get<double>() / it->second.at("limit_value").get<double>(), 1e-9) << preset;
+    EXPECT_EQ(it->second.at("section"), presets) << preset;
+    EXPECT_DOUBLE_EQ(it->second.at("limit_value").get<double>(), bare) << preset;
+    EXPECT_NEAR(it->second.at("ratio").get<double>(), it->second.at("value").get<double>() / bare, 1e-9) << preset;
   }
-  // The two GL backends side by side: each EGL row beside its OSMesa twin of the same rounds
-  // (ratio = EGL / OSMesa, and the median of the per-round ratios in the note), the OSMesa rows
-  // measured too.
+  // The two GL backends side by side: each EGL row's limit is its OSMesa twin of the same rounds
+  // (ratio = EGL / OSMesa, and the median of the per-round ratios in the note).
   for (const char* what : {"context, camera and its first frame (wall)", "camera frame, default preset",
                            "camera frame, shadows preset"}) {
     const auto& osmesa = rows.at(std::string("OSMesa: ") + what);
     const auto& egl = rows.at(std::string("EGL: ") + what);
-    EXPECT_GT(osmesa.at("value").get<double>(), 0.0) << what;
-    EXPECT_GT(egl.at("value").get<double>(), 0.0) << what;
     EXPECT_DOUBLE_EQ(egl.at("limit_value").get<double>(), osmesa.at("value").get<double>()) << what;
     EXPECT_NEAR(egl.at("ratio").get<double>(), egl.at("value").get<double>() / osmesa.at("value").get<double>(), 1e-9)
         << what;
   }
   EXPECT_EQ(rows.at("EGL: camera frame, default preset").at("note").get<std::string>().rfind("median per-round ratio ", 0),
             0u);
-  const auto& egl_bare = rows.at("EGL: bare frame (framebuffer object)");
-  EXPECT_DOUBLE_EQ(egl_bare.at("limit_value").get<double>(),
-                   rows.at("OSMesa: bare frame (OSMesa buffer)").at("value").get<double>());
-  EXPECT_GT(egl_bare.at("value").get<double>(), 0.0);
-  // Four synthetic networks of 10 to 10,000 behaviours, each measured.
+  EXPECT_DOUBLE_EQ(rows.at("EGL: bare frame (framebuffer object)").at("limit_value").get<double>(),
+                   value("OSMesa: bare frame (OSMesa buffer)"));
+  // Four synthetic networks of 10 to 10,000 behaviours; the note is the time per behaviour + link.
   int networks = 0;
   for (const auto& [what, row] : rows) {
-    if (what.rfind("flat network of ", 0) == 0) networks += row.at("value").get<double>() > 0 ? 1 : 0;
+    if (what.rfind("flat network of ", 0) != 0) continue;
+    ++networks;
+    const double size = std::stod(what.substr(16));
+    const double links = std::stod(what.substr(what.find("behaviours, ") + 12));
+    const auto [ns, digit] = noted(row.at("note"), "");
+    // The name's link count is a whole number, printed exactly.
+    EXPECT_NEAR(ns, row.at("value").get<double>() * 1000 / (size + links), digit + 1e-9) << what;
   }
   EXPECT_EQ(networks, 4);
-  // The video's encode cost: H.264 against mp4v in the same rounds (a ratio beside its limit),
-  // H.264 having opened (the note is the per-round ratio, not a fallback), and its file smaller
-  // (measured 65 KB against 428 KB for 50 frames).
+  // The video: 200 steps, a frame every 4th step: 50 frames, in one round under --quick. H.264
+  // opened (the note is the per-round ratio, not a fallback), its ratio value / mp4v's.
+  const std::string video = "video (delivery 2 -> 1, 200 steps, 50 frames of 992x528; process CPU time, 1 interleaved round(s))";
+  EXPECT_EQ(per_section[video], 4);
   const auto& h264 = rows.at("H.264 ('avc1') per frame (compose + encode)");
-  EXPECT_GT(h264.at("value").get<double>(), 0.0);
-  EXPECT_GT(h264.at("limit_value").get<double>(), 0.0);
+  EXPECT_EQ(h264.at("section"), video);
   EXPECT_NEAR(h264.at("ratio").get<double>(), h264.at("value").get<double>() / h264.at("limit_value").get<double>(), 1e-9);
   EXPECT_EQ(h264.at("note").get<std::string>().rfind("median per-round ratio ", 0), 0u) << h264.at("note");
+  // Bytes, not time: H.264's file is less than half mp4v's of the same 50 frames (measured 65 KB
+  // against 428 KB).
   const auto& size = rows.at("H.264 file size");
-  EXPECT_GT(size.at("value").get<double>(), 0.0);
   EXPECT_LT(size.at("value").get<double>(), 0.5 * size.at("limit_value").get<double>());
   EXPECT_NE(r.output.find("[video (delivery 2 -> 1, 200 steps, 50 frames of 992x528"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("[control step"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[control step (delivery 2 -> 1, 160x120 every step, 2000 steps)]"), std::string::npos) << r.output;
 }
 
 TEST(Cli, TwoDrivesWithTheSameSeedWriteByteIdenticalTraces) {
