@@ -472,7 +472,6 @@ void Perceiver::update_stuck(const SensorInput& in) {
 }
 
 const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
-  const PropositionThresholds& t = config_.thresholds;
   odo_ = in.odometry;
   fresh_ = in.fresh_frame;
   frame_odo_ = fresh_ ? in.odometry : in.frame_odometry;
@@ -482,8 +481,27 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
 
   update_place(in);
   percept_.room = place_;
+  const bool in_room = update_room();
 
-  // Where the robot is, relative to the target room.
+  update_doors(in);
+  update_corridor_ahead(in);
+  update_doorways(in);
+  set(Id::DoorPassed, door_passed_);
+  update_stuck(in);
+
+  const Lights lights = update_light(in);
+  // Near the lamp, while finding objects, the front arc's echoes are the object there.
+  const bool zone = target_.kind == Target::Kind::FindObjects && lights.near_lamp;
+  update_ir(in, zone);
+  update_gripper(in, in_room, lights.under, zone);
+
+  first_update_ = false;
+  return table_;
+}
+
+// Where the robot is, relative to the target room: in-corridor, in-room, at-goal-room.
+bool Perceiver::update_room() {
+  const PropositionThresholds& t = config_.thresholds;
   const bool in_room = target_.room > 0 && place_ == target_.room;
   if (first_update_) in_room_at_start_ = in_room;
   if (!in_room) {
@@ -496,14 +514,13 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   set(Id::InCorridor, place_ == 0);
   set(Id::InRoom, in_room);
   set(Id::AtGoalRoom, in_room && (in_room_at_start_ || travelled_ - *entered_at_ >= t.clear_distance));
+  return in_room;
+}
 
-  update_doors(in);
-  update_corridor_ahead(in);
-  update_doorways(in);
-  set(Id::DoorPassed, door_passed_);
-  update_stuck(in);
-
-  // Light: strongest reading, which sensor, the vector sum's bearing.
+// Light: the light sensors' propositions, or a dark lamp's seen by the camera.
+Perceiver::Lights Perceiver::update_light(const SensorInput& in) {
+  const PropositionThresholds& t = config_.thresholds;
+  // The strongest reading, which sensor, the vector sum's bearing.
   const auto& light = in.light;
   const auto brightest = std::max_element(light.begin(), light.end());
   const int arg = static_cast<int>(brightest - light.begin());
@@ -545,10 +562,13 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   set(Id::LightSeen, light_seen);
   set(Id::LightAhead, ahead);
   set(Id::UnderLight, under);
+  return {under, near_lamp};
+}
 
-  // IR. Near the lamp, while finding objects, the front arc's echoes are the object there.
+// IR: obstacles (with hysteresis), person-ahead, walls in following range, the object's bearing.
+void Perceiver::update_ir(const SensorInput& in, bool zone) {
+  const PropositionThresholds& t = config_.thresholds;
   const auto& ir = in.ir;
-  const bool zone = target_.kind == Target::Kind::FindObjects && near_lamp;
   const double front = std::max(ir[2], ir[3]);
   // The sensors across the heading count only closer (obstacle_beside), on the obstacle scale;
   // in the corridor, outside a doorway's passage, the side of the wall the search follows keeps
@@ -600,8 +620,12 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
     }
     if (percept_.object) percept_.object_side = *percept_.object >= 0 ? 1 : -1;
   }
+}
 
-  // Gripper.
+// Gripper: held, arm down, the object near, handled.
+void Perceiver::update_gripper(const SensorInput& in, bool in_room, bool under, bool zone) {
+  const PropositionThresholds& t = config_.thresholds;
+  const double front = std::max(in.ir[2], in.ir[3]);
   const bool held = in.grip_closed && in.object_present;
   set(Id::ObjectHeld, held);
   set(Id::ArmDown, in.arm_down);
@@ -613,9 +637,6 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   bool handled = false;
   if (target_.kind == Target::Kind::FindObjects) handled = target_.deliver ? released_here_ : held;
   set(Id::ObjectHandled, handled);
-
-  first_update_ = false;
-  return table_;
 }
 
 }  // namespace officebot::perception

@@ -207,6 +207,16 @@ class Perceiver {
   };
   void set(Id id, bool value);
   void update_place(const SensorInput& in);
+  /// in-corridor, in-room, at-goal-room; true when in the target room.
+  bool update_room();
+  struct Lights {
+    bool under = false;                ///< under-light
+    bool near_lamp = false;            ///< within the object zone of the lamp
+  };
+  Lights update_light(const SensorInput& in);
+  /// zone: near the lamp while finding objects (the front arc's echoes are the object).
+  void update_ir(const SensorInput& in, bool zone);
+  void update_gripper(const SensorInput& in, bool in_room, bool under, bool zone);
   void update_doors(const SensorInput& in);
   /// corridor-ahead and Percept::corridor.
   void update_corridor_ahead(const SensorInput& in);
