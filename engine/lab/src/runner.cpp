@@ -226,6 +226,274 @@ struct Done {
   double steps = 0;
 };
 
+
+// One rank's run of a plan (run_plan): which trials it runs (select), the worker threads that
+// run them (work, run_trial), this thread's loop that moves their results to the root and draws
+// the progress (pump), and the root's final write (conclude).
+class PlanRun {
+ public:
+  PlanRun(const Plan& plan, const Registry& registry, const RunOptions& options, Cluster& cluster)
+      : plan_(plan),
+        registry_(registry),
+        options_(options),
+        cluster_(cluster),
+        started_(Clock::now()),
+        plan_json_(plan.to_json()),
+        plan_text_(plan_json_.dump(1) + "\n"),
+        out_(options.out),
+        root_(cluster.root()),
+        refs_(plan.trials()) {
+    summary_.total = refs_.size();
+  }
+
+  RunSummary run() {
+    // Every rank must have read the same plan.
+    std::string hash = sha256_hex(plan_text_);
+    cluster_.broadcast(hash);
+    if (hash != sha256_hex(plan_text_)) {
+      throw std::runtime_error("rank " + std::to_string(cluster_.rank()) + " read a different plan than rank 0");
+    }
+    select();
+    // Non-root ranks write their artefacts into a scratch folder and send them to the root.
+    scratch_ = root_ ? out_ : fs::temp_directory_path() / ("officebot-rank" + std::to_string(cluster_.rank()) + "-" +
+                                                           std::to_string(::getpid()));
+    const int jobs = std::max(1, std::min<int>(options_.jobs > 0 ? options_.jobs : default_jobs(cluster_.size()),
+                                               static_cast<int>(std::max<std::size_t>(work_.size(), 1))));
+    summary_.jobs = options_.jobs > 0 ? options_.jobs : jobs;
+    running_ = jobs;
+
+    Progress progress(root_ ? summary_.mine : 0, summary_.kept, root_ && options_.progress, options_.progress_every);
+    std::vector<std::thread> threads;
+    for (int i = 0; i < jobs && !work_.empty(); ++i) threads.emplace_back([this] { work(); });
+    if (work_.empty()) running_ = 0;
+    try {
+      pump(progress);
+    } catch (...) {
+      {
+        const std::lock_guard lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+      }
+      stop_ = true;
+    }
+    for (auto& t : threads) t.join();
+    if (error_) std::rethrow_exception(error_);
+    if (!root_) {
+      cluster_.send_to_root("", kTagDone);
+      std::error_code ec;
+      fs::remove_all(scratch_, ec);
+    } else {
+      progress.draw(true);
+    }
+    summary_.wall_seconds = std::chrono::duration<double>(Clock::now() - started_).count();
+    if (root_) conclude();
+    return summary_;
+  }
+
+ private:
+  // The root claims the folder and decides which trials are left to run; every rank takes its
+  // share of them.
+  void select() {
+    std::vector<std::size_t> pending;
+    std::string pending_text;
+    if (root_) {
+      const std::string how = options_.shard.count > 1 ? "shard " + std::to_string(options_.shard.index) + "/" +
+                                                             std::to_string(options_.shard.count) + " of a run in progress or interrupted"
+                                                       : "a run in progress or interrupted (continue it with --resume)";
+      claim(out_, plan_text_, options_.resume, how);
+      for (std::size_t g = 0; g < refs_.size(); ++g) {
+        if (static_cast<int>(g % static_cast<std::size_t>(options_.shard.count)) != options_.shard.index) continue;
+        ++summary_.mine;
+        if (options_.resume && stored_result(out_, expected(plan_, refs_[g]))) {
+          ++summary_.kept;
+        } else {
+          pending.push_back(g);
+        }
+      }
+      pending_text = json({{"pending", pending}, {"mine", summary_.mine}, {"kept", summary_.kept}}).dump();
+    }
+    cluster_.broadcast(pending_text);
+    if (!root_) {
+      const json p = json::parse(pending_text);
+      pending = p.at("pending").get<std::vector<std::size_t>>();
+      summary_.mine = p.at("mine").get<std::size_t>();
+      summary_.kept = p.at("kept").get<std::size_t>();
+    }
+    for (std::size_t k = 0; k < pending.size(); ++k) {
+      if (static_cast<int>(k % static_cast<std::size_t>(cluster_.size())) == cluster_.rank()) work_.push_back(pending[k]);
+    }
+  }
+
+  using Contexts = std::map<std::pair<const TrialKind*, std::size_t>, std::unique_ptr<WorkerContext>>;
+
+  // One trial: run by its kind (with this thread's context for its experiment), its artefacts
+  // checked, its result.json written (root) or packed for the root.
+  Done run_trial(const TrialRef& r, Contexts& contexts) const {
+    const Experiment& e = plan_.experiments[r.experiment];
+    const Variant& v = e.variants[r.variant];
+    const TrialKind* kind = registry_.kind(e.kind);
+    if (kind == nullptr) throw std::runtime_error("trial kind '" + e.kind + "' is not registered");
+    auto& ctx = contexts[{kind, r.experiment}];
+    if (!ctx) ctx = kind->make_worker_context(e);
+    const std::string id = run_id(e, v, r.index);
+    const fs::path run_dir = scratch_ / "runs" / id;
+    fs::remove_all(run_dir);
+    fs::create_directories(run_dir);
+    const Trial trial{e, v, r.index, e.trial_seed(v, r.index), v.params, run_dir};
+    TrialResult result = kind->run(trial, ctx.get());
+    std::sort(result.artefacts.begin(), result.artefacts.end());
+    Done done;
+    for (const auto& a : result.artefacts) {
+      if (!is_safe_relative_path(a) || a == "result.json") throw std::runtime_error(id + ": unsafe artefact name '" + a + "'");
+      if (!fs::is_regular_file(run_dir / a)) throw std::runtime_error(id + ": artefact '" + a + "' was not written");
+      if (!root_) done.files.emplace_back(a, read_text(run_dir / a));
+    }
+    json j;
+    j["experiment"] = e.name;
+    j["variant"] = v.name;
+    j["index"] = r.index;
+    j["seed"] = trial.seed;
+    j["run"] = id;
+    j["params"] = v.params;
+    j["metrics"] = std::move(result.metrics);
+    j["artefacts"] = result.artefacts;
+    done.result_text = j.dump(1) + "\n";
+    done.steps = steps_of(j);
+    if (root_) {
+      write_atomically(run_dir / "result.json", done.result_text);
+    } else {
+      fs::remove_all(run_dir);
+    }
+    return done;
+  }
+
+  // A worker thread: trials off the shared counter until none is left or the run stops.
+  void work() {
+    Contexts contexts;
+    try {
+      while (!stop_) {
+        const std::size_t k = next_.fetch_add(1);
+        if (k >= work_.size()) break;
+        Done done = run_trial(refs_[work_[k]], contexts);
+        const std::lock_guard lock(mutex_);
+        outbox_.push_back(std::move(done));
+        wake_.notify_all();
+      }
+    } catch (...) {
+      const std::lock_guard lock(mutex_);
+      if (!error_) error_ = std::current_exception();
+      stop_ = true;
+    }
+    contexts.clear();  // on this thread
+    const std::lock_guard lock(mutex_);
+    --running_;
+    wake_.notify_all();
+  }
+
+  // This thread moves results along (it alone talks MPI) and draws the progress bar, until the
+  // workers (and, on the root, every other rank) are done.
+  void pump(Progress& progress) {
+    int ranks_done = 0;
+    while (true) {
+      std::deque<Done> batch;
+      bool workers_done = false;
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait_for(lock, std::chrono::milliseconds(50), [&] { return !outbox_.empty() || running_ == 0; });
+        batch.swap(outbox_);
+        workers_done = running_ == 0;
+        if (error_) break;
+      }
+      for (auto& d : batch) {
+        ++summary_.ran;
+        if (root_) {
+          progress.add(d.steps);
+        } else {
+          std::vector<std::string> parts{d.result_text};
+          for (auto& [name, bytes] : d.files) parts.push_back(name), parts.push_back(std::move(bytes));
+          cluster_.send_to_root(pack(parts), kTagResult);
+        }
+      }
+      if (root_) {
+        ranks_done += receive(progress);
+        progress.draw();
+      }
+      if (workers_done && batch.empty() && (!root_ || ranks_done == cluster_.size() - 1)) break;
+    }
+  }
+
+  // The root: the other ranks' results that have come in, installed; returns how many ranks said
+  // they are done.
+  int receive(Progress& progress) {
+    int done = 0;
+    while (auto m = cluster_.poll()) {
+      if (m->tag == kTagDone) {
+        ++done;
+        continue;
+      }
+      const auto parts = unpack(m->bytes);
+      if (parts.empty() || parts.size() % 2 != 1) throw std::runtime_error("a malformed result from rank " + std::to_string(m->source));
+      const json j = json::parse(parts[0]);
+      const std::string run = j.at("run").get<std::string>();
+      if (!is_safe_relative_path(run)) throw std::runtime_error("an unsafe run id from rank " + std::to_string(m->source));
+      std::vector<std::pair<std::string, std::string>> files;
+      for (std::size_t i = 1; i + 1 < parts.size(); i += 2) files.emplace_back(parts[i], parts[i + 1]);
+      install_run(out_, run, files, parts[0]);
+      ++summary_.ran;
+      progress.add(steps_of(j));
+    }
+    return done;
+  }
+
+  // The root's final write: a shard's manifest, or results.json, provenance and the report.
+  void conclude() {
+    json prov = collect_provenance(plan_, options_.experiment_file, options_.app);
+    prov["jobs"] = summary_.jobs;
+    prov["ranks"] = cluster_.size();
+    prov["resumed"] = summary_.kept;
+    prov["shard"] = std::to_string(options_.shard.index) + "/" + std::to_string(options_.shard.count);
+    if (options_.shard.count > 1) {
+      prov["wall_seconds"] = summary_.wall_seconds;
+      std::vector<std::size_t> mine;
+      for (std::size_t g = 0; g < refs_.size(); ++g) {
+        if (static_cast<int>(g % static_cast<std::size_t>(options_.shard.count)) == options_.shard.index) mine.push_back(g);
+      }
+      const json manifest = {{"format", "officebot-shard/1"}, {"plan_sha256", sha256_hex(plan_text_)},
+                             {"shard", prov["shard"]},       {"trials", mine},
+                             {"provenance", prov}};
+      const std::string name = "shard-" + std::to_string(options_.shard.index) + "-of-" + std::to_string(options_.shard.count) + ".json";
+      write_atomically(out_ / name, manifest.dump(1) + "\n");
+      write_atomically(out_ / kIncomplete, incomplete_text("shard " + prov["shard"].get<std::string>() +
+                                                           " is done; join all shards with `officebot merge OUT DIR...`"));
+      return;
+    }
+    prov["wall_seconds"] = std::chrono::duration<double>(Clock::now() - started_).count();
+    finish(out_, plan_json_, registry_, prov);
+    summary_.report = true;
+    summary_.wall_seconds = std::chrono::duration<double>(Clock::now() - started_).count();
+  }
+
+  const Plan& plan_;
+  const Registry& registry_;
+  const RunOptions& options_;
+  Cluster& cluster_;
+  const Clock::time_point started_;
+  const json plan_json_;
+  const std::string plan_text_;
+  const fs::path& out_;
+  const bool root_;
+  const std::vector<TrialRef> refs_;
+  RunSummary summary_;
+  std::vector<std::size_t> work_;      ///< this rank's trials, indices into refs_
+  fs::path scratch_;
+  // Shared by the workers and this thread.
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<Done> outbox_;
+  std::atomic<std::size_t> next_{0};
+  std::atomic<bool> stop_{false};
+  std::exception_ptr error_;
+  int running_ = 0;
+};
 }  // namespace
 
 Shard Shard::parse(std::string_view text) {
@@ -244,216 +512,7 @@ Shard Shard::parse(std::string_view text) {
 }
 
 RunSummary run_plan(const Plan& plan, const Registry& registry, const RunOptions& options, Cluster& cluster) {
-  const auto started = Clock::now();
-  const json plan_json = plan.to_json();
-  const std::string plan_text = plan_json.dump(1) + "\n";
-  const fs::path& out = options.out;
-  const bool root = cluster.root();
-  const auto refs = plan.trials();
-  RunSummary summary;
-  summary.total = refs.size();
-
-  // Every rank must have read the same plan.
-  std::string hash = sha256_hex(plan_text);
-  cluster.broadcast(hash);
-  if (hash != sha256_hex(plan_text)) throw std::runtime_error("rank " + std::to_string(cluster.rank()) + " read a different plan than rank 0");
-
-  // The root claims the folder and decides which trials are left to run.
-  std::vector<std::size_t> pending;
-  std::string pending_text;
-  if (root) {
-    const std::string how = options.shard.count > 1 ? "shard " + std::to_string(options.shard.index) + "/" +
-                                                          std::to_string(options.shard.count) + " of a run in progress or interrupted"
-                                                    : "a run in progress or interrupted (continue it with --resume)";
-    claim(out, plan_text, options.resume, how);
-    for (std::size_t g = 0; g < refs.size(); ++g) {
-      if (static_cast<int>(g % static_cast<std::size_t>(options.shard.count)) != options.shard.index) continue;
-      ++summary.mine;
-      if (options.resume && stored_result(out, expected(plan, refs[g]))) {
-        ++summary.kept;
-      } else {
-        pending.push_back(g);
-      }
-    }
-    pending_text = json({{"pending", pending}, {"mine", summary.mine}, {"kept", summary.kept}}).dump();
-  }
-  cluster.broadcast(pending_text);
-  if (!root) {
-    const json p = json::parse(pending_text);
-    pending = p.at("pending").get<std::vector<std::size_t>>();
-    summary.mine = p.at("mine").get<std::size_t>();
-    summary.kept = p.at("kept").get<std::size_t>();
-  }
-  std::vector<std::size_t> work;
-  for (std::size_t k = 0; k < pending.size(); ++k) {
-    if (static_cast<int>(k % static_cast<std::size_t>(cluster.size())) == cluster.rank()) work.push_back(pending[k]);
-  }
-
-  // Non-root ranks write their artefacts into a scratch folder and send them to the root.
-  const fs::path scratch = root ? out : fs::temp_directory_path() / ("officebot-rank" + std::to_string(cluster.rank()) + "-" +
-                                                                      std::to_string(::getpid()));
-  const int jobs = std::max(1, std::min<int>(options.jobs > 0 ? options.jobs : default_jobs(cluster.size()),
-                                             static_cast<int>(std::max<std::size_t>(work.size(), 1))));
-  summary.jobs = options.jobs > 0 ? options.jobs : jobs;
-
-  std::mutex mutex;
-  std::condition_variable wake;
-  std::deque<Done> outbox;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr error;
-  int running = jobs;
-
-  auto worker = [&] {
-    std::map<std::pair<const TrialKind*, std::size_t>, std::unique_ptr<WorkerContext>> contexts;
-    try {
-      while (!stop) {
-        const std::size_t k = next.fetch_add(1);
-        if (k >= work.size()) break;
-        const TrialRef& r = refs[work[k]];
-        const Experiment& e = plan.experiments[r.experiment];
-        const Variant& v = e.variants[r.variant];
-        const TrialKind* kind = registry.kind(e.kind);
-        if (kind == nullptr) throw std::runtime_error("trial kind '" + e.kind + "' is not registered");
-        auto& ctx = contexts[{kind, r.experiment}];
-        if (!ctx) ctx = kind->make_worker_context(e);
-        const std::string id = run_id(e, v, r.index);
-        const fs::path run_dir = scratch / "runs" / id;
-        fs::remove_all(run_dir);
-        fs::create_directories(run_dir);
-        const Trial trial{e, v, r.index, e.trial_seed(v, r.index), v.params, run_dir};
-        TrialResult result = kind->run(trial, ctx.get());
-        std::sort(result.artefacts.begin(), result.artefacts.end());
-        Done done;
-        for (const auto& a : result.artefacts) {
-          if (!is_safe_relative_path(a) || a == "result.json") throw std::runtime_error(id + ": unsafe artefact name '" + a + "'");
-          if (!fs::is_regular_file(run_dir / a)) throw std::runtime_error(id + ": artefact '" + a + "' was not written");
-          if (!root) done.files.emplace_back(a, read_text(run_dir / a));
-        }
-        json j;
-        j["experiment"] = e.name;
-        j["variant"] = v.name;
-        j["index"] = r.index;
-        j["seed"] = trial.seed;
-        j["run"] = id;
-        j["params"] = v.params;
-        j["metrics"] = std::move(result.metrics);
-        j["artefacts"] = result.artefacts;
-        done.result_text = j.dump(1) + "\n";
-        done.steps = steps_of(j);
-        if (root) {
-          write_atomically(run_dir / "result.json", done.result_text);
-        } else {
-          fs::remove_all(run_dir);
-        }
-        const std::lock_guard lock(mutex);
-        outbox.push_back(std::move(done));
-        wake.notify_all();
-      }
-    } catch (...) {
-      const std::lock_guard lock(mutex);
-      if (!error) error = std::current_exception();
-      stop = true;
-    }
-    contexts.clear();  // on this thread
-    const std::lock_guard lock(mutex);
-    --running;
-    wake.notify_all();
-  };
-
-  Progress progress(root ? summary.mine : 0, summary.kept, root && options.progress, options.progress_every);
-  std::vector<std::thread> threads;
-  for (int i = 0; i < jobs && !work.empty(); ++i) threads.emplace_back(worker);
-  if (work.empty()) running = 0;
-
-  // This thread moves results along (it alone talks MPI) and draws the progress bar.
-  int ranks_done = 0;
-  try {
-    while (true) {
-      std::deque<Done> batch;
-      bool workers_done = false;
-      {
-        std::unique_lock lock(mutex);
-        wake.wait_for(lock, std::chrono::milliseconds(50), [&] { return !outbox.empty() || running == 0; });
-        batch.swap(outbox);
-        workers_done = running == 0;
-        if (error) break;
-      }
-      for (auto& d : batch) {
-        ++summary.ran;
-        if (root) {
-          progress.add(d.steps);
-        } else {
-          std::vector<std::string> parts{d.result_text};
-          for (auto& [name, bytes] : d.files) parts.push_back(name), parts.push_back(std::move(bytes));
-          cluster.send_to_root(pack(parts), kTagResult);
-        }
-      }
-      if (root) {
-        while (auto m = cluster.poll()) {
-          if (m->tag == kTagDone) {
-            ++ranks_done;
-            continue;
-          }
-          const auto parts = unpack(m->bytes);
-          if (parts.empty() || parts.size() % 2 != 1) throw std::runtime_error("a malformed result from rank " + std::to_string(m->source));
-          const json j = json::parse(parts[0]);
-          const std::string run = j.at("run").get<std::string>();
-          if (!is_safe_relative_path(run)) throw std::runtime_error("an unsafe run id from rank " + std::to_string(m->source));
-          std::vector<std::pair<std::string, std::string>> files;
-          for (std::size_t i = 1; i + 1 < parts.size(); i += 2) files.emplace_back(parts[i], parts[i + 1]);
-          install_run(out, run, files, parts[0]);
-          ++summary.ran;
-          progress.add(steps_of(j));
-        }
-        progress.draw();
-      }
-      if (workers_done && batch.empty() && (!root || ranks_done == cluster.size() - 1)) break;
-    }
-  } catch (...) {
-    {
-      const std::lock_guard lock(mutex);
-      if (!error) error = std::current_exception();
-    }
-    stop = true;
-  }
-  for (auto& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
-  if (!root) {
-    cluster.send_to_root("", kTagDone);
-    std::error_code ec;
-    fs::remove_all(scratch, ec);
-  } else {
-    progress.draw(true);
-  }
-  summary.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
-  if (!root) return summary;
-
-  json prov = collect_provenance(plan, options.experiment_file, options.app);
-  prov["jobs"] = summary.jobs;
-  prov["ranks"] = cluster.size();
-  prov["resumed"] = summary.kept;
-  prov["shard"] = std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count);
-  if (options.shard.count > 1) {
-    prov["wall_seconds"] = summary.wall_seconds;
-    std::vector<std::size_t> mine;
-    for (std::size_t g = 0; g < refs.size(); ++g) {
-      if (static_cast<int>(g % static_cast<std::size_t>(options.shard.count)) == options.shard.index) mine.push_back(g);
-    }
-    const json manifest = {{"format", "officebot-shard/1"}, {"plan_sha256", sha256_hex(plan_text)},
-                           {"shard", prov["shard"]},       {"trials", mine},
-                           {"provenance", prov}};
-    const std::string name = "shard-" + std::to_string(options.shard.index) + "-of-" + std::to_string(options.shard.count) + ".json";
-    write_atomically(out / name, manifest.dump(1) + "\n");
-    write_atomically(out / kIncomplete, incomplete_text("shard " + prov["shard"].get<std::string>() +
-                                                        " is done; join all shards with `officebot merge OUT DIR...`"));
-    return summary;
-  }
-  prov["wall_seconds"] = std::chrono::duration<double>(Clock::now() - started).count();
-  finish(out, plan_json, registry, prov);
-  summary.report = true;
-  summary.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
-  return summary;
+  return PlanRun(plan, registry, options, cluster).run();
 }
 
 RunSummary merge_results(const fs::path& out, const std::vector<fs::path>& dirs, const Registry& registry, const AppInfo& app) {
