@@ -169,16 +169,8 @@ std::vector<MeshPart> load_mesh_parts(const std::filesystem::path& mesh_file, ch
 
 namespace {
 
-OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_file) {
-  const YAML::Node& root = doc.root();
-  doc.expect_map(root, {"format", "name", "mesh", "corridor", "rooms", "starts", "lighting"});
-  doc.expect_format("officebot-office", 1);
-
-  OfficeModel office;
-  office.source = yaml_file;
-  office.name = doc.string_or(root, "name", yaml_file.stem().string());
-
-  // The mesh first: every later reference is checked against its nodes.
+// The mesh first: every later reference is checked against its nodes.
+void read_mesh(const YamlDoc& doc, const YAML::Node& root, OfficeModel& office) {
   const YAML::Node mesh = doc.child(root, "mesh");
   doc.expect_map(mesh, {"file", "up", "unit"});
   const YAML::Node file_node = doc.child(mesh, "file");
@@ -194,8 +186,9 @@ OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_fi
   } catch (const LoadError& e) {
     doc.fail(file_node, e.what());
   }
+}
 
-  NodeClaims claims{doc, office.parts, {}};
+void read_corridor(const YamlDoc& doc, const YAML::Node& root, OfficeModel& office, NodeClaims& claims) {
   if (root["corridor"]) {
     const YAML::Node corridor = root["corridor"];
     doc.expect_map(corridor, {"floor", "colour"});
@@ -208,8 +201,10 @@ OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_fi
     }
     if (corridor["colour"]) office.corridor_colour = parse_colour(doc, corridor["colour"], "colour");
   }
+}
 
-  // Optional: `lighting: NAME` or `lighting: {preset: NAME, background: [r, g, b]}`.
+// Optional: `lighting: NAME` or `lighting: {preset: NAME, background: [r, g, b]}`.
+void read_lighting(const YamlDoc& doc, const YAML::Node& root, OfficeModel& office) {
   if (const YAML::Node ln = root["lighting"]) {
     const auto check_preset = [&](const YAML::Node& node) -> std::string {
       const std::string name = doc.as_string(node, "lighting preset");
@@ -228,128 +223,135 @@ OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_fi
       office.lighting.preset = check_preset(ln);
     }
   }
+}
 
-  const YAML::Node rooms = doc.child(root, "rooms");
-  doc.expect_sequence(rooms, "rooms");
-  if (rooms.size() == 0) doc.fail(rooms, "an office needs at least one room");
-  for (const auto& rn : rooms) {
-    doc.expect_map(rn, {"id", "name", "colour", "region", "floor", "door", "light", "places", "objects"});
-    Room room;
-    room.id = static_cast<int>(doc.integer(rn, "id"));
-    if (room.id <= 0) doc.fail(rn["id"], "room ids are positive integers (0 stands for the corridor)");
-    if (office.room_index(room.id) >= 0) doc.fail(rn["id"], "duplicate room id " + std::to_string(room.id));
-    room.name = doc.string_or(rn, "name", "room " + std::to_string(room.id));
-    const YAML::Node region = doc.child(rn, "region");
-    doc.expect_map(region, {"min", "max"});
-    const Eigen::Vector2d lo = vec2(doc, region, "min"), hi = vec2(doc, region, "max");
-    if (!(hi.array() > lo.array()).all()) doc.fail(region, "region 'max' must exceed 'min' on both axes");
-    room.region = Eigen::AlignedBox2d(lo, hi);
-    for (const auto& other : office.rooms) {
-      const Eigen::AlignedBox2d overlap = other.region.intersection(room.region);
-      if (!overlap.isEmpty() && overlap.sizes().minCoeff() > 1e-9) {
-        doc.fail(region, room.name + " overlaps " + other.name + " (regions must not overlap)");
-      }
+// A room's id, name, region (overlapping no other's) and floor nodes.
+Room read_room_head(const YamlDoc& doc, const YAML::Node& rn, const OfficeModel& office, NodeClaims& claims) {
+  Room room;
+  room.id = static_cast<int>(doc.integer(rn, "id"));
+  if (room.id <= 0) doc.fail(rn["id"], "room ids are positive integers (0 stands for the corridor)");
+  if (office.room_index(room.id) >= 0) doc.fail(rn["id"], "duplicate room id " + std::to_string(room.id));
+  room.name = doc.string_or(rn, "name", "room " + std::to_string(room.id));
+  const YAML::Node region = doc.child(rn, "region");
+  doc.expect_map(region, {"min", "max"});
+  const Eigen::Vector2d lo = vec2(doc, region, "min"), hi = vec2(doc, region, "max");
+  if (!(hi.array() > lo.array()).all()) doc.fail(region, "region 'max' must exceed 'min' on both axes");
+  room.region = Eigen::AlignedBox2d(lo, hi);
+  for (const auto& other : office.rooms) {
+    const Eigen::AlignedBox2d overlap = other.region.intersection(room.region);
+    if (!overlap.isEmpty() && overlap.sizes().minCoeff() > 1e-9) {
+      doc.fail(region, room.name + " overlaps " + other.name + " (regions must not overlap)");
     }
-    if (rn["floor"]) {
-      doc.expect_sequence(rn["floor"], "mesh node names");
-      for (const auto& n : rn["floor"]) {
-        claims.claim(n, PartRole::Static, -1);
-        room.floor_nodes.push_back(n.Scalar());
-      }
+  }
+  if (rn["floor"]) {
+    doc.expect_sequence(rn["floor"], "mesh node names");
+    for (const auto& n : rn["floor"]) {
+      claims.claim(n, PartRole::Static, -1);
+      room.floor_nodes.push_back(n.Scalar());
     }
+  }
+  return room;
+}
 
-    // The door: a room without one cannot be entered.
-    if (!rn["door"]) doc.fail(rn, room.name + " has no door (expected a 'door' with 'frame' and 'panel' nodes)");
-    const YAML::Node dn = rn["door"];
-    doc.expect_map(dn, {"frame", "panel", "open"});
-    Door door;
-    door.room = room.id;
-    door.room_index = static_cast<int>(office.rooms.size());
-    const int door_index = static_cast<int>(office.doors.size());
-    const auto frame = claims.claim(doc.child(dn, "frame"), PartRole::DoorFrame, door_index);
-    const auto panel = claims.claim(doc.child(dn, "panel"), PartRole::DoorPanel, door_index);
-    door.frame_node = dn["frame"].Scalar();
-    door.panel_node = dn["panel"].Scalar();
-    door.open = doc.boolean_or(dn, "open", true);
-    const Eigen::AlignedBox3f pb = bounds_of(office.parts, panel);
-    const Eigen::Vector3f size = pb.sizes();
-    door.centre = pb.center().head<2>().cast<double>();
-    door.width = std::max(size.x(), size.y());
-    // The doorway's normal is the panel's thin axis, pointing into the room.
-    Eigen::Vector2d normal = size.x() < size.y() ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
-    if (normal.dot(room.region.center() - door.centre) < 0) normal = -normal;
-    door.into_room = normal;
-    const Eigen::Vector2d nearest = door.centre.cwiseMax(room.region.min()).cwiseMin(room.region.max());
-    const double edge = std::min((door.centre - room.region.min()).cwiseAbs().minCoeff(),
-                                 (door.centre - room.region.max()).cwiseAbs().minCoeff());
-    if ((nearest - door.centre).norm() > 0.05 || edge > 0.05) {
-      doc.fail(dn["panel"], "the door panel of " + room.name + " is not on the boundary of its region");
-    }
-
-    // The room's colour is its door frame's material unless the file says it.
-    room.colour = office.parts[frame.front()].colour;
-    if (rn["colour"]) {
-      const Rgb c = parse_colour(doc, rn["colour"], "colour");
-      if (std::abs(c.r - room.colour.r) > 0.1f || std::abs(c.g - room.colour.g) > 0.1f ||
-          std::abs(c.b - room.colour.b) > 0.1f) {
-        doc.fail(rn["colour"], "colour differs from the door frame's material colour in the mesh");
-      }
-      room.colour = c;
-    }
-
-    if (rn["light"]) {
-      const YAML::Node ln = rn["light"];
-      doc.expect_map(ln, {"id", "position", "intensity", "lamp"});
-      Light light;
-      light.id = doc.string_or(ln, "id", "light" + std::to_string(room.id));
-      light.room = room.id;
-      const auto p = doc.numbers(ln, "position", 3);
-      light.position = {p[0], p[1], p[2]};
-      light.intensity = doc.number_in_or(ln, "intensity", 0.0, 100.0, 1.0);
-      if (ln["lamp"]) {
-        claims.claim(ln["lamp"], PartRole::Lamp, static_cast<int>(office.lights.size()));
-        light.lamp_node = ln["lamp"].Scalar();
-      }
-      if (!room.region.contains(light.position.head<2>())) doc.fail(ln["position"], "the light is outside " + room.name);
-      office.lights.push_back(light);
-    }
-    if (rn["places"]) {
-      doc.expect_sequence(rn["places"], "places");
-      for (const auto& pn : rn["places"]) {
-        doc.expect_map(pn, {"id", "position", "radius"});
-        Place place{doc.string(pn, "id"), room.id, vec2(doc, pn, "position"), doc.number_in_or(pn, "radius", 0.005, 1.0, 0.05)};
-        if (!room.region.contains(place.position)) doc.fail(pn["position"], "place '" + place.id + "' is outside " + room.name);
-        office.places.push_back(place);
-      }
-    }
-    if (rn["objects"]) {
-      doc.expect_sequence(rn["objects"], "objects");
-      for (const auto& on : rn["objects"]) {
-        doc.expect_map(on, {"id", "node", "mass"});
-        Object obj;
-        obj.id = doc.string(on, "id");
-        for (const auto& o : office.objects) {
-          if (o.id == obj.id) doc.fail(on["id"], "duplicate object id '" + obj.id + "'");
-        }
-        const auto which = claims.claim(doc.child(on, "node"), PartRole::Object, static_cast<int>(office.objects.size()));
-        obj.node = on["node"].Scalar();
-        obj.part = which.front();
-        obj.mass = doc.number_in_or(on, "mass", 1e-4, 1.0, 0.005);
-        const Eigen::AlignedBox3f b = bounds_of(office.parts, which);
-        obj.radius = 0.5 * std::max(b.sizes().x(), b.sizes().y());
-        obj.height = b.sizes().z();
-        obj.position = Eigen::Vector3d(b.center().x(), b.center().y(), b.min().z());
-        if (!room.region.contains(obj.position.head<2>())) doc.fail(on["node"], "object '" + obj.id + "' is outside " + room.name);
-        office.objects.push_back(obj);
-      }
-    }
-    office.doors.push_back(door);
-    office.rooms.push_back(room);
+// The room's door (a room without one cannot be entered), on the boundary of its region, and
+// the room's colour, its door frame's.
+Door read_door(const YamlDoc& doc, const YAML::Node& rn, const OfficeModel& office, NodeClaims& claims, Room& room) {
+  if (!rn["door"]) doc.fail(rn, room.name + " has no door (expected a 'door' with 'frame' and 'panel' nodes)");
+  const YAML::Node dn = rn["door"];
+  doc.expect_map(dn, {"frame", "panel", "open"});
+  Door door;
+  door.room = room.id;
+  door.room_index = static_cast<int>(office.rooms.size());
+  const int door_index = static_cast<int>(office.doors.size());
+  const auto frame = claims.claim(doc.child(dn, "frame"), PartRole::DoorFrame, door_index);
+  const auto panel = claims.claim(doc.child(dn, "panel"), PartRole::DoorPanel, door_index);
+  door.frame_node = dn["frame"].Scalar();
+  door.panel_node = dn["panel"].Scalar();
+  door.open = doc.boolean_or(dn, "open", true);
+  const Eigen::AlignedBox3f pb = bounds_of(office.parts, panel);
+  const Eigen::Vector3f size = pb.sizes();
+  door.centre = pb.center().head<2>().cast<double>();
+  door.width = std::max(size.x(), size.y());
+  // The doorway's normal is the panel's thin axis, pointing into the room.
+  Eigen::Vector2d normal = size.x() < size.y() ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
+  if (normal.dot(room.region.center() - door.centre) < 0) normal = -normal;
+  door.into_room = normal;
+  const Eigen::Vector2d nearest = door.centre.cwiseMax(room.region.min()).cwiseMin(room.region.max());
+  const double edge = std::min((door.centre - room.region.min()).cwiseAbs().minCoeff(),
+                               (door.centre - room.region.max()).cwiseAbs().minCoeff());
+  if ((nearest - door.centre).norm() > 0.05 || edge > 0.05) {
+    doc.fail(dn["panel"], "the door panel of " + room.name + " is not on the boundary of its region");
   }
 
-  office.bounds.setEmpty();
-  for (const auto& p : office.parts) office.bounds.extend(p.bounds);
+  // The room's colour is its door frame's material unless the file says it.
+  room.colour = office.parts[frame.front()].colour;
+  if (rn["colour"]) {
+    const Rgb c = parse_colour(doc, rn["colour"], "colour");
+    if (std::abs(c.r - room.colour.r) > 0.1f || std::abs(c.g - room.colour.g) > 0.1f ||
+        std::abs(c.b - room.colour.b) > 0.1f) {
+      doc.fail(rn["colour"], "colour differs from the door frame's material colour in the mesh");
+    }
+    room.colour = c;
+  }
+  return door;
+}
 
+void read_light(const YamlDoc& doc, const YAML::Node& rn, const Room& room, OfficeModel& office, NodeClaims& claims) {
+  if (rn["light"]) {
+    const YAML::Node ln = rn["light"];
+    doc.expect_map(ln, {"id", "position", "intensity", "lamp"});
+    Light light;
+    light.id = doc.string_or(ln, "id", "light" + std::to_string(room.id));
+    light.room = room.id;
+    const auto p = doc.numbers(ln, "position", 3);
+    light.position = {p[0], p[1], p[2]};
+    light.intensity = doc.number_in_or(ln, "intensity", 0.0, 100.0, 1.0);
+    if (ln["lamp"]) {
+      claims.claim(ln["lamp"], PartRole::Lamp, static_cast<int>(office.lights.size()));
+      light.lamp_node = ln["lamp"].Scalar();
+    }
+    if (!room.region.contains(light.position.head<2>())) doc.fail(ln["position"], "the light is outside " + room.name);
+    office.lights.push_back(light);
+  }
+}
+
+void read_places(const YamlDoc& doc, const YAML::Node& rn, const Room& room, OfficeModel& office) {
+  if (rn["places"]) {
+    doc.expect_sequence(rn["places"], "places");
+    for (const auto& pn : rn["places"]) {
+      doc.expect_map(pn, {"id", "position", "radius"});
+      Place place{doc.string(pn, "id"), room.id, vec2(doc, pn, "position"), doc.number_in_or(pn, "radius", 0.005, 1.0, 0.05)};
+      if (!room.region.contains(place.position)) doc.fail(pn["position"], "place '" + place.id + "' is outside " + room.name);
+      office.places.push_back(place);
+    }
+  }
+}
+
+void read_objects(const YamlDoc& doc, const YAML::Node& rn, const Room& room, OfficeModel& office, NodeClaims& claims) {
+  if (rn["objects"]) {
+    doc.expect_sequence(rn["objects"], "objects");
+    for (const auto& on : rn["objects"]) {
+      doc.expect_map(on, {"id", "node", "mass"});
+      Object obj;
+      obj.id = doc.string(on, "id");
+      for (const auto& o : office.objects) {
+        if (o.id == obj.id) doc.fail(on["id"], "duplicate object id '" + obj.id + "'");
+      }
+      const auto which = claims.claim(doc.child(on, "node"), PartRole::Object, static_cast<int>(office.objects.size()));
+      obj.node = on["node"].Scalar();
+      obj.part = which.front();
+      obj.mass = doc.number_in_or(on, "mass", 1e-4, 1.0, 0.005);
+      const Eigen::AlignedBox3f b = bounds_of(office.parts, which);
+      obj.radius = 0.5 * std::max(b.sizes().x(), b.sizes().y());
+      obj.height = b.sizes().z();
+      obj.position = Eigen::Vector3d(b.center().x(), b.center().y(), b.min().z());
+      if (!room.region.contains(obj.position.head<2>())) doc.fail(on["node"], "object '" + obj.id + "' is outside " + room.name);
+      office.objects.push_back(obj);
+    }
+  }
+}
+
+void read_starts(const YamlDoc& doc, const YAML::Node& root, OfficeModel& office) {
   if (root["starts"]) {
     const YAML::Node starts = root["starts"];
     doc.expect_sequence(starts, "start poses");
@@ -368,6 +370,38 @@ OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_fi
       office.starts.push_back(s);
     }
   }
+}
+
+OfficeModel office_from(const YamlDoc& doc, const std::filesystem::path& yaml_file) {
+  const YAML::Node& root = doc.root();
+  doc.expect_map(root, {"format", "name", "mesh", "corridor", "rooms", "starts", "lighting"});
+  doc.expect_format("officebot-office", 1);
+
+  OfficeModel office;
+  office.source = yaml_file;
+  office.name = doc.string_or(root, "name", yaml_file.stem().string());
+  read_mesh(doc, root, office);
+  NodeClaims claims{doc, office.parts, {}};
+  read_corridor(doc, root, office, claims);
+  read_lighting(doc, root, office);
+
+  const YAML::Node rooms = doc.child(root, "rooms");
+  doc.expect_sequence(rooms, "rooms");
+  if (rooms.size() == 0) doc.fail(rooms, "an office needs at least one room");
+  for (const auto& rn : rooms) {
+    doc.expect_map(rn, {"id", "name", "colour", "region", "floor", "door", "light", "places", "objects"});
+    Room room = read_room_head(doc, rn, office, claims);
+    const Door door = read_door(doc, rn, office, claims, room);
+    read_light(doc, rn, room, office, claims);
+    read_places(doc, rn, room, office);
+    read_objects(doc, rn, room, office, claims);
+    office.doors.push_back(door);
+    office.rooms.push_back(room);
+  }
+
+  office.bounds.setEmpty();
+  for (const auto& p : office.parts) office.bounds.extend(p.bounds);
+  read_starts(doc, root, office);
   return office;
 }
 
