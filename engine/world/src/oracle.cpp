@@ -118,6 +118,15 @@ struct Oracle::Grid {
   Graph graph;
   long free_count = 0;
 
+  // The constructor's steps, in its order: the floor and the obstacles' cells from the mesh, the
+  // clearance and the free cells, their regions, the graph over them.
+  void rasterise(const OfficeModel& office, const OracleConfig& c, double floor_z, std::vector<std::uint8_t>& obstacle,
+                 std::vector<std::vector<Eigen::Vector2d>>& footprints);
+  void clear(const OracleConfig& c, const std::vector<std::uint8_t>& obstacle,
+             const std::vector<std::vector<Eigen::Vector2d>>& footprints);
+  void label_regions();
+  void build_graph(const OracleConfig& c);
+
   [[nodiscard]] int index(int ix, int iy) const { return iy * cols + ix; }
   [[nodiscard]] bool inside(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < cols && iy < rows; }
   [[nodiscard]] bool free_at(int ix, int iy) const { return inside(ix, iy) && free[index(ix, iy)] != 0; }
@@ -308,6 +317,202 @@ struct Oracle::Grid {
   }
 };
 
+void Oracle::Grid::rasterise(const OfficeModel& office, const OracleConfig& c, double floor_z,
+                             std::vector<std::uint8_t>& obstacle, std::vector<std::vector<Eigen::Vector2d>>& footprints) {
+  const auto vertex = [](const MeshPart& part, std::uint32_t i) { return part.positions[i].cast<double>(); };
+  for (const auto& part : office.parts) {
+    const bool on_floor = office.is_floor(part.node);
+    bool blocks = false;
+    if (part.role == PartRole::Static) blocks = !on_floor;
+    if (part.role == PartRole::DoorFrame) blocks = true;
+    if (part.role == PartRole::DoorPanel) {
+      const auto d = static_cast<std::size_t>(part.owner);
+      blocks = d < office.doors.size() && !(c.doors_open.empty() ? office.doors[d].open : c.doors_open[d]);
+    }
+    if (!on_floor && !blocks) continue;
+    for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3) {
+      const Eigen::Vector3d a = vertex(part, part.indices[t]), b = vertex(part, part.indices[t + 1]),
+                            d = vertex(part, part.indices[t + 2]);
+      if (on_floor) {
+        // Floor: each cell whose centre lies on the projected triangle (edges included).
+        const Eigen::Vector2d p0 = a.head<2>(), p1 = b.head<2>(), p2 = d.head<2>();
+        const double area = (p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x();
+        if (std::abs(area) < 1e-12) continue;  // a vertical face: covers no floor
+        const auto [x0, y0] = cell_at(p0.cwiseMin(p1).cwiseMin(p2));
+        const auto [x1, y1] = cell_at(p0.cwiseMax(p1).cwiseMax(p2));
+        const auto edge = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v, const Eigen::Vector2d& q) {
+          return (v - u).x() * (q - u).y() - (v - u).y() * (q - u).x();
+        };
+        for (int iy = std::max(0, y0); iy <= std::min(rows - 1, y1); ++iy) {
+          for (int ix = std::max(0, x0); ix <= std::min(cols - 1, x1); ++ix) {
+            const Eigen::Vector2d q = centre(index(ix, iy));
+            const double e0 = edge(p0, p1, q) * area, e1 = edge(p1, p2, q) * area, e2 = edge(p2, p0, q) * area;
+            if (e0 >= 0 && e1 >= 0 && e2 >= 0) floor[index(ix, iy)] = 1;
+          }
+        }
+        continue;
+      }
+      // Obstacle: the triangle's part inside the robot's height slab, projected; every cell it
+      // touches is marked (a separating-axis test per cell: conservative, unlike a fill rule).
+      std::vector<Eigen::Vector3d> poly = clip_z({a, b, d}, floor_z + c.bottom, true);
+      if (!poly.empty()) poly = clip_z(poly, floor_z + c.height, false);
+      if (poly.empty()) continue;
+      std::vector<Eigen::Vector2d> q;
+      for (const auto& p : poly) q.emplace_back(p.head<2>());
+      Eigen::Vector2d lo = q[0], hi = q[0];
+      for (const auto& p : q) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      const auto [x0, y0] = cell_at(lo);
+      const auto [x1, y1] = cell_at(hi);
+      std::vector<Eigen::Vector2d> axes;
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        const Eigen::Vector2d e = q[(i + 1) % q.size()] - q[i];
+        if (e.norm() > 1e-12) axes.emplace_back(-e.y(), e.x());
+      }
+      for (int iy = std::max(0, y0); iy <= std::min(rows - 1, y1); ++iy) {
+        for (int ix = std::max(0, x0); ix <= std::min(cols - 1, x1); ++ix) {
+          const Eigen::Vector2d cmin = origin + c.cell * Eigen::Vector2d(ix, iy);
+          const std::array<Eigen::Vector2d, 4> corners{cmin, cmin + Eigen::Vector2d(c.cell, 0),
+                                                       cmin + Eigen::Vector2d(0, c.cell), cmin + Eigen::Vector2d(c.cell, c.cell)};
+          bool touches = true;
+          for (const auto& axis : axes) {
+            double pmin = std::numeric_limits<double>::infinity(), pmax = -pmin, cmn = pmin, cmx = -pmin;
+            for (const auto& p : q) pmin = std::min(pmin, axis.dot(p)), pmax = std::max(pmax, axis.dot(p));
+            for (const auto& p : corners) cmn = std::min(cmn, axis.dot(p)), cmx = std::max(cmx, axis.dot(p));
+            const double eps = 1e-12 * axis.norm();
+            if (pmax < cmn - eps || cmx < pmin - eps) {
+              touches = false;
+              break;
+            }
+          }
+          if (touches) obstacle[index(ix, iy)] = 1;
+        }
+      }
+      footprints.push_back(std::move(q));
+    }
+  }
+}
+
+void Oracle::Grid::clear(const OracleConfig& c, const std::vector<std::uint8_t>& obstacle,
+                         const std::vector<std::vector<Eigen::Vector2d>>& footprints) {
+  const std::size_t n = static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows);
+  // Clearance, by cv::distanceTransform (exact Euclidean with DIST_MASK_PRECISE) from the marked
+  // obstacle cells: d cells from a cell's centre to the nearest marked centre. An obstacle touches
+  // each marked cell, so the true distance e lies within half a cell diagonal of d * cell. Cells
+  // whose interval straddles radius + margin get e exactly, from the footprints near them; the
+  // others keep the lower bound. The floor's edge counts by the same bound from the off-floor cells.
+  const auto transform = [&](const std::vector<std::uint8_t>& open_cells) {
+    cv::Mat open(rows, cols, CV_8U);
+    for (int iy = 0; iy < rows; ++iy) {
+      for (int ix = 0; ix < cols; ++ix) open.at<std::uint8_t>(iy, ix) = open_cells[index(ix, iy)] != 0 ? 255 : 0;
+    }
+    cv::Mat padded, distance;
+    cv::copyMakeBorder(open, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));  // beyond the grid: blocked
+    cv::distanceTransform(padded, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    return cv::Mat(distance, cv::Rect(1, 1, cols, rows)).clone();
+  };
+  std::vector<std::uint8_t> unobstructed(n, 0);
+  for (std::size_t i = 0; i < n; ++i) unobstructed[i] = obstacle[i] == 0 ? 1 : 0;
+  const cv::Mat to_obstacle = transform(unobstructed);
+  const cv::Mat to_edge = transform(floor);
+  // The footprints by bucket of kBucket x kBucket cells, for the exact distances.
+  constexpr int kBucket = 16;
+  const int bcols = (cols + kBucket - 1) / kBucket, brows = (rows + kBucket - 1) / kBucket;
+  std::vector<std::vector<std::size_t>> buckets(static_cast<std::size_t>(bcols) * static_cast<std::size_t>(brows));
+  const double reach = c.radius + c.margin + 2 * c.cell;  // farther footprints cannot decide a cell
+  for (std::size_t f = 0; f < footprints.size(); ++f) {
+    Eigen::Vector2d lo = footprints[f][0], hi = lo;
+    for (const auto& p : footprints[f]) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const auto [x0, y0] = cell_at(lo - Eigen::Vector2d::Constant(reach));
+    const auto [x1, y1] = cell_at(hi + Eigen::Vector2d::Constant(reach));
+    for (int by = std::max(0, y0 / kBucket); by <= std::min(brows - 1, std::max(0, y1) / kBucket); ++by) {
+      for (int bx = std::max(0, x0 / kBucket); bx <= std::min(bcols - 1, std::max(0, x1) / kBucket); ++bx) {
+        buckets[static_cast<std::size_t>(by * bcols + bx)].push_back(f);
+      }
+    }
+  }
+  const auto exact = [&](int ix, int iy) {
+    const Eigen::Vector2d p = centre(index(ix, iy));
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t f : buckets[static_cast<std::size_t>((iy / kBucket) * bcols + ix / kBucket)]) {
+      best = std::min(best, distance_to(footprints[f], p));
+    }
+    return best;
+  };
+  const double need = c.radius + c.margin;
+  clearance.assign(n, 0.0f);
+  free.assign(n, 0);
+  for (int iy = 0; iy < rows; ++iy) {
+    for (int ix = 0; ix < cols; ++ix) {
+      const int i = index(ix, iy);
+      if (floor[i] == 0 || obstacle[i] != 0) continue;
+      const double d = static_cast<double>(to_obstacle.at<float>(iy, ix)) * c.cell;
+      double e = d - kHalfDiagonal * c.cell;
+      if (e < need && d + kHalfDiagonal * c.cell >= need) e = exact(ix, iy);
+      const double edge = (static_cast<double>(to_edge.at<float>(iy, ix)) - kHalfDiagonal) * c.cell;
+      const double clear = std::min(e, edge);
+      clearance[i] = static_cast<float>(std::max(0.0, clear));
+      if (clear >= need) {
+        free[i] = 1;
+        ++free_count;
+      }
+    }
+  }
+}
+
+void Oracle::Grid::label_regions() {
+  const std::size_t n = static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows);
+  // Free regions, 4-connected: the graph below moves diagonally only where both orthogonal
+  // neighbours are free, which connects exactly the 4-connected regions.
+  cv::Mat free_mask(rows, cols, CV_8U, cv::Scalar(0));
+  for (int iy = 0; iy < rows; ++iy) {
+    for (int ix = 0; ix < cols; ++ix) {
+      if (free[index(ix, iy)] != 0) free_mask.at<std::uint8_t>(iy, ix) = 255;
+    }
+  }
+  cv::Mat labels;
+  cv::connectedComponents(free_mask, labels, 4, CV_32S);
+  region.assign(n, 0);
+  for (int iy = 0; iy < rows; ++iy) {
+    for (int ix = 0; ix < cols; ++ix) region[index(ix, iy)] = labels.at<int>(iy, ix);
+  }
+}
+
+void Oracle::Grid::build_graph(const OracleConfig& c) {
+  const std::size_t n = static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows);
+  // The graph: one vertex per free cell, an edge to each free neighbour (h or h*sqrt(2) long; no
+  // diagonal across a blocked corner). Edges come in source order, as the CSR graph wants.
+  vertex_of.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (free[i] != 0) {
+      vertex_of[i] = static_cast<int>(cell_of.size());
+      cell_of.push_back(static_cast<int>(i));
+    }
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  std::vector<Step> steps;
+  edges.reserve(cell_of.size() * 8);
+  steps.reserve(cell_of.size() * 8);
+  for (std::size_t v = 0; v < cell_of.size(); ++v) {
+    const int cidx = cell_of[v];
+    const int ix = cidx % cols, iy = cidx / cols;
+    for (std::size_t k = 0; k < kNeighbours.size(); ++k) {
+      const int nx = ix + kNeighbours[k][0], ny = iy + kNeighbours[k][1];
+      if (!free_at(nx, ny)) continue;
+      const bool diagonal = k >= 4;
+      if (diagonal && (!free_at(nx, iy) || !free_at(ix, ny))) continue;
+      edges.emplace_back(v, static_cast<std::size_t>(vertex_of[index(nx, ny)]));
+      steps.push_back({diagonal ? c.cell * std::sqrt(2.0) : c.cell});
+    }
+  }
+  // GCC 12 sees array bounds crossed in Boost's CSR constructor once it is inlined here (not in a
+  // longer function): a false positive of -Warray-bounds, as the -Wrestrict ones CMakeLists.txt
+  // turns off; the graph is the one the constructor built before (the oracle's tests).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Warray-bounds"
+  graph = Graph(boost::edges_are_sorted, edges.begin(), edges.end(), steps.begin(), cell_of.size());
+#pragma GCC diagnostic pop
+}
+
 Oracle::Oracle(const OfficeModel& office, OracleConfig config) : config_(std::move(config)), grid_(std::make_unique<Grid>()) {
   const OracleConfig& c = config_;
   if (!(c.cell > 0 && c.cell <= 0.1)) throw std::invalid_argument("oracle: cell must be in (0, 0.1] m");
@@ -324,7 +529,6 @@ Oracle::Oracle(const OfficeModel& office, OracleConfig config) : config_(std::mo
     if (office.is_floor(part.node)) floor_z = std::max(floor_z, static_cast<double>(part.bounds.max().z()));
   }
   if (!std::isfinite(floor_z)) throw std::invalid_argument("oracle: " + office.name + " has no floor nodes");
-
   Grid& g = *grid_;
   g.cell = c.cell;
   // One cell of padding round the office, so that its edge is never the grid's edge.
@@ -341,178 +545,10 @@ Oracle::Oracle(const OfficeModel& office, OracleConfig config) : config_(std::mo
   g.floor.assign(n, 0);
   std::vector<std::uint8_t> obstacle(n, 0);
   std::vector<std::vector<Eigen::Vector2d>> footprints;  // the obstacles' projected slab sections
-
-  const auto vertex = [](const MeshPart& part, std::uint32_t i) { return part.positions[i].cast<double>(); };
-  for (const auto& part : office.parts) {
-    const bool floor = office.is_floor(part.node);
-    bool blocks = false;
-    if (part.role == PartRole::Static) blocks = !floor;
-    if (part.role == PartRole::DoorFrame) blocks = true;
-    if (part.role == PartRole::DoorPanel) {
-      const auto d = static_cast<std::size_t>(part.owner);
-      blocks = d < office.doors.size() && !(c.doors_open.empty() ? office.doors[d].open : c.doors_open[d]);
-    }
-    if (!floor && !blocks) continue;
-    for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3) {
-      const Eigen::Vector3d a = vertex(part, part.indices[t]), b = vertex(part, part.indices[t + 1]),
-                            d = vertex(part, part.indices[t + 2]);
-      if (floor) {
-        // Floor: each cell whose centre lies on the projected triangle (edges included).
-        const Eigen::Vector2d p0 = a.head<2>(), p1 = b.head<2>(), p2 = d.head<2>();
-        const double area = (p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x();
-        if (std::abs(area) < 1e-12) continue;  // a vertical face: covers no floor
-        const auto [x0, y0] = g.cell_at(p0.cwiseMin(p1).cwiseMin(p2));
-        const auto [x1, y1] = g.cell_at(p0.cwiseMax(p1).cwiseMax(p2));
-        const auto edge = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v, const Eigen::Vector2d& q) {
-          return (v - u).x() * (q - u).y() - (v - u).y() * (q - u).x();
-        };
-        for (int iy = std::max(0, y0); iy <= std::min(g.rows - 1, y1); ++iy) {
-          for (int ix = std::max(0, x0); ix <= std::min(g.cols - 1, x1); ++ix) {
-            const Eigen::Vector2d q = g.centre(g.index(ix, iy));
-            const double e0 = edge(p0, p1, q) * area, e1 = edge(p1, p2, q) * area, e2 = edge(p2, p0, q) * area;
-            if (e0 >= 0 && e1 >= 0 && e2 >= 0) g.floor[g.index(ix, iy)] = 1;
-          }
-        }
-        continue;
-      }
-      // Obstacle: the triangle's part inside the robot's height slab, projected; every cell it
-      // touches is marked (a separating-axis test per cell: conservative, unlike a fill rule).
-      std::vector<Eigen::Vector3d> poly = clip_z({a, b, d}, floor_z + c.bottom, true);
-      if (!poly.empty()) poly = clip_z(poly, floor_z + c.height, false);
-      if (poly.empty()) continue;
-      std::vector<Eigen::Vector2d> q;
-      for (const auto& p : poly) q.emplace_back(p.head<2>());
-      Eigen::Vector2d lo = q[0], hi = q[0];
-      for (const auto& p : q) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-      const auto [x0, y0] = g.cell_at(lo);
-      const auto [x1, y1] = g.cell_at(hi);
-      std::vector<Eigen::Vector2d> axes;
-      for (std::size_t i = 0; i < q.size(); ++i) {
-        const Eigen::Vector2d e = q[(i + 1) % q.size()] - q[i];
-        if (e.norm() > 1e-12) axes.emplace_back(-e.y(), e.x());
-      }
-      for (int iy = std::max(0, y0); iy <= std::min(g.rows - 1, y1); ++iy) {
-        for (int ix = std::max(0, x0); ix <= std::min(g.cols - 1, x1); ++ix) {
-          const Eigen::Vector2d cmin = g.origin + c.cell * Eigen::Vector2d(ix, iy);
-          const std::array<Eigen::Vector2d, 4> corners{cmin, cmin + Eigen::Vector2d(c.cell, 0),
-                                                       cmin + Eigen::Vector2d(0, c.cell), cmin + Eigen::Vector2d(c.cell, c.cell)};
-          bool touches = true;
-          for (const auto& axis : axes) {
-            double pmin = std::numeric_limits<double>::infinity(), pmax = -pmin, cmn = pmin, cmx = -pmin;
-            for (const auto& p : q) pmin = std::min(pmin, axis.dot(p)), pmax = std::max(pmax, axis.dot(p));
-            for (const auto& p : corners) cmn = std::min(cmn, axis.dot(p)), cmx = std::max(cmx, axis.dot(p));
-            const double eps = 1e-12 * axis.norm();
-            if (pmax < cmn - eps || cmx < pmin - eps) {
-              touches = false;
-              break;
-            }
-          }
-          if (touches) obstacle[g.index(ix, iy)] = 1;
-        }
-      }
-      footprints.push_back(std::move(q));
-    }
-  }
-
-  // Clearance, by cv::distanceTransform (exact Euclidean with DIST_MASK_PRECISE) from the marked
-  // obstacle cells: d cells from a cell's centre to the nearest marked centre. An obstacle touches
-  // each marked cell, so the true distance e lies within half a cell diagonal of d * cell. Cells
-  // whose interval straddles radius + margin get e exactly, from the footprints near them; the
-  // others keep the lower bound. The floor's edge counts by the same bound from the off-floor cells.
-  const auto transform = [&](const std::vector<std::uint8_t>& open_cells) {
-    cv::Mat open(g.rows, g.cols, CV_8U);
-    for (int iy = 0; iy < g.rows; ++iy) {
-      for (int ix = 0; ix < g.cols; ++ix) open.at<std::uint8_t>(iy, ix) = open_cells[g.index(ix, iy)] != 0 ? 255 : 0;
-    }
-    cv::Mat padded, distance;
-    cv::copyMakeBorder(open, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));  // beyond the grid: blocked
-    cv::distanceTransform(padded, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-    return cv::Mat(distance, cv::Rect(1, 1, g.cols, g.rows)).clone();
-  };
-  std::vector<std::uint8_t> unobstructed(n, 0);
-  for (std::size_t i = 0; i < n; ++i) unobstructed[i] = obstacle[i] == 0 ? 1 : 0;
-  const cv::Mat to_obstacle = transform(unobstructed);
-  const cv::Mat to_edge = transform(g.floor);
-  // The footprints by bucket of kBucket x kBucket cells, for the exact distances.
-  constexpr int kBucket = 16;
-  const int bcols = (g.cols + kBucket - 1) / kBucket, brows = (g.rows + kBucket - 1) / kBucket;
-  std::vector<std::vector<std::size_t>> buckets(static_cast<std::size_t>(bcols) * static_cast<std::size_t>(brows));
-  const double reach = c.radius + c.margin + 2 * c.cell;  // farther footprints cannot decide a cell
-  for (std::size_t f = 0; f < footprints.size(); ++f) {
-    Eigen::Vector2d lo = footprints[f][0], hi = lo;
-    for (const auto& p : footprints[f]) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    const auto [x0, y0] = g.cell_at(lo - Eigen::Vector2d::Constant(reach));
-    const auto [x1, y1] = g.cell_at(hi + Eigen::Vector2d::Constant(reach));
-    for (int by = std::max(0, y0 / kBucket); by <= std::min(brows - 1, std::max(0, y1) / kBucket); ++by) {
-      for (int bx = std::max(0, x0 / kBucket); bx <= std::min(bcols - 1, std::max(0, x1) / kBucket); ++bx) {
-        buckets[static_cast<std::size_t>(by * bcols + bx)].push_back(f);
-      }
-    }
-  }
-  const auto exact = [&](int ix, int iy) {
-    const Eigen::Vector2d p = g.centre(g.index(ix, iy));
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t f : buckets[static_cast<std::size_t>((iy / kBucket) * bcols + ix / kBucket)]) {
-      best = std::min(best, distance_to(footprints[f], p));
-    }
-    return best;
-  };
-  const double need = c.radius + c.margin;
-  g.clearance.assign(n, 0.0f);
-  g.free.assign(n, 0);
-  cv::Mat free_mask(g.rows, g.cols, CV_8U, cv::Scalar(0));
-  for (int iy = 0; iy < g.rows; ++iy) {
-    for (int ix = 0; ix < g.cols; ++ix) {
-      const int i = g.index(ix, iy);
-      if (g.floor[i] == 0 || obstacle[i] != 0) continue;
-      const double d = static_cast<double>(to_obstacle.at<float>(iy, ix)) * c.cell;
-      double e = d - kHalfDiagonal * c.cell;
-      if (e < need && d + kHalfDiagonal * c.cell >= need) e = exact(ix, iy);
-      const double edge = (static_cast<double>(to_edge.at<float>(iy, ix)) - kHalfDiagonal) * c.cell;
-      const double clear = std::min(e, edge);
-      g.clearance[i] = static_cast<float>(std::max(0.0, clear));
-      if (clear >= need) {
-        g.free[i] = 1;
-        free_mask.at<std::uint8_t>(iy, ix) = 255;
-        ++g.free_count;
-      }
-    }
-  }
-  // Free regions, 4-connected: the graph below moves diagonally only where both orthogonal
-  // neighbours are free, which connects exactly the 4-connected regions.
-  cv::Mat labels;
-  cv::connectedComponents(free_mask, labels, 4, CV_32S);
-  g.region.assign(n, 0);
-  for (int iy = 0; iy < g.rows; ++iy) {
-    for (int ix = 0; ix < g.cols; ++ix) g.region[g.index(ix, iy)] = labels.at<int>(iy, ix);
-  }
-
-  // The graph: one vertex per free cell, an edge to each free neighbour (h or h*sqrt(2) long; no
-  // diagonal across a blocked corner). Edges come in source order, as the CSR graph wants.
-  g.vertex_of.assign(n, -1);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (g.free[i] != 0) {
-      g.vertex_of[i] = static_cast<int>(g.cell_of.size());
-      g.cell_of.push_back(static_cast<int>(i));
-    }
-  }
-  std::vector<std::pair<std::size_t, std::size_t>> edges;
-  std::vector<Step> steps;
-  edges.reserve(g.cell_of.size() * 8);
-  steps.reserve(g.cell_of.size() * 8);
-  for (std::size_t v = 0; v < g.cell_of.size(); ++v) {
-    const int cidx = g.cell_of[v];
-    const int ix = cidx % g.cols, iy = cidx / g.cols;
-    for (std::size_t k = 0; k < kNeighbours.size(); ++k) {
-      const int nx = ix + kNeighbours[k][0], ny = iy + kNeighbours[k][1];
-      if (!g.free_at(nx, ny)) continue;
-      const bool diagonal = k >= 4;
-      if (diagonal && (!g.free_at(nx, iy) || !g.free_at(ix, ny))) continue;
-      edges.emplace_back(v, static_cast<std::size_t>(g.vertex_of[g.index(nx, ny)]));
-      steps.push_back({diagonal ? c.cell * std::sqrt(2.0) : c.cell});
-    }
-  }
-  g.graph = Graph(boost::edges_are_sorted, edges.begin(), edges.end(), steps.begin(), g.cell_of.size());
+  g.rasterise(office, c, floor_z, obstacle, footprints);
+  g.clear(c, obstacle, footprints);
+  g.label_regions();
+  g.build_graph(c);
 }
 
 Oracle::~Oracle() = default;
