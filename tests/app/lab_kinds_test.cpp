@@ -155,8 +155,7 @@ TEST_F(DeliveryKind, ACappedDeliveryReportsTheCapTheModulesAndThePath) {
     work += static_cast<double>(net.size() + net.links());
   }
   EXPECT_DOUBLE_EQ(trial(results(), "corridor", 0).at("metrics").at("selection_work").get<double>(), work);
-  // Trial 1 has its own seed (its sensor noise), yet in 600 steps of corridor travel the noise
-  // changes no decision: both paths are the same.
+  // Trial 1 has its own seed (its sensor noise).
   EXPECT_NE(trial(results(), "corridor", 0).at("seed"), trial(results(), "corridor", 1).at("seed"));
 }
 
