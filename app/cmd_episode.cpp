@@ -343,7 +343,7 @@ void run_tasks_command(const EpisodeArgs& a) {
   summary["outcome"] = result.episode.outcome;
   nlohmann::ordered_json per_task = nlohmann::ordered_json::array();
   for (const auto& t : result.tasks) {
-    per_task.push_back({{"task", t.task}, {"from", t.from}, {"to", t.to}, {"outcome", t.state}, {"reason", t.reason},
+    per_task.push_back({{"task", t.task}, {"from", t.from}, {"to", t.to}, {"outcome", sim::to_string(t.state)}, {"reason", t.reason},
                         {"started", t.started}, {"finished", t.finished},
                         {"steps", t.finished > 0 && t.started > 0 ? t.finished - t.started : 0},
                         {"object_distance_to_place_m", t.object_distance}});

@@ -962,9 +962,9 @@ class TasksKind final : public lab::TrialKind {
     json events = json::array();
     std::vector<std::pair<long, planner::TaskId>> finished_order;
     for (const auto& o : r.tasks) {
-      per_task.push_back({{"task", o.task}, {"from", o.from}, {"to", o.to}, {"state", o.state}, {"reason", o.reason},
+      per_task.push_back({{"task", o.task}, {"from", o.from}, {"to", o.to}, {"state", sim::to_string(o.state)}, {"reason", o.reason},
                           {"started", o.started}, {"finished", o.finished}});
-      if (o.state == "done") finished_order.emplace_back(o.finished, o.task);
+      if (o.state == sim::TaskOutcome::State::Done) finished_order.emplace_back(o.finished, o.task);
     }
     m["tasks"] = per_task;
     std::stable_sort(finished_order.begin(), finished_order.end());
@@ -990,7 +990,7 @@ class TasksKind final : public lab::TrialKind {
       if (auto label = fault_label(text)) ++fault_events, events.push_back({step, *label});
     }
     for (const auto& o : r.tasks) {
-      if (o.finished > 0) events.push_back({o.finished, "t" + std::to_string(o.task) + " " + o.state});
+      if (o.finished > 0) events.push_back({o.finished, "t" + std::to_string(o.task) + " " + std::string(sim::to_string(o.state))});
     }
     m["switches"] = switches;
     m["exceptions"] = exceptions;
@@ -1000,7 +1000,7 @@ class TasksKind final : public lab::TrialKind {
     if (faults.on()) {
       std::string reason = ep.success ? "none" : "";
       for (const auto& o : r.tasks) {
-        if (reason.empty() && (o.state == "failed" || o.state == "refused")) reason = reason_category(o.reason);
+        if (reason.empty() && (o.state == sim::TaskOutcome::State::Failed || o.state == sim::TaskOutcome::State::Refused)) reason = reason_category(o.reason);
       }
       if (reason.empty()) reason = !ep.finished ? step_cap_reason(ep) : "unfinished tasks";
       m["status"] = m["outcome"];

@@ -445,7 +445,7 @@ TEST(FaultsEpisode, ARemovedObjectFailsThePlannersTaskWithItsReason) {
   dc.faults = &faults;
   const TasksResult r = run_tasks(rig.parts(goals), goals, dc);
   ASSERT_EQ(r.tasks.size(), 1u);
-  EXPECT_EQ(r.tasks[0].state, "failed");
+  EXPECT_EQ(r.tasks[0].state, TaskOutcome::State::Failed);
   EXPECT_EQ(r.tasks[0].reason, "object not found in room 2 within 300 steps (attempt 2 of 2)");
   EXPECT_TRUE(r.episode.finished);
   EXPECT_LT(r.episode.steps, 20000);

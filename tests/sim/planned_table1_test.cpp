@@ -31,7 +31,7 @@ TEST(Table1Episode, WithAdjustmentAllSevenAreDelivered) {
   EXPECT_LT(r.result.episode.steps, kCap);
   ASSERT_EQ(r.result.tasks.size(), 7u);
   for (const auto& t : r.result.tasks) {
-    EXPECT_EQ(t.state, "done") << "task " << t.task << ": " << t.reason;
+    EXPECT_EQ(t.state, TaskOutcome::State::Done) << "task " << t.task << ": " << t.reason;
     EXPECT_GE(t.object_distance, 0.0) << "task " << t.task;
     EXPECT_LE(t.object_distance, 0.05) << "task " << t.task;
   }
@@ -50,11 +50,11 @@ TEST(Table1Episode, ADoorClosedMidEpisodeFailsOnlyTheTasksThroughIt) {
   for (const auto& t : r.result.tasks) {
     const bool through_4 = t.from == 4 || t.to == 4;
     if (through_4) {
-      EXPECT_EQ(t.state, "failed") << "task " << t.task;
+      EXPECT_EQ(t.state, TaskOutcome::State::Failed) << "task " << t.task;
       EXPECT_FALSE(t.reason.empty()) << "task " << t.task;
       std::printf("task %d (%d -> %d): %s\n", t.task, t.from, t.to, t.reason.c_str());
     } else {
-      EXPECT_EQ(t.state, "done") << "task " << t.task << ": " << t.reason;
+      EXPECT_EQ(t.state, TaskOutcome::State::Done) << "task " << t.task << ": " << t.reason;
     }
   }
   EXPECT_EQ(r.result.done, 5);

@@ -19,7 +19,7 @@ tasks:
 )", 1, 12000);
   ASSERT_EQ(run.result.tasks.size(), 1u);
   const TaskOutcome& t = run.result.tasks[0];
-  EXPECT_EQ(t.state, "done") << run.result.episode.outcome;
+  EXPECT_EQ(t.state, TaskOutcome::State::Done) << run.result.episode.outcome;
   EXPECT_EQ(run.result.done, 1);
   EXPECT_TRUE(run.result.episode.finished);
   std::vector<std::string> seq;
@@ -43,7 +43,7 @@ tasks:
   - {id: 1, user: ann, type: deliver, deadline: 1, departure: 3, destination: 3}
 )", 1, 200);
   ASSERT_EQ(run.result.tasks.size(), 1u);
-  EXPECT_EQ(run.result.tasks[0].state, "refused");
+  EXPECT_EQ(run.result.tasks[0].state, TaskOutcome::State::Refused);
   EXPECT_NE(run.result.tasks[0].reason.find("departure"), std::string::npos) << run.result.tasks[0].reason;
   EXPECT_TRUE(run.result.episode.finished);
   EXPECT_LE(run.result.episode.steps, 2);

@@ -28,6 +28,16 @@ PlannerSubGoals::PlannerSubGoals(planner::Planner& planner, const planner::TaskF
   delivered_at_.assign(world.office().objects.size(), -1);
 }
 
+std::string_view to_string(TaskOutcome::State s) {
+  switch (s) {
+    case TaskOutcome::State::Pending: return "pending";
+    case TaskOutcome::State::Done: return "done";
+    case TaskOutcome::State::Failed: return "failed";
+    case TaskOutcome::State::Refused: return "refused";
+  }
+  return "pending";
+}
+
 TaskOutcome* PlannerSubGoals::outcome(planner::TaskId id) {
   for (auto& o : outcomes_) {
     if (o.task == id) return &o;
@@ -120,7 +130,7 @@ SubGoalUpdate PlannerSubGoals::check(const SubGoalCheck& in) {
     const auto& ev = timeline_[next_].event;
     apply_world_event(ev);
     if (const auto* nc = std::get_if<planner::NewCommand>(&ev)) {
-      outcomes_.push_back({nc->command.id, nc->command.departure, nc->command.destination, "pending", "", 0, 0, -1, -1});
+      outcomes_.push_back({nc->command.id, nc->command.departure, nc->command.destination, TaskOutcome::State::Pending, "", 0, 0, -1, -1});
     }
     if (auto pe = planner::to_planner_event(ev)) ci.events.push_back(std::move(*pe));
   }
@@ -155,8 +165,8 @@ void PlannerSubGoals::settle(long step) {
   }
   for (planner::TaskId id : planner_->completed()) {
     auto* o = outcome(id);
-    if (o == nullptr || o->state == "done") continue;
-    o->state = "done";
+    if (o == nullptr || o->state == TaskOutcome::State::Done) continue;
+    o->state = TaskOutcome::State::Done;
     o->finished = step;
     const int place = place_of_room(office, o->to);
     if (o->object >= 0 && place >= 0) {
@@ -175,15 +185,15 @@ void PlannerSubGoals::settle(long step) {
   }
   for (const auto& [id, why] : planner_->failed()) {
     auto* o = outcome(id);
-    if (o == nullptr || o->state == "failed") continue;
-    o->state = "failed";
+    if (o == nullptr || o->state == TaskOutcome::State::Failed) continue;
+    o->state = TaskOutcome::State::Failed;
     o->reason = why;
     o->finished = step;
   }
   for (const auto& [cmd, why] : planner_->refused()) {
     auto* o = outcome(cmd.id);
-    if (o == nullptr || o->state == "refused") continue;
-    o->state = "refused";
+    if (o == nullptr || o->state == TaskOutcome::State::Refused) continue;
+    o->state = TaskOutcome::State::Refused;
     o->reason = why;
     o->finished = step;
   }
@@ -196,10 +206,10 @@ TasksResult run_tasks(DeliveryParts parts, PlannerSubGoals& goals, const Deliver
   out.episode = run_delivery(parts, DeliveryTask{}, config, observers);
   out.tasks = goals.outcomes();
   for (const auto& t : out.tasks) {
-    if (t.state == "done") ++out.done;
-    if (t.state == "failed") ++out.failed;
-    if (t.state == "refused") ++out.refused;
-    if (t.state == "pending") ++out.pending;
+    if (t.state == TaskOutcome::State::Done) ++out.done;
+    if (t.state == TaskOutcome::State::Failed) ++out.failed;
+    if (t.state == TaskOutcome::State::Refused) ++out.refused;
+    if (t.state == TaskOutcome::State::Pending) ++out.pending;
   }
   out.episode.success = out.episode.finished && out.pending == 0 && out.failed == 0 && out.refused == 0;
   out.episode.outcome = std::to_string(out.done) + " of " + std::to_string(out.tasks.size()) + " tasks done, " +

@@ -7,21 +7,33 @@
 
 #include "officebot/planner/planner.hpp"
 #include "officebot/planner/task_file.hpp"
+#include <cstdint>
+#include <string_view>
+
 #include "officebot/sim/delivery.hpp"
 
 namespace officebot::sim {
 
 /// What happened to one task of the task file, judged from the planner and the world.
 struct TaskOutcome {
+  enum class State : std::uint8_t {
+    Pending,                       ///< not finished in time
+    Done,
+    Failed,
+    Refused,
+  };
   planner::TaskId task = 0;
   int from = 0, to = 0;
-  std::string state = "pending";   ///< done, failed, refused or pending (not finished in time)
+  State state = State::Pending;
   std::string reason;              ///< why it failed or was refused
   long started = 0;                ///< step its first module started (0: never)
   long finished = 0;               ///< step it was done or given up (0: never)
   int object = -1;                 ///< the object it carried
   double object_distance = -1;     ///< after delivery: from the destination's place, metres
 };
+
+/// "pending", "done", "failed" or "refused": the word results, traces and reports use.
+[[nodiscard]] std::string_view to_string(TaskOutcome::State s);
 
 /// Adapts planner::Planner to SubGoalSource and applies the task file's world events (doors,
 /// objects) to the World at their steps.
