@@ -233,12 +233,13 @@ void Perceiver::update_lamp(const SensorInput& in) {
   if (l.bottom >= config_.detector.lamp_strip - 1.0 / robot_.camera.height) return;
   if (l.left <= t.door_edge_margin || l.right >= 1.0 - t.door_edge_margin) return;
   const double u = 0.5 - std::tan(l.bearing) * focal_ / robot_.camera.width;
-  const auto edge = view().point_at_height(u, l.bottom, l.underside);
+  const TrackView v = view();
+  const auto edge = v.point_at_height(u, l.bottom, l.underside);
   if (!edge || edge->norm() > t.lamp_range) return;
   // The lower edge seen is the underside's near side: the centre is half the body further on.
   const Eigen::Vector2d from_camera = *edge - robot_.camera_mount.translation().head<2>();
   const Eigen::Vector2d centre = *edge + l.half_depth * from_camera.normalized();
-  lamp_ = view().to_odometry(centre);
+  lamp_ = v.to_odometry(centre);
 }
 
 void Perceiver::update_place(const SensorInput& in) {
@@ -302,12 +303,13 @@ void Perceiver::update_place(const SensorInput& in) {
 
 void Perceiver::update_doors(const SensorInput& in) {
   const PropositionThresholds& t = config_.thresholds;
-  // The wanted door (the target room's).
-  // The wanted door is taken in only from outside other rooms: seen from inside one, through its
-  // doorway, the floor under the blob lies beyond walls the camera cannot tell from floor.
+  const TrackView v = view();
+  // The wanted door (the target room's), taken in only from outside other rooms: seen from inside
+  // one, through its doorway, the floor under the blob lies beyond walls the camera cannot tell
+  // from floor.
   const bool blind = place_ > 0 && place_ != target_.room;
   const DoorSighting* s = (in.findings != nullptr && target_.room > 0 && !blind) ? in.findings->door(target_.room) : nullptr;
-  const DoorTracker::Track d = door_.update(s, true, blind, view());
+  const DoorTracker::Track d = door_.update(s, true, blind, v);
   percept_.door = steady(d.steer, percept_.door);
   percept_.door_side = d.steer ? (*d.steer >= 0 ? 1 : -1) : door_.side();
   set(Id::DoorSeen, door_.committed() || door_.passing());
@@ -327,7 +329,7 @@ void Perceiver::update_doors(const SensorInput& in) {
       }
     }
     const DoorSighting* es = (in.findings != nullptr && exit_room_ > 0) ? in.findings->door(exit_room_) : nullptr;
-    const DoorTracker::Track e = exit_.update(es, false, false, view());
+    const DoorTracker::Track e = exit_.update(es, false, false, v);
     const std::optional<double> bearing = steady(e.steer, percept_.exit);
     percept_.exit_waypoint = exit_.waypoint();
     percept_.exit = bearing;
@@ -351,7 +353,7 @@ void Perceiver::update_doors(const SensorInput& in) {
   if (in.findings != nullptr && !in.findings->closed.empty() && s == nullptr && target_.kind == Target::Kind::GoToRoom &&
       place_ == 0 && searched >= t.door_closed_search) {
     const ClosedDoorSighting& c = in.findings->closed.front();
-    closed = c.width >= t.door_closed_width && std::abs(view().now_bearing(c.bearing)) <= t.door_closed_bearing;
+    closed = c.width >= t.door_closed_width && std::abs(v.now_bearing(c.bearing)) <= t.door_closed_bearing;
   }
   set(Id::DoorClosed, closed);
 }
@@ -376,13 +378,14 @@ void Perceiver::update_corridor_ahead(const SensorInput& in) {
 void Perceiver::update_doorways(const SensorInput& in) {
   const PropositionThresholds& t = config_.thresholds;
   if (in.findings != nullptr && fresh_ && place_ == 0) {
+    const TrackView v = view();
     for (const DoorSighting& s : in.findings->doors) {
-      if (s.room <= 0 || !view().whole_in_view(s)) continue;
+      if (s.room <= 0 || !v.whole_in_view(s)) continue;
       if (s.bottom_left >= 1.0 - t.door_edge_margin || s.bottom_right >= 1.0 - t.door_edge_margin) continue;
-      const auto gl = view().floor_point(s.left, s.bottom_left), gr = view().floor_point(s.right, s.bottom_right);
+      const auto gl = v.floor_point(s.left, s.bottom_left), gr = v.floor_point(s.right, s.bottom_right);
       if (!gl || !gr || 0.5 * (gl->norm() + gr->norm()) > t.doorway_range) continue;
       if (doorways_.size() <= static_cast<std::size_t>(s.room)) doorways_.resize(s.room + 1);
-      doorways_[s.room] = view().to_odometry(0.5 * (*gl + *gr));
+      doorways_[s.room] = v.to_odometry(0.5 * (*gl + *gr));
     }
   }
   // The search's side, once per target, when the robot first stands in the corridor: towards

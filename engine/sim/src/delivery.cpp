@@ -144,7 +144,6 @@ DeliveryEpisode::DeliveryEpisode(DeliveryParts parts, const DeliveryTask& task, 
   place_ = judged_ ? place_of_room(office, task.to) : -1;
   if (judged_ && result_.object < 0) throw std::invalid_argument("room " + std::to_string(task.from) + " has no object to fetch");
   if (judged_ && place_ < 0) throw std::invalid_argument("room " + std::to_string(task.to) + " has no place to deliver to");
-  place_at_ = judged_ ? office.places[place_].position : Eigen::Vector2d::Zero();
   result_.place_radius = judged_ ? office.places[place_].radius : 0.0;
   // Parameters of domain "rooms" (go-to-room's room) take this office's room ids, whatever they are.
   std::vector<std::string> room_ids;
@@ -324,38 +323,34 @@ bool DeliveryEpisode::step(const std::vector<DeliveryObserver*>& observers) {
 
 DeliveryResult DeliveryEpisode::finish() {
   const world::OfficeModel& office = parts_.world.office();
-  const DeliveryConfig& config = config_;
-  const bool judged = judged_;
-  const int place = place_;
-  const Eigen::Vector2d place_at = place_at_;
   DeliveryResult& result = result_;
-  if (!judged) {
+  if (!judged_) {
     result.success = result.finished && result.failure.empty();
     result.outcome = !result.failure.empty() ? "gave up: " + result.failure
                      : result.finished      ? "the sub-goal source has nothing left to do"
-                                            : "step cap " + std::to_string(config.max_steps) + " reached";
+                                            : "step cap " + std::to_string(config_.max_steps) + " reached";
     return std::move(result);
   }
   // Judge from the world: the departure room's object, released, within the place's radius.
   const Eigen::Isometry3d obj = parts_.world.object_pose(result.object);
   result.object_position = obj.translation().head<2>();
-  result.object_distance = (result.object_position - place_at).norm();
+  result.object_distance = (result.object_position - office.places[place_].position).norm();
   const bool carried = parts_.world.object_carried(result.object);
   result.success = result.finished && result.failure.empty() && !carried && result.object_distance <= result.place_radius;
   char text[200];
   if (result.success) {
     std::snprintf(text, sizeof text, "delivered: %s released %.3f m from %s (radius %.3f m)",
-                  office.objects[result.object].id.c_str(), result.object_distance, office.places[place].id.c_str(),
+                  office.objects[result.object].id.c_str(), result.object_distance, office.places[place_].id.c_str(),
                   result.place_radius);
   } else if (!result.failure.empty()) {
     std::snprintf(text, sizeof text, "gave up: %s", result.failure.c_str());
   } else if (!result.finished) {
-    std::snprintf(text, sizeof text, "step cap %ld reached during %s", config.max_steps,
+    std::snprintf(text, sizeof text, "step cap %ld reached during %s", config_.max_steps,
                   result.modules.empty() ? "nothing" : result.modules.back().label.c_str());
   } else {
     std::snprintf(text, sizeof text, "sub-goals done but %s is %s %.3f m from %s (radius %.3f m)",
                   office.objects[result.object].id.c_str(), carried ? "still held," : "", result.object_distance,
-                  office.places[place].id.c_str(), result.place_radius);
+                  office.places[place_].id.c_str(), result.place_radius);
   }
   result.outcome = text;
   return std::move(result);

@@ -266,7 +266,6 @@ class DeliveryEpisode {
   DeliveryResult result_;
   bool judged_ = false;                ///< a single task: the world judges its success
   int place_ = -1;                     ///< the destination's place (judged tasks)
-  Eigen::Vector2d place_at_{0, 0};
   Rng ir_noise_, light_noise_;
   Image frame_;
   behaviour::PropositionTable before_;
