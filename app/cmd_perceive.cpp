@@ -4,10 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
 #include "officebot/perception/eval.hpp"
+#include "officebot/perception/propositions.hpp"
 #include "officebot/lab/charts.hpp"
 #include "officebot/render/png.hpp"
 
@@ -17,7 +21,7 @@ namespace {
 namespace ev = perception::eval;
 
 struct PerceiveArgs {
-  std::string dataset, out, detector = "builtin";
+  std::string dataset, out, detector = "builtin", perception;
   double min_pixels_fraction = 0.002, column_margin = 2.0;
   int worst_frames = 24;
 };
@@ -92,6 +96,33 @@ std::vector<std::string> write_figures(const ev::Evaluation& e, const std::files
   return files;
 }
 
+// What the closed-door test needs of the scene, from the dataset: its camera's height and pitch, the
+// door frames' heights of its annotations and their widest opening (door_width_m, optional: no width
+// test without it).
+perception::DoorGeometry dataset_geometry(const ev::Dataset& dataset) {
+  perception::DoorGeometry g;
+  g.camera_height = dataset.camera.height;
+  g.camera_pitch = dataset.camera.pitch;
+  for (const auto& im : dataset.images) {
+    for (const auto& d : im.doors) {
+      if (d.frame_height <= 0) continue;
+      g.frame_height_min = g.frame_height_min > 0 ? std::min(g.frame_height_min, d.frame_height) : d.frame_height;
+      g.frame_height_max = std::max(g.frame_height_max, d.frame_height);
+    }
+  }
+  std::ifstream in(dataset.dir / "annotations.json");
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_object() && j.contains("annotations") && j["annotations"].is_array()) {
+    for (const auto& a : j["annotations"]) {
+      if (a.contains("door_width_m") && a["door_width_m"].is_number()) {
+        g.door_width_max = std::max(g.door_width_max, a["door_width_m"].get<double>());
+      }
+    }
+  }
+  if (g.frame_height_max <= 0) g.camera_height = 0;  // no door in view anywhere: nothing to compare with
+  return g;
+}
+
 void run_perceive(const PerceiveArgs& a) {
   const ev::Dataset dataset = ev::load_dataset(a.dataset);
   if (a.detector != "builtin")
@@ -100,7 +131,10 @@ void run_perceive(const PerceiveArgs& a) {
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path(a.dataset) : std::filesystem::path(a.out);
   prepare_out_dir(out);
   const world::OfficeModel rooms = dataset.detector_office();
-  auto detector = std::make_shared<const perception::DoorDetector>(rooms, dataset.camera.intrinsics);
+  const perception::DetectorConfig thresholds =
+      a.perception.empty() ? perception::DetectorConfig{} : perception::load_perception_config(a.perception).detector;
+  auto detector = std::make_shared<const perception::DoorDetector>(rooms, dataset.camera.intrinsics, thresholds,
+                                                                   dataset_geometry(dataset));
   ev::EvalConfig config;
   config.min_pixels_fraction = a.min_pixels_fraction;
   config.column_margin = a.column_margin;
@@ -140,6 +174,9 @@ void add_perceive_command(CLI::App& app) {
   cmd->add_option("dataset", args->dataset, "Dataset folder (written by officebot frames)")->required()->check(CLI::ExistingDirectory);
   cmd->add_option("--detector", args->detector, "Detector to evaluate")->check(CLI::IsMember({"builtin"}))->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder (default: the dataset folder)");
+  cmd->add_option("--perception", args->perception,
+                  "Perception file whose detector: thresholds the builtin detector uses (default: the built-in "
+                  "defaults, equal to assets/networks/perception.yaml's)")->check(CLI::ExistingFile);
   cmd->add_option("--min-pixels-fraction", args->min_pixels_fraction,
                   "Doors smaller than this share of the image are optional")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--column-margin", args->column_margin, "Matching tolerance around a door's box, pixels")

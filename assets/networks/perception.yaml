@@ -6,11 +6,33 @@
 format: officebot-perception/1
 doc: Thresholds of the Khepera II's perception in the built-in office.
 detector:
-  # HSV bands around each room colour of the office file (hues are never written here).
-  door_saturation: 0.55     # a door frame is at least this saturated ...
-  door_value: 0.20          # ... and this bright
+  # HSV bands around each room colour of the office file (hues are never written here). Brightness
+  # is judged against the frame's own: its reference is this quantile of its pixels' value (max of R, G, B).
+  brightness_percentile: 0.9
+  door_saturation: 0.55     # a door frame is at least this saturated (kept by every light) ...
+  door_value: 0.03          # ... at least this bright (below it a hue is 8-bit quantisation) ...
+  door_value_relative: 0.12 # ... and at least this fraction of the frame's reference brightness
   hue_tolerance: 20         # degrees either side of the room colour's hue
-  black_value: 0.08         # a closed (black) door is darker than this
+  # Black (a closed door's frame and panel): grey pixels (saturation at most black_saturation) below
+  # the widest gap of the frame's grey-value histogram, up to black_value and black_relative x the
+  # reference (black renders near 0 under any light; what is lit, a floor in shade included, lies above a gap).
+  black_value: 0.25
+  black_relative: 0.5
+  black_saturation: 0.35
+  # A closed door: a black region whose columns cross the horizon (it stands on the floor and
+  # reaches above the camera) by closed_horizon_margin pixels each way; its top edge at a door
+  # frame's height (closed_top_min x the office's lowest frame to its highest, camera and frames
+  # from the robot and office files) for the distance its foot gives, or the other way round, within
+  # closed_row_tolerance pixels + closed_row_slack x its height; no wider than closed_width_slack x a
+  # doorway with its frame (closed_frame_width x the widest opening) at the nearest distance its
+  # top allows; its box above the horizon closed_fill full.
+  closed_horizon_margin: 1.0
+  closed_top_min: 0.8
+  closed_row_tolerance: 2.0
+  closed_row_slack: 0.15
+  closed_width_slack: 1.3
+  closed_frame_width: 1.5
+  closed_fill: 0.6
   min_area: 0.002           # smallest blob, fraction of the image (38 pixels)
   floor_strip: 0.15         # bottom fraction of the image read as "the floor ahead" (about 0.11 m ahead)
   floor_saturation_min: 0.12  # pale room floors lie in this saturation band

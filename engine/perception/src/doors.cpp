@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <atomic>
 #include <list>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -102,9 +105,31 @@ std::vector<DoorDetector::ClassTable> DoorDetector::make_tables(const std::vecto
   return tables;
 }
 
+DoorGeometry door_geometry(const world::OfficeModel& office, const robot::RobotModel& robot) {
+  DoorGeometry g;
+  g.camera_height = robot.camera_mount.translation().z();
+  // The optical axis is the camera's local +x.
+  const Eigen::Vector3d axis = robot.camera_mount.rotation() * Eigen::Vector3d::UnitX();
+  g.camera_pitch = std::atan2(axis.z(), axis.head<2>().norm());
+  for (const world::Door& d : office.doors) {
+    if (const int p = office.part_index(d.frame_node); p >= 0) {
+      const auto& b = office.parts[static_cast<std::size_t>(p)].bounds;
+      const double h = static_cast<double>(b.max().z()) - static_cast<double>(b.min().z());
+      g.frame_height_min = g.frame_height_min > 0 ? std::min(g.frame_height_min, h) : h;
+      g.frame_height_max = std::max(g.frame_height_max, h);
+    }
+    g.door_width_max = std::max(g.door_width_max, d.width);
+  }
+  if (g.frame_height_max <= 0) g.camera_height = 0;  // no door frames: nothing to compare a region with
+  return g;
+}
+
+DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::RobotModel& robot, DetectorConfig config)
+    : DoorDetector(office, robot.camera, config, door_geometry(office, robot)) {}
+
 DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics,
-                           DetectorConfig config)
-    : config_(config) {
+                           DetectorConfig config, DoorGeometry geometry)
+    : config_(config), geometry_(geometry) {
   // OpenCV's own worker threads (TBB) cost more than they buy on 19,200-pixel frames, and they
   // compete with the lab's workers for the cores: OpenCV runs on the calling thread. (Process-wide;
   // every OpenCV call of officebot is per frame or per figure.)
@@ -120,8 +145,9 @@ DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::Camera
   const DetectorConfig& c = config_;
   std::vector<ClassBand> frame, floor;
   for (double hue : hues_) frame.push_back(hue_band(hue, c.hue_tolerance, c.door_saturation, 1.0, c.door_value, 1.0));
+  // Black: every grey here; the frame's own threshold (detect) keeps the dark ones.
   closed_class_ = frame.size();
-  frame.push_back(any_hue(0, 255, 0, c.black_value * 255.0));
+  frame.push_back(any_hue(0, c.black_saturation * 255.0, 0, 255));
   person_class_ = frame.size();
   frame.push_back(hue_band(c.person_hue, c.person_hue_tolerance, c.person_saturation_min, c.person_saturation_max,
                            c.person_value, 1.0));
@@ -147,6 +173,8 @@ DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::Camera
   }
   frame_tables_ = make_tables(frame);
   floor_tables_ = make_tables(floor);
+  door_bits_.assign(frame_tables_.size(), 0);
+  for (std::size_t k = 0; k < hues_.size(); ++k) door_bits_[k / 8] |= static_cast<std::uint8_t>(1u << (k % 8));
   planes_ = colour_planes(frame_tables_, floor_tables_);
 }
 
@@ -253,16 +281,25 @@ Scratch& scratch() {
 // Classifies `rgb` by plane t (one class table's bits of every colour) into s.bits (bit c: class
 // c) and counts each class's pixels. With `fill`, the slabs of the red values it meets are filled
 // first where they are not yet.
+// With `keep` (256 entries), a pixel keeps only the bits keep[its value] (value: the largest of R, G, B):
+// the frame's brightness thresholds.
 void classify(const cv::Mat& rgb, DoorDetector::ColourPlanes& planes, std::size_t t, bool fill, int classes,
-              Scratch& s, std::array<int, 8>& count) {
+              Scratch& s, std::array<int, 8>& count, const std::uint8_t* keep = nullptr) {
   s.bits.create(rgb.rows, rgb.cols, CV_8UC1);
   const std::uint8_t* bits_of = planes.plane(t);
   for (int y = 0; y < rgb.rows; ++y) {
     const std::uint8_t* p = rgb.ptr<std::uint8_t>(y);
     std::uint8_t* b = s.bits.ptr<std::uint8_t>(y);
-    for (int x = 0; x < rgb.cols; ++x, p += 3) {
-      if (fill && !planes.ready(p[0])) planes.fill(p[0]);
-      b[x] = bits_of[(std::size_t{p[0]} << 16) | (std::size_t{p[1]} << 8) | p[2]];
+    if (keep == nullptr) {
+      for (int x = 0; x < rgb.cols; ++x, p += 3) {
+        if (fill && !planes.ready(p[0])) planes.fill(p[0]);
+        b[x] = bits_of[(std::size_t{p[0]} << 16) | (std::size_t{p[1]} << 8) | p[2]];
+      }
+    } else {
+      for (int x = 0; x < rgb.cols; ++x, p += 3) {
+        if (fill && !planes.ready(p[0])) planes.fill(p[0]);
+        b[x] = bits_of[(std::size_t{p[0]} << 16) | (std::size_t{p[1]} << 8) | p[2]] & keep[std::max({p[0], p[1], p[2]})];
+      }
     }
   }
   const int size = 256;
@@ -330,6 +367,231 @@ Blob largest_blob(Scratch& s, int bit) {
   return best;
 }
 
+// The frame's brightness thresholds in 8-bit levels (issue 18): its reference brightness (the
+// brightness_percentile quantile of the pixels' value), the floor of door colours and the ceiling of black.
+struct FrameLevels {
+  double reference = 0, door_floor = 0, black_ceiling = 0;
+};
+
+FrameLevels frame_levels(const cv::Mat& rgb, const DetectorConfig& c) {
+  // The values of all pixels, and of the grey ones (saturation at most black_saturation).
+  std::array<int, 256> hist{}, grey{};
+  const int s256 = static_cast<int>(std::lround(c.black_saturation * 256));
+  for (int y = 0; y < rgb.rows; ++y) {
+    const std::uint8_t* p = rgb.ptr<std::uint8_t>(y);
+    for (int x = 0; x < rgb.cols; ++x, p += 3) {
+      const int mx = std::max({p[0], p[1], p[2]}), mn = std::min({p[0], p[1], p[2]});
+      ++hist[static_cast<std::size_t>(mx)];
+      if ((mx - mn) * 256 <= s256 * mx) ++grey[static_cast<std::size_t>(mx)];
+    }
+  }
+  const int n = rgb.rows * rgb.cols;
+  const int rank = std::clamp(static_cast<int>(std::ceil(c.brightness_percentile * n)), 1, n);
+  int v = 0;
+  for (int acc = 0; v < 255; ++v) {
+    acc += hist[static_cast<std::size_t>(v)];
+    if (acc >= rank) break;
+  }
+  FrameLevels l;
+  l.reference = std::max(v, 1);
+  l.door_floor = std::max(c.door_value * 255.0, c.door_value_relative * l.reference);
+  // Black: the grey values below the widest gap in the grey histogram up to the cap (black_value,
+  // black_relative of the reference; a gap running on past the cap counts whole). Black material
+  // renders near 0 under any light and a highlight spreads it upwards; what is lit (a floor in a
+  // headlight's shade included) lies above a gap. When the widest gap starts at 0, nothing is black.
+  const int cap = static_cast<int>(std::floor(std::min(c.black_value * 255.0, c.black_relative * l.reference)));
+  int best_start = 0, best_length = -1;
+  for (int b = 0; b <= cap;) {
+    if (grey[static_cast<std::size_t>(b)] > 0) {
+      ++b;
+      continue;
+    }
+    int e = b;
+    while (e < 256 && grey[static_cast<std::size_t>(e)] == 0) ++e;
+    if (e - b > best_length) {
+      best_start = b;
+      best_length = e - b;
+    }
+    b = e;
+  }
+  l.black_ceiling = best_length < 0 ? cap : best_start - 1;
+  if (std::getenv("OB_DOOR_DEBUG") != nullptr) std::fprintf(stderr, "levels ref %.0f door %.1f black %.1f cap %d gap %d+%d\n", l.reference, l.door_floor, l.black_ceiling, cap, best_start, best_length);
+  return l;
+}
+
+// The bits a pixel of each value keeps in frame table t: door colours below the frame's floor lose
+// their door bits, pixels above the frame's black lose the closed bit.
+void keep_bits(const FrameLevels& l, std::uint8_t door_bits, int closed_bit, std::array<std::uint8_t, 256>& keep) {
+  for (int v = 0; v < 256; ++v) {
+    unsigned k = 0xFF;
+    if (v < l.door_floor) k &= ~unsigned{door_bits};
+    if (closed_bit != 0 && v > l.black_ceiling) k &= ~static_cast<unsigned>(closed_bit);
+    keep[static_cast<std::size_t>(v)] = static_cast<std::uint8_t>(k);
+  }
+}
+
+// Closed doors among the dark regions of class bit `bit` in s.bits (DetectorConfig's closed-door
+// test), largest first. `f`: focal length in pixels.
+//
+// With the scene's geometry, a door is a run of a region's columns that cross the horizon (a door
+// stands on the floor and reaches above the camera; a black sky above the walls does not reach down
+// to the horizon, a dark floor not up to it). Its top is the region's top in those columns, or, where
+// the region goes on beside the run above the horizon (a black sky joined to a black frame that
+// reaches the walls' top), the sky's lower edge beside it: the top of the wall that bounds the door.
+// The top must lie at a door frame's height for the distance the foot gives (or the other way
+// round), the width fit a doorway at that distance, and the box above the horizon be closed_fill full.
+std::vector<ClosedDoorSighting> closed_doors(Scratch& s, int bit, int min_area, const DetectorConfig& c,
+                                             const DoorGeometry& g, double f) {
+  std::vector<ClosedDoorSighting> out;
+  cv::bitwise_and(s.bits, cv::Scalar(bit), s.mask);
+  const cv::Rect roi = cv::boundingRect(s.mask);
+  if (roi.area() < min_area) return out;
+  const int n = cv::connectedComponentsWithStats(s.mask(roi), s.labels, s.stats, s.centroids, 8, CV_32S);
+  const double W = s.bits.cols, H = s.bits.rows, cy = 0.5 * H;
+  const bool geometry = g.camera_height > 0 && g.frame_height_max > g.camera_height;
+  const double hc = g.camera_height, pitch = g.camera_pitch;
+  // Rows are pixel edges (0 = the image's top edge): the row where a point at height z and
+  // horizontal distance d appears, and the elevation of a row's line of sight.
+  const auto row_of = [&](double z, double d) { return cy - f * std::tan(std::atan2(z - hc, d) - pitch); };
+  const auto elevation = [&](double v) { return std::atan((cy - v) / f) + pitch; };
+  const double horizon = geometry ? cy + f * std::tan(pitch) : H;
+  const double z_lo = c.closed_top_min * g.frame_height_min, z_hi = g.frame_height_max;
+  const double m = c.closed_horizon_margin;
+  // Per column of a region's box: its first and last row (pixel rows, -1: none).
+  std::vector<int> first, last;
+  for (int i = 1; i < n; ++i) {
+    const int area = s.stats.at<int>(i, cv::CC_STAT_AREA);
+    if (area < min_area) continue;
+    const cv::Rect local(s.stats.at<int>(i, cv::CC_STAT_LEFT), s.stats.at<int>(i, cv::CC_STAT_TOP),
+                         s.stats.at<int>(i, cv::CC_STAT_WIDTH), s.stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    first.assign(static_cast<std::size_t>(local.width), -1);
+    last.assign(static_cast<std::size_t>(local.width), -1);
+    for (int y = local.y; y < local.y + local.height; ++y) {
+      const int* row = s.labels.ptr<int>(y);
+      for (int x = 0; x < local.width; ++x) {
+        if (row[local.x + x] != i) continue;
+        auto& f0 = first[static_cast<std::size_t>(x)];
+        if (f0 < 0) f0 = y + roi.y;
+        last[static_cast<std::size_t>(x)] = y + roi.y;
+      }
+    }
+    // The runs of columns that cross the horizon (without geometry: the whole region).
+    const auto crosses = [&](int x) {
+      const auto k = static_cast<std::size_t>(x);
+      return first[k] >= 0 && (!geometry || (first[k] < horizon - m && last[k] + 1 > horizon + m));
+    };
+    for (int x0 = 0; x0 < local.width;) {
+      if (!crosses(x0)) {
+        ++x0;
+        continue;
+      }
+      int x1 = x0;
+      while (x1 < local.width && crosses(x1)) ++x1;
+      const int run0 = x0, run1 = x1;
+      x0 = x1;
+      // The run's box (image columns [bx0, bx1)).
+      const int bx0 = local.x + roi.x + run0, bx1 = local.x + roi.x + run1;
+      int top = static_cast<int>(H), bottom = 0;
+      for (int x = run0; x < run1; ++x) {
+        top = std::min(top, first[static_cast<std::size_t>(x)]);
+        bottom = std::max(bottom, last[static_cast<std::size_t>(x)] + 1);
+      }
+      // Joined beside the run to a region above the horizon (a black sky): its lower edge there is
+      // the top of the wall beside the door.
+      double beside = 0;
+      int sides = 0;
+      for (const int x : {run0 - 1, run1}) {
+        if (x < 0 || x >= local.width || first[static_cast<std::size_t>(x)] < 0) continue;
+        if (last[static_cast<std::size_t>(x)] + 1 <= horizon) {
+          beside += last[static_cast<std::size_t>(x)] + 1;
+          ++sides;
+        }
+      }
+      // The geometric test for a top edge (cut: at the image's top): the distance it gives and the
+      // nearest the door can be, or nothing.
+      const bool cut_bottom = bottom >= H, cut_side = bx0 == 0 || bx1 >= W;
+      const int width = bx1 - bx0;
+      struct Fit {
+        double distance = 0, nearest = 0;
+      };
+      const auto fit = [&](int edge, bool cut_top) -> std::optional<Fit> {
+        const int height = bottom - edge;
+        const double tol = c.closed_row_tolerance + c.closed_row_slack * height;
+        if (height <= 0 || !(edge < horizon - m)) return std::nullopt;
+        Fit r;
+        if (!cut_top) {
+          // The top edge at a frame's height: the distances that gives; the farthest door's floor
+          // line must be reached (below it: a dark floor in front of the door, allowed).
+          const double t = std::tan(elevation(edge));
+          if (t <= 0) return std::nullopt;
+          r.distance = (z_hi - hc) / t;
+          r.nearest = z_lo > hc ? (z_lo - hc) / t : 0;
+          if (!cut_bottom && bottom < row_of(0, r.distance) - tol) return std::nullopt;
+          // Cut at the bottom: the nearest such door's foot lies below the image.
+          if (cut_bottom && row_of(0, r.nearest) < H - tol) return std::nullopt;
+        } else if (!cut_bottom) {
+          // Cut at the top: the door's distance from its foot; a door that far reaches above the image.
+          const double t = std::tan(elevation(bottom));
+          if (t >= 0) return std::nullopt;
+          r.distance = r.nearest = -hc / t;
+          if (row_of(z_lo, r.distance) > tol) return std::nullopt;
+        }
+        if (g.door_width_max > 0 && r.nearest > 0 && !cut_side &&
+            width > c.closed_width_slack * c.closed_frame_width * g.door_width_max * f / r.nearest + c.closed_row_tolerance)
+          return std::nullopt;
+        return r;
+      };
+      double distance = 0;
+      static const bool dbg = std::getenv("OB_DOOR_DEBUG") != nullptr;
+      if (dbg) std::fprintf(stderr, "cand x[%d,%d) y[%d,%d) sides %d cutb %d hor %.1f\n", bx0, bx1, top, bottom, sides, cut_bottom, horizon);
+      int r1 = bottom;  // the rows read for fill and bearing: [top, r1)
+      if (geometry) {
+        // The run's own top first; joined beside it to a sky, the sky's lower edge.
+        std::optional<Fit> r = fit(top, top <= 0);
+        if (!r && sides > 0) {
+          top = std::max(top, static_cast<int>(std::lround(beside / sides)));
+          r = fit(top, false);
+        }
+        if (dbg) std::fprintf(stderr, "  fit %d top %d\n", r.has_value(), top);
+        if (!r) continue;
+        distance = r->distance;
+        r1 = std::clamp(static_cast<int>(std::floor(horizon)), top + 1, bottom);
+      }
+      const int height = bottom - top;
+      // Fill and bearing over the run's rows [top, r1); its area over [top, bottom).
+      long long count = 0, column_sum = 0, pixels = 0;
+      for (int y = top; y < bottom; ++y) {
+        const int* row = s.labels.ptr<int>(y - roi.y);
+        for (int x = bx0; x < bx1; ++x) {
+          if (row[x - roi.x] != i) continue;
+          ++pixels;
+          if (y < r1) {
+            ++count;
+            column_sum += x;
+          }
+        }
+      }
+      const double cells = static_cast<double>(width) * (r1 - top);
+      if (dbg) std::fprintf(stderr, "  fill %.2f\n", count / cells);
+      if (count == 0 || count < c.closed_fill * cells) continue;
+      const double cx = static_cast<double>(column_sum) / static_cast<double>(count);
+      ClosedDoorSighting d;
+      d.bearing = std::atan2(0.5 * W - (cx + 0.5), f);
+      d.width = width / W;
+      d.height = height / H;
+      d.area = static_cast<int>(pixels);
+      d.left = bx0 / W;
+      d.right = bx1 / W;
+      d.top = top / H;
+      d.bottom = bottom / H;
+      d.distance = distance;
+      out.push_back(d);
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.area > b.area; });
+  return out;
+}
+
 }  // namespace
 
 void DoorDetector::prepare() const {
@@ -352,14 +614,23 @@ Findings DoorDetector::detect(const Image& frame) const {
   const std::size_t person = person_class_, lamp = lamp_class_ ? lamp_class_index_ : frame_tables_.size() * 8;
   const int min_person = std::max(min_area, static_cast<int>(config_.person_min_area * w * h));
   std::array<int, 8> count{};
+  // The frame's own brightness thresholds (doors' floor, black's ceiling).
+  const FrameLevels levels = frame_levels(rgb, config_);
+  std::array<std::uint8_t, 256> keep{};
   for (std::size_t t = 0; t < frame_tables_.size(); ++t) {
     const ClassTable& table = frame_tables_[t];
-    classify(rgb, *planes_, t, t == 0, table.classes, s, count);  // the first fills what the frame needs
+    const int closed_bit = closed_class_ / 8 == t ? 1 << (closed_class_ % 8) : 0;
+    keep_bits(levels, door_bits_[t], closed_bit, keep);
+    classify(rgb, *planes_, t, t == 0, table.classes, s, count, keep.data());  // the first fills what the frame needs
     for (int c = 0; c < table.classes; ++c) {
       const std::size_t k = t * 8 + static_cast<std::size_t>(c);
       if (count[static_cast<std::size_t>(c)] < min_area) continue;
       if (k == lamp) continue;  // the lamps: below
       if (k == person && count[static_cast<std::size_t>(c)] < min_person) continue;
+      if (k == closed_class_) {
+        out.closed = closed_doors(s, 1 << c, min_area, config_, geometry_, focal_px_per_width_ * w);
+        continue;
+      }
       const Blob b = largest_blob(s, 1 << c);
       if (b.area < (k == person ? min_person : min_area)) continue;
       if (k == person) {
@@ -368,8 +639,6 @@ Findings DoorDetector::detect(const Image& frame) const {
         out.doors.push_back({room_ids_[k], bearing(b.cx), b.box.width / w, b.box.height / h, b.area,
                              (b.box.y + b.box.height) / h, b.box.x / w, (b.box.x + b.box.width) / w, b.bottom_left / h,
                              b.bottom_right / h});
-      } else if (k == closed_class_) {
-        out.closed.push_back({bearing(b.cx), b.box.width / w, b.box.height / h, b.area});
       }
     }
   }
@@ -452,7 +721,9 @@ std::vector<std::uint8_t> DoorDetector::mask(const Image& frame, PixelClass what
   Scratch s;
   const cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
   std::array<int, 8> count{};
-  classify(rgb, *planes_, t, true, table.classes, s, count);
+  std::array<std::uint8_t, 256> keep{};
+  if (!floor) keep_bits(frame_levels(rgb, config_), door_bits_[k / 8], closed_class_ / 8 == k / 8 ? 1 << (closed_class_ % 8) : 0, keep);
+  classify(rgb, *planes_, t, true, table.classes, s, count, floor ? nullptr : keep.data());
   std::vector<std::uint8_t> out(static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
   cv::Mat m(frame.height, frame.width, CV_8UC1, out.data());
   cv::bitwise_and(s.bits, cv::Scalar(1 << (k % 8)), s.mask);

@@ -43,7 +43,10 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   PerceptionConfig c;
   c.source = doc.file();
   if (const YAML::Node d = root["detector"]) {
-    doc.expect_map(d, {"door_saturation", "door_value", "hue_tolerance", "black_value", "min_area", "floor_strip",
+    doc.expect_map(d, {"door_saturation", "door_value", "door_value_relative", "hue_tolerance", "brightness_percentile",
+                       "black_value", "black_relative", "black_saturation", "closed_horizon_margin",
+                       "closed_top_min", "closed_row_tolerance", "closed_row_slack", "closed_width_slack",
+                       "closed_frame_width", "closed_fill", "min_area", "floor_strip",
                        "floor_saturation_min", "floor_saturation_max", "grey_saturation", "grey_value_max",
                        "floor_majority", "floor_cell", "lamp_saturation", "lamp_value", "lamp_strip", "lamp_lit",
                        "person_hue", "person_hue_tolerance", "person_saturation_min", "person_saturation_max",
@@ -52,7 +55,18 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     k.door_saturation = doc.number_in_or(d, "door_saturation", 0, 1, k.door_saturation);
     k.door_value = doc.number_in_or(d, "door_value", 0, 1, k.door_value);
     k.hue_tolerance = doc.number_in_or(d, "hue_tolerance", 1, 90, k.hue_tolerance);
+    k.door_value_relative = doc.number_in_or(d, "door_value_relative", 0, 1, k.door_value_relative);
+    k.brightness_percentile = doc.number_in_or(d, "brightness_percentile", 0, 1, k.brightness_percentile);
     k.black_value = doc.number_in_or(d, "black_value", 0, 1, k.black_value);
+    k.black_relative = doc.number_in_or(d, "black_relative", 0, 1, k.black_relative);
+    k.black_saturation = doc.number_in_or(d, "black_saturation", 0, 1, k.black_saturation);
+    k.closed_horizon_margin = doc.number_in_or(d, "closed_horizon_margin", 0, 100, k.closed_horizon_margin);
+    k.closed_top_min = doc.number_in_or(d, "closed_top_min", 0, 1, k.closed_top_min);
+    k.closed_row_tolerance = doc.number_in_or(d, "closed_row_tolerance", 0, 100, k.closed_row_tolerance);
+    k.closed_row_slack = doc.number_in_or(d, "closed_row_slack", 0, 10, k.closed_row_slack);
+    k.closed_width_slack = doc.number_in_or(d, "closed_width_slack", 0, 100, k.closed_width_slack);
+    k.closed_frame_width = doc.number_in_or(d, "closed_frame_width", 1, 10, k.closed_frame_width);
+    k.closed_fill = doc.number_in_or(d, "closed_fill", 0, 1, k.closed_fill);
     k.min_area = doc.number_in_or(d, "min_area", 0, 1, k.min_area);
     k.floor_strip = doc.number_in_or(d, "floor_strip", 0.01, 1, k.floor_strip);
     k.floor_saturation_min = doc.number_in_or(d, "floor_saturation_min", 0, 1, k.floor_saturation_min);

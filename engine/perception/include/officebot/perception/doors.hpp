@@ -9,6 +9,7 @@
 
 #include "officebot/core/image.hpp"
 #include "officebot/robot/camera.hpp"
+#include "officebot/robot/robot.hpp"
 #include "officebot/world/office.hpp"
 
 namespace officebot::perception {
@@ -31,12 +32,18 @@ struct DoorSighting {
   double bottom_left = 0, bottom_right = 0;
 };
 
-/// A closed (black) door.
+/// A closed (black) door: a dark region filling a doorway-shaped box that stands on the floor line
+/// (DoorDetector's closed-door test).
 struct ClosedDoorSighting {
-  double bearing = 0;
-  double width = 0;
-  double height = 0;
-  int area = 0;
+  double bearing = 0;          ///< radians of the region's centre above the horizon from the optical axis, positive left
+  double width = 0;            ///< apparent width: bounding box width / image width
+  double height = 0;           ///< apparent height: bounding box height / image height
+  int area = 0;                ///< pixels in the region
+  double left = 0, right = 0;  ///< edges of the bounding box, fractions of the width (0 = left edge)
+  double top = 0, bottom = 0;  ///< edges of the bounding box, fractions of the height (0 = top edge)
+  /// Horizontal distance to the door read from the region's edges and the door's size (m); 0 when
+  /// the detector has no scene geometry (DoorGeometry) or both edges are cut by the image.
+  double distance = 0;
 };
 
 /// A lamp's body seen in the lamps' colour, in the top lamp_strip of the image (above the
@@ -67,7 +74,7 @@ struct PersonSighting {
 
 struct Findings {
   std::vector<DoorSighting> doors;        ///< at most one per room: its largest blob
-  std::vector<ClosedDoorSighting> closed; ///< largest first
+  std::vector<ClosedDoorSighting> closed; ///< every closed door found, largest first
   std::optional<LampSighting> lamp;       ///< a lamp body (lit or dark), when the office's lamps have a colour
   std::optional<PersonSighting> person;   ///< the largest person in view, when near enough (person_min_area)
   /// The floor just ahead: a room id, 0 for the (grey) corridor, -1 when undecided.
@@ -79,11 +86,37 @@ struct Findings {
 };
 
 /// Thresholds, in HSV with every channel in [0, 1] and hue in degrees.
+///
+/// Brightness thresholds of doors are relative to the frame: its reference brightness is the
+/// brightness_percentile quantile of the pixels' value (max of R, G, B), so a dimmer light or a
+/// headlight moves them with the frame (issue 18).
 struct DetectorConfig {
-  double door_saturation = 0.55;   ///< a door frame is at least this saturated
-  double door_value = 0.20;        ///< ... and at least this bright
+  double door_saturation = 0.55;   ///< a door frame is at least this saturated (chromaticity: kept by every light)
+  double door_value = 0.03;        ///< ... and at least this bright (absolute floor: below it the hue is quantisation)
+  double door_value_relative = 0.12;  ///< ... and at least this fraction of the frame's reference brightness
   double hue_tolerance = 20;       ///< degrees either side of the room colour's hue
-  double black_value = 0.08;       ///< a closed door is darker than this
+  double brightness_percentile = 0.9;  ///< the frame's reference brightness: this quantile of its pixels' value
+  /// A closed door's pixels: grey (saturation at most black_saturation: black, or black with a
+  /// white highlight) and no brighter than the frame's black, the grey values below the widest gap
+  /// of the frame's grey-value histogram up to black_value and black_relative x the reference
+  /// brightness (black renders near 0 under any light; what is lit lies above a gap).
+  double black_value = 0.25;
+  double black_relative = 0.5;
+  double black_saturation = 0.35;
+  /// The closed-door test (with DoorGeometry): a dark region crossing the horizon by at least
+  /// closed_horizon_margin pixels each way; its top edge at a height of the office's door frames
+  /// (between closed_top_min x the lowest frame and the highest, m, from the distance its bottom
+  /// edge gives, or the other way round), within closed_row_tolerance pixels plus
+  /// closed_row_slack x its height; no wider than closed_width_slack x the widest doorway (frame
+  /// included: door width x closed_frame_width) at the nearest distance its edges allow; its box
+  /// above the horizon at least closed_fill full. Without geometry: the fill test alone.
+  double closed_horizon_margin = 1.0;
+  double closed_top_min = 0.8;
+  double closed_row_tolerance = 2.0;
+  double closed_row_slack = 0.15;
+  double closed_width_slack = 1.3;
+  double closed_frame_width = 1.5;
+  double closed_fill = 0.6;
   double min_area = 0.002;         ///< smallest blob, as a fraction of the image
   double floor_strip = 0.15;       ///< bottom fraction of the image read as "the floor ahead"
   double floor_saturation_min = 0.12, floor_saturation_max = 0.55;  ///< pale room floors
@@ -118,6 +151,20 @@ struct DetectorConfig {
 
 struct ClassBand;  // doors.cpp: a class of pixels as bands on the HSV channels
 
+/// What the closed-door test knows of the scene: where the camera is, how big doors are (from the
+/// office and robot files, door_geometry(); never from code). A camera_height of 0 means unknown:
+/// closed doors are then judged by their fill alone.
+struct DoorGeometry {
+  double camera_height = 0;     ///< m above the floor
+  double camera_pitch = 0;      ///< rad, positive looks up
+  double frame_height_min = 0;  ///< m: the lowest and highest door frames of the office
+  double frame_height_max = 0;
+  double door_width_max = 0;    ///< m: the widest clear opening; 0 = unknown (no width test)
+};
+
+/// The geometry of the office's doors (their frames' bounds, their openings) and of the robot's camera.
+[[nodiscard]] DoorGeometry door_geometry(const world::OfficeModel& office, const robot::RobotModel& robot);
+
 /// Finds doors by colour. Const after construction: one detector serves many frames and threads.
 ///
 /// Each pixel's classes (a room's door band, black, the corridor's grey, a room's floor band) come
@@ -130,7 +177,10 @@ struct ClassBand;  // doors.cpp: a class of pixels as bands on the HSV channels
 /// for classes with enough pixels. Scratch buffers are per thread: nothing is allocated per frame.
 class DoorDetector {
  public:
-  DoorDetector(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics, DetectorConfig config = {});
+  DoorDetector(const world::OfficeModel& office, const robot::CameraIntrinsics& intrinsics, DetectorConfig config = {},
+               DoorGeometry geometry = {});
+  /// With the robot's camera and door_geometry(office, robot): the full closed-door test.
+  DoorDetector(const world::OfficeModel& office, const robot::RobotModel& robot, DetectorConfig config = {});
   [[nodiscard]] Findings detect(const Image& frame) const;
   /// Works out the classes of every colour now (all 256 slabs of the colour planes) rather than
   /// as frames show them: for benchmarks, which then time frames alone.
@@ -143,6 +193,7 @@ class DoorDetector {
   /// what perception sees (and for its tests). Throws std::invalid_argument for an unknown room.
   [[nodiscard]] std::vector<std::uint8_t> mask(const Image& frame, PixelClass what, int room = 0) const;
   [[nodiscard]] const DetectorConfig& config() const { return config_; }
+  [[nodiscard]] const DoorGeometry& geometry() const { return geometry_; }
   /// Hue of each room's colour, degrees, in room order.
   [[nodiscard]] const std::vector<double>& room_hues() const { return hues_; }
   /// The class bits of every colour (index r << 16 | g << 8 | b), one plane per table: the frame
@@ -172,6 +223,8 @@ class DoorDetector {
   std::vector<ClassTable> floor_tables_;  ///< classes: the corridor's grey, then each room's floor band
   double focal_px_per_width_ = 0;  ///< focal length / image width
   DetectorConfig config_;
+  DoorGeometry geometry_;
+  std::vector<std::uint8_t> door_bits_;  ///< per frame table: the bits of its door classes (under the frame's floor)
 };
 
 /// Hue in degrees [0, 360), saturation and value in [0, 1] of a linear RGB colour.
