@@ -17,7 +17,7 @@ detector:
   # the widest gap of the frame's grey-value histogram, up to black_value and black_relative x the
   # reference (black renders near 0 under any light; what is lit, a floor in shade included, lies above a gap).
   black_value: 0.25
-  black_relative: 0.5
+  black_relative: 0.45
   black_saturation: 0.35
   # A closed door: a black region whose columns cross the horizon (it stands on the floor and
   # reaches above the camera) by closed_horizon_margin pixels each way; its top edge at a door

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <atomic>
 #include <list>
 #include <mutex>
@@ -415,7 +413,6 @@ FrameLevels frame_levels(const cv::Mat& rgb, const DetectorConfig& c) {
     b = e;
   }
   l.black_ceiling = best_length < 0 ? cap : best_start - 1;
-  if (std::getenv("OB_DOOR_DEBUG") != nullptr) std::fprintf(stderr, "levels ref %.0f door %.1f black %.1f cap %d gap %d+%d\n", l.reference, l.door_floor, l.black_ceiling, cap, best_start, best_length);
   return l;
 }
 
@@ -534,7 +531,7 @@ std::vector<ClosedDoorSighting> closed_doors(Scratch& s, int bit, int min_area, 
           const double t = std::tan(elevation(bottom));
           if (t >= 0) return std::nullopt;
           r.distance = r.nearest = -hc / t;
-          if (row_of(z_lo, r.distance) > tol) return std::nullopt;
+          if (row_of(z_hi, r.distance) > tol) return std::nullopt;
         }
         if (g.door_width_max > 0 && r.nearest > 0 && !cut_side &&
             width > c.closed_width_slack * c.closed_frame_width * g.door_width_max * f / r.nearest + c.closed_row_tolerance)
@@ -542,8 +539,6 @@ std::vector<ClosedDoorSighting> closed_doors(Scratch& s, int bit, int min_area, 
         return r;
       };
       double distance = 0;
-      static const bool dbg = std::getenv("OB_DOOR_DEBUG") != nullptr;
-      if (dbg) std::fprintf(stderr, "cand x[%d,%d) y[%d,%d) sides %d cutb %d hor %.1f\n", bx0, bx1, top, bottom, sides, cut_bottom, horizon);
       int r1 = bottom;  // the rows read for fill and bearing: [top, r1)
       if (geometry) {
         // The run's own top first; joined beside it to a sky, the sky's lower edge.
@@ -552,7 +547,6 @@ std::vector<ClosedDoorSighting> closed_doors(Scratch& s, int bit, int min_area, 
           top = std::max(top, static_cast<int>(std::lround(beside / sides)));
           r = fit(top, false);
         }
-        if (dbg) std::fprintf(stderr, "  fit %d top %d\n", r.has_value(), top);
         if (!r) continue;
         distance = r->distance;
         r1 = std::clamp(static_cast<int>(std::floor(horizon)), top + 1, bottom);
@@ -572,7 +566,6 @@ std::vector<ClosedDoorSighting> closed_doors(Scratch& s, int bit, int min_area, 
         }
       }
       const double cells = static_cast<double>(width) * (r1 - top);
-      if (dbg) std::fprintf(stderr, "  fill %.2f\n", count / cells);
       if (count == 0 || count < c.closed_fill * cells) continue;
       const double cx = static_cast<double>(column_sum) / static_cast<double>(count);
       ClosedDoorSighting d;

@@ -101,7 +101,7 @@ struct DetectorConfig {
   /// of the frame's grey-value histogram up to black_value and black_relative x the reference
   /// brightness (black renders near 0 under any light; what is lit lies above a gap).
   double black_value = 0.25;
-  double black_relative = 0.5;
+  double black_relative = 0.45;
   double black_saturation = 0.35;
   /// The closed-door test (with DoorGeometry): a dark region crossing the horizon by at least
   /// closed_horizon_margin pixels each way; its top edge at a height of the office's door frames
