@@ -658,6 +658,11 @@ void run_bench(const BenchArgs& a) {
   add({"perception", "DoorDetector::detect, 160x120 corridor frame", detect_us, "us",
        "bare OpenCV: HSV + look-up table + histogram", bare_cv_table, ""});
   add({"perception", "bare OpenCV: HSV + 5 inRange + countNonZero", bare_cv_plain, "us", "", 0, "(the plain way)"});
+  // With the scene's geometry (camera mount, door frames: the full closed-door test, issue 18).
+  const perception::DoorDetector placed(loaded.office, loaded.model, loaded.perception_config.detector);
+  const double placed_us = median_us([&] { (void)placed.detect(frame); }, batches, 200);
+  add({"perception", "DoorDetector::detect with the scene's geometry, 160x120 corridor frame", placed_us, "us",
+       "DoorDetector::detect without it (above)", detect_us, ""});
 
   // The control step, phase by phase, over a whole delivery (2 -> 1, seed 1, camera every step).
   const EpisodeFigures ep = run_episode(loaded, 160, 1, a.quick ? 2000 : 12000);

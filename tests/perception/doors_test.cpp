@@ -14,6 +14,7 @@
 #include "officebot/core/rng.hpp"
 #include "officebot/render/camera.hpp"
 #include "officebot/render/camera_effects.hpp"
+#include "officebot/render/lighting.hpp"
 #include "officebot/robot/robot.hpp"
 #include "officebot/world/generate.hpp"
 #include "officebot/world/world.hpp"
@@ -312,6 +313,11 @@ Image all_colours() {
   return img;
 }
 
+// The frame of all 2^24 colours has its brightness reference (the 90th percentile of V = max(R, G, B))
+// at 247 levels ((248 / 256)^3 = 0.909 is the first cumulative share at or above 0.9), so its door
+// floor is max(door_value, door_value_relative x 247) = 29.64 levels: V >= 30.
+constexpr double kAllColoursDoorFloor = 30.0 / 255.0;
+
 TEST(Doors, EveryColourIsClassifiedExactlyAsInRangeSaysForEachClass) {
   const DoorDetector& d = rig().detector;
   const DetectorConfig& c = d.config();
@@ -329,18 +335,21 @@ TEST(Doors, EveryColourIsClassifiedExactlyAsInRangeSaysForEachClass) {
   for (std::size_t k = 0; k < rooms.size(); ++k) {
     SCOPED_TRACE("room " + std::to_string(rooms[k].id));
     const double hue = d.room_hues()[k];
-    const cv::Mat door = reference_band(hsv, hue, c.hue_tolerance, c.door_saturation, 1.0, c.door_value, 1.0);
+    const cv::Mat door = reference_band(hsv, hue, c.hue_tolerance, c.door_saturation, 1.0, kAllColoursDoorFloor, 1.0);
     const cv::Mat floor = reference_band(hsv, hue, c.hue_tolerance, c.floor_saturation_min, c.floor_saturation_max, 0.3, 1.0);
     EXPECT_EQ(differing(d.mask(img, DoorDetector::PixelClass::Door, rooms[k].id), door), 0);
     EXPECT_EQ(differing(d.mask(img, DoorDetector::PixelClass::RoomFloor, rooms[k].id), floor), 0);
     EXPECT_GT(cv::countNonZero(door), 10000);  // the bands are not empty
   }
   cv::Mat black, grey;
-  cv::inRange(hsv, cv::Scalar(0, 0, 0), cv::Scalar(180, 255, c.black_value * 255.0), black);
+  // Black: grey (S <= black_saturation) and no brighter than the frame's black; every grey value
+  // is in this frame, so no gap below the cap: min(black_value, black_relative x 247) = 63.75 levels.
+  EXPECT_NEAR(std::min(c.black_value * 255.0, c.black_relative * 247.0), 63.75, 1e-9);
+  cv::inRange(hsv, cv::Scalar(0, 0, 0), cv::Scalar(180, c.black_saturation * 255.0, 63), black);
   cv::inRange(hsv, cv::Scalar(0, 0, 0.15 * 255), cv::Scalar(180, c.grey_saturation * 255, c.grey_value_max * 255), grey);
   EXPECT_EQ(differing(d.mask(img, DoorDetector::PixelClass::Closed), black), 0);
   EXPECT_EQ(differing(d.mask(img, DoorDetector::PixelClass::CorridorFloor), grey), 0);
-  EXPECT_EQ(cv::countNonZero(black), 21 * 21 * 21);  // V = max(R, G, B) <= 0.08 x 255 = 20.4
+  EXPECT_GT(cv::countNonZero(black), 64 * 64);  // at least the 64 grey levels' own colours and their near greys
   EXPECT_THROW((void)d.mask(img, DoorDetector::PixelClass::Door, 9), std::invalid_argument);
 }
 
@@ -370,7 +379,7 @@ TEST(Doors, AnOfficeOfNineRoomsIsClassifiedOverTwoTables) {
   cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
   std::vector<std::uint8_t> mask = d.mask(img, DoorDetector::PixelClass::Door, 9);
   const cv::Mat got(img.height, img.width, CV_8UC1, mask.data());
-  const cv::Mat want = reference_band(hsv, d.room_hues()[8], c.hue_tolerance, c.door_saturation, 1.0, c.door_value, 1.0);
+  const cv::Mat want = reference_band(hsv, d.room_hues()[8], c.hue_tolerance, c.door_saturation, 1.0, kAllColoursDoorFloor, 1.0);
   cv::Mat diff;
   cv::compare(got, want, diff, cv::CMP_NE);
   EXPECT_EQ(cv::countNonZero(diff), 0);
@@ -403,6 +412,94 @@ TEST(Doors, AnOfficeOfNineRoomsIsClassifiedOverTwoTables) {
   const double focal = 0.5 / std::tan(0.5 * rig().khepera.camera.horizontal_fov);
   EXPECT_NEAR(f.doors[0].bearing, std::atan2(0.5 - 110.0 / 160.0, focal), 1e-9);
   EXPECT_EQ(f.floor_room, 0);  // grey 110: the corridor
+}
+
+// Issue 18: closed doors under other light, by what they are (a dark region standing on the floor
+// line, of a door frame's height for its distance), with the scene's geometry from the office and
+// robot files.
+struct LitRig {
+  world::OfficeModel office = world::load_office(test::asset("office/office.yaml"));
+  robot::RobotModel khepera = robot::load_robot(test::asset("robots/khepera2.yaml"));
+  world::World world{office};
+  DoorDetector detector{office, khepera};
+
+  Image frame(const std::string& preset, const std::string& background, double x, double y, double theta) {
+    render::OsmesaCamera camera(office, render::choose_lighting(office, preset, background));
+    const Eigen::Isometry3d base = Eigen::Translation3d(x, y, 0.0) * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ());
+    return camera.capture(world.scene(), base * khepera.camera_mount, khepera.camera);
+  }
+};
+
+// The scene's geometry comes from the files: the camera 45 mm up, pitched 5 degrees down
+// (khepera2.yaml), the door frames 0.10 m high and 0.14 m wide openings (office.yaml's mesh).
+TEST(Doors, TheClosedDoorTestTakesItsGeometryFromTheOfficeAndRobotFiles) {
+  const LitRig r;
+  const DoorGeometry& g = r.detector.geometry();
+  EXPECT_NEAR(g.camera_height, 0.045, 1e-9);
+  EXPECT_NEAR(g.camera_pitch, -5.0 * kPi / 180.0, 1e-9);
+  EXPECT_NEAR(g.frame_height_min, 0.10, 1e-6);
+  EXPECT_NEAR(g.frame_height_max, 0.10, 1e-6);
+  EXPECT_NEAR(g.door_width_max, 0.14, 1e-6);
+  EXPECT_EQ(DoorDetector(r.office, r.khepera.camera).geometry().camera_height, 0.0);  // without: unknown
+}
+
+// Two closed doors in one frame (pose 528 of `frames --poses random --count 1000 --seed 1`: doors 0
+// and 1 closed, at bearings 0.250 and -0.399 rad, 4,853 and 371 pixels) are both reported, largest
+// first, with their bearings, under today's light and under a headlight with a
+// black sky. Today's detector reported one black blob per frame: the second door was never seen.
+TEST(Doors, TwoClosedDoorsInOneFrameAreBothFound) {
+  LitRig r;
+  r.world.set_door_open(0, false);
+  r.world.set_door_open(1, false);
+  for (const auto& [preset, background] : {std::pair<std::string, std::string>{"default", ""}, {"headlight", "black"}}) {
+    SCOPED_TRACE(preset + " " + background);
+    const Findings f = r.detector.detect(r.frame(preset, background, 0.383806, 0.512304, 0.728738));
+    ASSERT_EQ(f.closed.size(), 2u);
+    // Door 0 is cut by the image's left edge: its visible part's centre lies 0.04 rad off the doorway's.
+    EXPECT_NEAR(f.closed[0].bearing, 0.250, 0.05);
+    EXPECT_NEAR(f.closed[1].bearing, -0.399, 0.03);
+    EXPECT_GT(f.closed[0].area, f.closed[1].area);
+  }
+}
+
+// A black background above the walls is no closed door: down the corridor with every door open,
+// under today's light and a headlight, nothing closed is reported though a third of the frame is
+// black (today's detector took the sky for a closed door in every such frame), and the open doors
+// in view are still seen.
+TEST(Doors, ABlackSkyIsNotAClosedDoor) {
+  LitRig r;
+  for (const std::string preset : {"default", "headlight"}) {
+    SCOPED_TRACE(preset);
+    const Image img = r.frame(preset, "black", 0.30, 0.60, 0.0);
+    int black = 0;
+    for (std::size_t i = 0; i < img.rgb.size(); i += 3) black += img.rgb[i] + img.rgb[i + 1] + img.rgb[i + 2] == 0 ? 1 : 0;
+    EXPECT_GT(black, 160 * 120 / 5);
+    const Findings f = r.detector.detect(img);
+    EXPECT_TRUE(f.closed.empty());
+    EXPECT_GE(f.doors.size(), 2u);
+  }
+}
+
+// Under a quarter of the light (dim) the open doors keep their colour's hue and saturation but fall
+// below today's fixed brightness floor (0.20): the floor is now the frame's own (0.12 of its 90th
+// percentile), so each door seen from the corridor, facing its wall, is found with the bearing it
+// has under today's light (within 0.01 rad). Today's detector found none of them.
+TEST(Doors, OpenDoorsAreFoundUnderADimLight) {
+  LitRig r;
+  int found = 0;
+  for (const auto& door : r.office.doors) {
+    const double heading = door.into_room.y() > 0 ? kPi / 2 : -kPi / 2;
+    const Eigen::Vector2d at = door.centre - 0.25 * door.into_room;
+    const Findings bright = r.detector.detect(r.frame("default", "", at.x(), at.y(), heading));
+    const Findings dim = r.detector.detect(r.frame("dim", "", at.x(), at.y(), heading));
+    const DoorSighting* a = bright.door(door.room);
+    const DoorSighting* b = dim.door(door.room);
+    ASSERT_NE(a, nullptr) << door.room;
+    ASSERT_NE(b, nullptr) << door.room;
+    EXPECT_NEAR(b->bearing, a->bearing, 0.01) << door.room;
+    ++found;
+  }
+  EXPECT_EQ(found, 4);
 }
 
 }  // namespace
