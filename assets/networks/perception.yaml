@@ -33,6 +33,7 @@ detector:
   closed_width_slack: 1.3
   closed_frame_width: 1.5
   closed_fill: 0.6
+  closed_merge_gap: 4       # columns: crossing columns apart by fewer than this are one door (a highlight between)
   min_area: 0.002           # smallest blob, fraction of the image (38 pixels)
   floor_strip: 0.15         # bottom fraction of the image read as "the floor ahead" (about 0.11 m ahead)
   floor_saturation_min: 0.12  # pale room floors lie in this saturation band

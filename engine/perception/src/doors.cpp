@@ -482,8 +482,16 @@ std::vector<ClosedDoorSighting> closed_doors(Scratch& s, int bit, int min_area, 
         ++x0;
         continue;
       }
+      // A run goes on over up to closed_merge_gap columns that do not cross (a highlight, a post's
+      // edge seen obliquely): one door is not two.
       int x1 = x0;
-      while (x1 < local.width && crosses(x1)) ++x1;
+      for (;;) {
+        while (x1 < local.width && crosses(x1)) ++x1;
+        int next = x1;
+        while (next < local.width && next - x1 < c.closed_merge_gap && !crosses(next)) ++next;
+        if (next >= local.width || next - x1 >= c.closed_merge_gap || !crosses(next)) break;
+        x1 = next;
+      }
       const int run0 = x0, run1 = x1;
       x0 = x1;
       // The run's box (image columns [bx0, bx1)).

@@ -46,7 +46,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     doc.expect_map(d, {"door_saturation", "door_value", "door_value_relative", "hue_tolerance", "brightness_percentile",
                        "black_value", "black_relative", "black_saturation", "closed_horizon_margin",
                        "closed_top_min", "closed_row_tolerance", "closed_row_slack", "closed_width_slack",
-                       "closed_frame_width", "closed_fill", "min_area", "floor_strip",
+                       "closed_frame_width", "closed_fill", "closed_merge_gap", "min_area", "floor_strip",
                        "floor_saturation_min", "floor_saturation_max", "grey_saturation", "grey_value_max",
                        "floor_majority", "floor_cell", "lamp_saturation", "lamp_value", "lamp_strip", "lamp_lit",
                        "person_hue", "person_hue_tolerance", "person_saturation_min", "person_saturation_max",
@@ -67,6 +67,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     k.closed_width_slack = doc.number_in_or(d, "closed_width_slack", 0, 100, k.closed_width_slack);
     k.closed_frame_width = doc.number_in_or(d, "closed_frame_width", 1, 10, k.closed_frame_width);
     k.closed_fill = doc.number_in_or(d, "closed_fill", 0, 1, k.closed_fill);
+    k.closed_merge_gap = static_cast<int>(doc.number_in_or(d, "closed_merge_gap", 1, 100, k.closed_merge_gap));
     k.min_area = doc.number_in_or(d, "min_area", 0, 1, k.min_area);
     k.floor_strip = doc.number_in_or(d, "floor_strip", 0.01, 1, k.floor_strip);
     k.floor_saturation_min = doc.number_in_or(d, "floor_saturation_min", 0, 1, k.floor_saturation_min);

@@ -117,6 +117,9 @@ struct DetectorConfig {
   double closed_width_slack = 1.3;
   double closed_frame_width = 1.5;
   double closed_fill = 0.6;
+  /// Columns of a region that cross the horizon, apart by fewer than this many that do not (a
+  /// highlight, a post's edge seen obliquely), are one door.
+  int closed_merge_gap = 4;
   double min_area = 0.002;         ///< smallest blob, as a fraction of the image
   double floor_strip = 0.15;       ///< bottom fraction of the image read as "the floor ahead"
   double floor_saturation_min = 0.12, floor_saturation_max = 0.55;  ///< pale room floors
