@@ -19,6 +19,7 @@ detector:
   black_value: 0.25
   black_relative: 0.45
   black_saturation: 0.35
+  black_any_value: 0.12     # ... or of any saturation up to this value (near black, a hue is camera noise)
   # A closed door: a black region whose columns cross the horizon (it stands on the floor and
   # reaches above the camera) by closed_horizon_margin pixels each way; its top edge at a door
   # frame's height (closed_top_min x the office's lowest frame to its highest, camera and frames

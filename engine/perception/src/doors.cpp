@@ -143,9 +143,9 @@ DoorDetector::DoorDetector(const world::OfficeModel& office, const robot::Camera
   const DetectorConfig& c = config_;
   std::vector<ClassBand> frame, floor;
   for (double hue : hues_) frame.push_back(hue_band(hue, c.hue_tolerance, c.door_saturation, 1.0, c.door_value, 1.0));
-  // Black: every grey here; the frame's own threshold (detect) keeps the dark ones.
+  // Black: every colour here; the frame's own thresholds (detect: dark, grey) keep the black ones.
   closed_class_ = frame.size();
-  frame.push_back(any_hue(0, c.black_saturation * 255.0, 0, 255));
+  frame.push_back(any_hue(0, 255, 0, 255));
   person_class_ = frame.size();
   frame.push_back(hue_band(c.person_hue, c.person_hue_tolerance, c.person_saturation_min, c.person_saturation_max,
                            c.person_value, 1.0));
@@ -279,10 +279,19 @@ Scratch& scratch() {
 // Classifies `rgb` by plane t (one class table's bits of every colour) into s.bits (bit c: class
 // c) and counts each class's pixels. With `fill`, the slabs of the red values it meets are filled
 // first where they are not yet.
+// Which pixels are grey enough for black: chroma (max - min of R, G, B) at most saturation x max,
+// or any chroma at most any_value (near black, a hue is noise).
+struct GreyTest {
+  int bit = 0;        ///< the closed class's bit in this table (0: none)
+  int any_value = 0;  ///< levels
+  int s256 = 0;       ///< black_saturation x 256
+  [[nodiscard]] bool grey(int mx, int mn) const { return mx <= any_value || (mx - mn) * 256 <= s256 * mx; }
+};
+
 // With `keep` (256 entries), a pixel keeps only the bits keep[its value] (value: the largest of R, G, B):
-// the frame's brightness thresholds.
+// the frame's brightness thresholds; and the closed class's bit only where it is grey.
 void classify(const cv::Mat& rgb, DoorDetector::ColourPlanes& planes, std::size_t t, bool fill, int classes,
-              Scratch& s, std::array<int, 8>& count, const std::uint8_t* keep = nullptr) {
+              Scratch& s, std::array<int, 8>& count, const std::uint8_t* keep = nullptr, GreyTest grey = {}) {
   s.bits.create(rgb.rows, rgb.cols, CV_8UC1);
   const std::uint8_t* bits_of = planes.plane(t);
   for (int y = 0; y < rgb.rows; ++y) {
@@ -296,7 +305,10 @@ void classify(const cv::Mat& rgb, DoorDetector::ColourPlanes& planes, std::size_
     } else {
       for (int x = 0; x < rgb.cols; ++x, p += 3) {
         if (fill && !planes.ready(p[0])) planes.fill(p[0]);
-        b[x] = bits_of[(std::size_t{p[0]} << 16) | (std::size_t{p[1]} << 8) | p[2]] & keep[std::max({p[0], p[1], p[2]})];
+        const int mx = std::max({p[0], p[1], p[2]});
+        std::uint8_t k = keep[mx];
+        if ((k & grey.bit) != 0 && !grey.grey(mx, std::min({p[0], p[1], p[2]}))) k = static_cast<std::uint8_t>(k & ~grey.bit);
+        b[x] = bits_of[(std::size_t{p[0]} << 16) | (std::size_t{p[1]} << 8) | p[2]] & k;
       }
     }
   }
@@ -371,16 +383,20 @@ struct FrameLevels {
   double reference = 0, door_floor = 0, black_ceiling = 0;
 };
 
+GreyTest grey_test(const DetectorConfig& c, int bit) {
+  return {bit, static_cast<int>(std::lround(c.black_any_value * 255.0)), static_cast<int>(std::lround(c.black_saturation * 256.0))};
+}
+
 FrameLevels frame_levels(const cv::Mat& rgb, const DetectorConfig& c) {
-  // The values of all pixels, and of the grey ones (saturation at most black_saturation).
+  // The values of all pixels, and of the grey ones (grey_test).
   std::array<int, 256> hist{}, grey{};
-  const int s256 = static_cast<int>(std::lround(c.black_saturation * 256));
+  const GreyTest test = grey_test(c, 0);
   for (int y = 0; y < rgb.rows; ++y) {
     const std::uint8_t* p = rgb.ptr<std::uint8_t>(y);
     for (int x = 0; x < rgb.cols; ++x, p += 3) {
       const int mx = std::max({p[0], p[1], p[2]}), mn = std::min({p[0], p[1], p[2]});
       ++hist[static_cast<std::size_t>(mx)];
-      if ((mx - mn) * 256 <= s256 * mx) ++grey[static_cast<std::size_t>(mx)];
+      if (test.grey(mx, mn)) ++grey[static_cast<std::size_t>(mx)];
     }
   }
   const int n = rgb.rows * rgb.cols;
@@ -622,7 +638,7 @@ Findings DoorDetector::detect(const Image& frame) const {
     const ClassTable& table = frame_tables_[t];
     const int closed_bit = closed_class_ / 8 == t ? 1 << (closed_class_ % 8) : 0;
     keep_bits(levels, door_bits_[t], closed_bit, keep);
-    classify(rgb, *planes_, t, t == 0, table.classes, s, count, keep.data());  // the first fills what the frame needs
+    classify(rgb, *planes_, t, t == 0, table.classes, s, count, keep.data(), grey_test(config_, closed_bit));  // the first fills what the frame needs
     for (int c = 0; c < table.classes; ++c) {
       const std::size_t k = t * 8 + static_cast<std::size_t>(c);
       if (count[static_cast<std::size_t>(c)] < min_area) continue;
@@ -724,7 +740,8 @@ std::vector<std::uint8_t> DoorDetector::mask(const Image& frame, PixelClass what
   std::array<int, 8> count{};
   std::array<std::uint8_t, 256> keep{};
   if (!floor) keep_bits(frame_levels(rgb, config_), door_bits_[k / 8], closed_class_ / 8 == k / 8 ? 1 << (closed_class_ % 8) : 0, keep);
-  classify(rgb, *planes_, t, true, table.classes, s, count, floor ? nullptr : keep.data());
+  classify(rgb, *planes_, t, true, table.classes, s, count, floor ? nullptr : keep.data(),
+           grey_test(config_, !floor && closed_class_ / 8 == k / 8 ? 1 << (closed_class_ % 8) : 0));
   std::vector<std::uint8_t> out(static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
   cv::Mat m(frame.height, frame.width, CV_8UC1, out.data());
   cv::bitwise_and(s.bits, cv::Scalar(1 << (k % 8)), s.mask);

@@ -44,7 +44,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
   c.source = doc.file();
   if (const YAML::Node d = root["detector"]) {
     doc.expect_map(d, {"door_saturation", "door_value", "door_value_relative", "hue_tolerance", "brightness_percentile",
-                       "black_value", "black_relative", "black_saturation", "closed_horizon_margin",
+                       "black_value", "black_relative", "black_saturation", "black_any_value", "closed_horizon_margin",
                        "closed_top_min", "closed_row_tolerance", "closed_row_slack", "closed_width_slack",
                        "closed_frame_width", "closed_fill", "closed_merge_gap", "min_area", "floor_strip",
                        "floor_saturation_min", "floor_saturation_max", "grey_saturation", "grey_value_max",
@@ -60,6 +60,7 @@ PerceptionConfig read_config(const YamlDoc& doc) {
     k.black_value = doc.number_in_or(d, "black_value", 0, 1, k.black_value);
     k.black_relative = doc.number_in_or(d, "black_relative", 0, 1, k.black_relative);
     k.black_saturation = doc.number_in_or(d, "black_saturation", 0, 1, k.black_saturation);
+    k.black_any_value = doc.number_in_or(d, "black_any_value", 0, 1, k.black_any_value);
     k.closed_horizon_margin = doc.number_in_or(d, "closed_horizon_margin", 0, 100, k.closed_horizon_margin);
     k.closed_top_min = doc.number_in_or(d, "closed_top_min", 0, 1, k.closed_top_min);
     k.closed_row_tolerance = doc.number_in_or(d, "closed_row_tolerance", 0, 100, k.closed_row_tolerance);

@@ -103,6 +103,7 @@ struct DetectorConfig {
   double black_value = 0.25;
   double black_relative = 0.45;
   double black_saturation = 0.35;
+  double black_any_value = 0.12;   ///< ... or of any saturation up to this value (near black, a hue is camera noise)
   /// The closed-door test (with DoorGeometry): a dark region crossing the horizon by at least
   /// closed_horizon_margin pixels each way; its top edge at a height of the office's door frames
   /// (between closed_top_min x the lowest frame and the highest, m, from the distance its bottom
