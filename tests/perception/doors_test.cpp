@@ -342,14 +342,23 @@ TEST(Doors, EveryColourIsClassifiedExactlyAsInRangeSaysForEachClass) {
     EXPECT_GT(cv::countNonZero(door), 10000);  // the bands are not empty
   }
   cv::Mat black, grey;
-  // Black: grey (S <= black_saturation) and no brighter than the frame's black; every grey value
-  // is in this frame, so no gap below the cap: min(black_value, black_relative x 247) = 63.75 levels.
+  // Black: no brighter than the frame's black and grey: chroma (max - min) at most black_saturation
+  // x max (0.35 x 256 = 90 in 256ths), or any chroma up to black_any_value (0.12 x 255 = 31 levels).
+  // Every grey value is in this frame, so no gap below the cap: min(black_value, black_relative x
+  // 247) = 63.75 levels.
   EXPECT_NEAR(std::min(c.black_value * 255.0, c.black_relative * 247.0), 63.75, 1e-9);
-  cv::inRange(hsv, cv::Scalar(0, 0, 0), cv::Scalar(180, c.black_saturation * 255.0, 63), black);
+  black = cv::Mat::zeros(img.height, img.width, CV_8UC1);
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const cv::Vec3b p = rgb.at<cv::Vec3b>(y, x);
+      const int mx = std::max({p[0], p[1], p[2]}), mn = std::min({p[0], p[1], p[2]});
+      if (mx <= 31 || (mx <= 63 && (mx - mn) * 256 <= 90 * mx)) black.at<std::uint8_t>(y, x) = 255;
+    }
+  }
   cv::inRange(hsv, cv::Scalar(0, 0, 0.15 * 255), cv::Scalar(180, c.grey_saturation * 255, c.grey_value_max * 255), grey);
   EXPECT_EQ(differing(d.mask(img, DoorDetector::PixelClass::Closed), black), 0);
   EXPECT_EQ(differing(d.mask(img, DoorDetector::PixelClass::CorridorFloor), grey), 0);
-  EXPECT_GT(cv::countNonZero(black), 64 * 64);  // at least the 64 grey levels' own colours and their near greys
+  EXPECT_GT(cv::countNonZero(black), 32 * 32 * 32);  // at least every colour up to 31 levels
   EXPECT_THROW((void)d.mask(img, DoorDetector::PixelClass::Door, 9), std::invalid_argument);
 }
 
