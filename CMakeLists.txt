@@ -80,6 +80,19 @@ foreach(dir render app)
   endif()
 endforeach()
 
+# The rule "engine never includes render" (docs/architecture.md), kept by the link graph: no
+# engine library links a render target, so a renderer cannot creep into engine/ unseen.
+foreach(area core world robot perception perception_eval behaviour planner sim lab trials)
+  if(TARGET officebot_${area})
+    get_target_property(links officebot_${area} LINK_LIBRARIES)
+    foreach(lib IN LISTS links)
+      if(lib MATCHES "^(officebot::|officebot_)render")
+        message(FATAL_ERROR "officebot_${area} links ${lib}: engine libraries never link render (docs/architecture.md)")
+      endif()
+    endforeach()
+  endif()
+endforeach()
+
 # cmake --install: libraries, headers, the binary, assets/ and experiments/, officebotConfig.cmake;
 # cpack: the .deb (docs/install.md).
 include(cmake/officebot-install.cmake)

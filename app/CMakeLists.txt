@@ -1,16 +1,12 @@
-# The `officebot` command line: wires the libraries together, nothing else. The parts the lab's
-# tests drive without the binary (episode setup, the sim-backed trial kinds, the trajectory
-# figure, the registry) are a static library the executable links.
-add_library(officebot_app_lib STATIC cli_common.cpp episode_setup.cpp episode_video.cpp episode_replay.cpp fault_params.cpp office_param.cpp trial_kinds.cpp trajectory_figure.cpp
-  lab_setup.cpp)
+# The `officebot` command line: argument parsing and the wiring of the libraries, nothing else.
+# The wiring the tests drive without the binary (the lab's registry with every kind and figure,
+# the assets folder) is a static library the executable links.
+add_library(officebot_app_lib STATIC cli_common.cpp lab_setup.cpp)
 add_library(officebot::app ALIAS officebot_app_lib)
 target_include_directories(officebot_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(officebot_app_lib SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-# OpenCV's videoio (FFmpeg) encodes --video (episode_video.cpp), imgcodecs --replay's frames (episode_replay.cpp);
-# drawing is imgproc.
-target_link_libraries(officebot_app_lib PUBLIC officebot::lab officebot::sim officebot::perception officebot::behaviour
-  officebot::render officebot::robot officebot::world CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE opencv_videoio opencv_imgcodecs opencv_imgproc opencv_core $<BUILD_INTERFACE:officebot_options>)
+target_link_libraries(officebot_app_lib PUBLIC officebot::render_trials officebot::trials officebot::lab officebot::sim
+  officebot::perception officebot::behaviour officebot::render officebot::robot officebot::world CLI11::CLI11
+  nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:officebot_options>)
 # Where the shipped assets are when no --office/--robot is given: OFFICEBOT_ASSETS, else
 # share/officebot/assets of the binary's own prefix, as a path relative to the binary's folder
 # ("../share/officebot"); no path of the build machine is compiled in (docs/install.md).

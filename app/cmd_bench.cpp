@@ -28,8 +28,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli_common.hpp"
-#include "episode_setup.hpp"
-#include "episode_video.hpp"
+#include "officebot/trials/episode_setup.hpp"
+#include "officebot/render/episode_video.hpp"
 #include "lab_setup.hpp"
 #include "officebot/behaviour/loader.hpp"
 #include "officebot/core/rng.hpp"
@@ -112,7 +112,7 @@ struct EpisodeFigures {
 
 // The delivery 2 -> 1 from the corridor (seed 1) with the camera at `width` every `every` steps,
 // for at most `max_steps` steps, profiled.
-EpisodeFigures run_episode(Loaded& l, int width, int every, long max_steps) {
+EpisodeFigures run_episode(trials::Loaded& l, int width, int every, long max_steps) {
   robot::RobotModel model = l.model;
   model.camera = sized(model.camera, width);
   world::World world(l.office);
@@ -154,7 +154,7 @@ struct FilmedFigures {
 // The delivery 2 -> 1 from the corridor (seed 1, camera every 4th step) for `steps` steps, filmed
 // every 4th step into `file` with the first codec not in `forbid`, or not filmed when `file` is
 // empty. Timed from before the video opens to after it is finished.
-FilmedFigures run_filmed(Loaded& l, long steps, const fs::path& file, const std::vector<std::string>& forbid) {
+FilmedFigures run_filmed(trials::Loaded& l, long steps, const fs::path& file, const std::vector<std::string>& forbid) {
   world::World world(l.office);
   robot::Robot robot(l.model, world, parse_pose("corridor", l.office));
   perception::Perceiver perceiver(l.modules.vocabulary(), l.model, l.perception_config);
@@ -169,10 +169,10 @@ FilmedFigures run_filmed(Loaded& l, long steps, const fs::path& file, const std:
   FilmedFigures f;
   const double cpu0 = process_cpu_seconds();
   const auto t0 = Clock::now();
-  std::optional<EpisodeVideo> video;
+  std::optional<render::EpisodeVideo> video;
   std::vector<sim::DeliveryObserver*> observers;
   if (!file.empty()) {
-    VideoOptions o;
+    render::VideoOptions o;
     o.every = 4;
     o.forbid = forbid;
     o.quiet = true;
@@ -403,7 +403,7 @@ double resident_mb() {
 // `episodes` deliveries of 300 steps in turn, as one lab worker runs its trials: one camera and
 // detector for all, a fresh world, robot, perceiver and module state each. The resident set
 // after 1, 10, 100, 1,000 ... episodes.
-std::vector<std::pair<int, double>> soak(Loaded& l, int episodes) {
+std::vector<std::pair<int, double>> soak(trials::Loaded& l, int episodes) {
   render::OsmesaCamera camera(l.office);
   const perception::DoorDetector detector(l.office, l.model.camera, l.perception_config.detector);
   std::vector<std::pair<int, double>> out;
@@ -457,7 +457,7 @@ void print_table(const std::vector<Row>& rows) {
 // shadows presets and the bare frame, each on OSMesa and on EGL, timed in interleaved rounds in
 // thread CPU time like the presets above; each EGL row's limit is its OSMesa twin of the same
 // rounds, so its ratio is EGL / OSMesa. Contexts of both backends take turns in this thread.
-void backend_rows(const Loaded& loaded, const world::World& world, bool quick, const std::function<void(Row)>& add) {
+void backend_rows(const trials::Loaded& loaded, const world::World& world, bool quick, const std::function<void(Row)>& add) {
   const std::string section = "GL backends (160x120 frame, draw + read-back; thread CPU time, interleaved rounds)";
   if (!render::gl_backend_built(render::GlBackend::OSMesa)) {
     add({section, "OSMesa backend", 0, "", "", 0, "not measured: this build has no OSMesa (OFFICEBOT_WITH_OSMESA=OFF)"});
@@ -542,7 +542,7 @@ void run_bench(const BenchArgs& a) {
 
   // Start-up: assets, then an OSMesa context and its first frame.
   auto t0 = Clock::now();
-  Loaded loaded(EpisodeFiles{a.office, a.robot, a.modules, a.perception, {}});
+  trials::Loaded loaded(trials::EpisodeFiles{a.office, a.robot, a.modules, a.perception, {}});
   const double load_ms = seconds_since(t0) * 1e3;
   t0 = Clock::now();
   auto camera = std::make_unique<render::OsmesaCamera>(loaded.office);

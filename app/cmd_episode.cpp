@@ -14,9 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "episode_replay.hpp"
-#include "episode_setup.hpp"
-#include "episode_video.hpp"
+#include "officebot/render/episode_replay.hpp"
+#include "officebot/trials/episode_setup.hpp"
+#include "officebot/render/episode_video.hpp"
 #include "officebot/behaviour/loader.hpp"
 #include "officebot/core/progress.hpp"
 #include "officebot/perception/doors.hpp"
@@ -50,7 +50,7 @@ struct EpisodeArgs {
   int video_every = 4;
   double video_fps = 30.0;
   bool replay = false;
-  int replay_every = ReplayOptions{}.every;
+  int replay_every = render::ReplayOptions{}.every;
   bool quiet = false;
   double progress_every = 10;
 };
@@ -73,21 +73,21 @@ class ProgressObserver final : public sim::DeliveryObserver {
 // --video: the path is checked with the other input (exit 2, nothing written).
 void check_video_arg(const EpisodeArgs& a) {
   if (a.video.empty()) return;
-  if (const std::string problem = video_path_problem(a.video); !problem.empty()) throw CLI::ValidationError("--video", problem);
+  if (const std::string problem = render::video_path_problem(a.video); !problem.empty()) throw CLI::ValidationError("--video", problem);
 }
 
 // Opens the video (before the output folder is touched: a writer that does not open is bad input).
-std::optional<EpisodeVideo> open_video(const EpisodeArgs& a, const world::World& world, const robot::RobotModel& model,
+std::optional<render::EpisodeVideo> open_video(const EpisodeArgs& a, const world::World& world, const robot::RobotModel& model,
                                        const std::string& title) try {
-  std::optional<EpisodeVideo> video;
+  std::optional<render::EpisodeVideo> video;
   if (a.video.empty()) return video;
-  VideoOptions o;
+  render::VideoOptions o;
   o.every = a.video_every;
   o.fps = a.video_fps;
   o.title = title;
   video.emplace(world, model, a.video, o);
   return video;
-} catch (const VideoError& e) {
+} catch (const render::VideoError& e) {
   throw CLI::ValidationError("--video", e.what());
 } catch (const std::invalid_argument& e) {  // a bad OFFICEBOT_VIDEO_FORBID
   throw CLI::ValidationError("--video", e.what());
@@ -95,7 +95,7 @@ std::optional<EpisodeVideo> open_video(const EpisodeArgs& a, const world::World&
 
 // summary.json's "video": the file, the codec it was written with (H.264 unless it fell back),
 // and the fallback's warning ("" none).
-nlohmann::ordered_json video_summary(const EpisodeArgs& a, const EpisodeVideo& v) {
+nlohmann::ordered_json video_summary(const EpisodeArgs& a, const render::EpisodeVideo& v) {
   return {{"file", a.video},
           {"codec", v.codec().fourcc},
           {"codec_description", v.codec().description},
@@ -105,10 +105,10 @@ nlohmann::ordered_json video_summary(const EpisodeArgs& a, const EpisodeVideo& v
 }
 
 // --replay: the recorder, at the episode's camera rate.
-std::optional<EpisodeReplay> open_replay(const EpisodeArgs& a, const world::World& world, const std::string& title) {
-  std::optional<EpisodeReplay> replay;
+std::optional<render::EpisodeReplay> open_replay(const EpisodeArgs& a, const world::World& world, const std::string& title) {
+  std::optional<render::EpisodeReplay> replay;
   if (!a.replay) return replay;
-  ReplayOptions o;
+  render::ReplayOptions o;
   o.every = a.replay_every;
   o.camera_every = a.camera_every;
   o.title = title;
@@ -117,7 +117,7 @@ std::optional<EpisodeReplay> open_replay(const EpisodeArgs& a, const world::Worl
 }
 
 // replay.html in the output folder; summary.json's "replay" block.
-nlohmann::ordered_json write_replay(EpisodeReplay& replay, const std::filesystem::path& out) {
+nlohmann::ordered_json write_replay(render::EpisodeReplay& replay, const std::filesystem::path& out) {
   const std::uintmax_t bytes = replay.write(out / "replay.html");
   return {{"file", "replay.html"}, {"every", replay.options().every}, {"records", replay.records()},
           {"frames", replay.frames()}, {"bytes", bytes}};
@@ -131,9 +131,9 @@ void print_replay(const std::filesystem::path& out, const nlohmann::ordered_json
 
 // What both forms of the command load and check before the output folder is touched
 // (episode_setup.hpp); a module set that does not fit is the --modules option's fault.
-Loaded load_checked(const EpisodeArgs& a) try {
-  return Loaded(EpisodeFiles{a.office, a.robot, a.modules, a.perception, std::nullopt});
-} catch (const SetupError& e) {
+trials::Loaded load_checked(const EpisodeArgs& a) try {
+  return trials::Loaded(trials::EpisodeFiles{a.office, a.robot, a.modules, a.perception, std::nullopt});
+} catch (const trials::SetupError& e) {
   throw CLI::ValidationError("--modules", e.what());
 }
 
@@ -159,7 +159,7 @@ nlohmann::ordered_json oracle_summary(const sim::DeliveryYardstick& y, const wor
 }
 
 void run_episode_command(const EpisodeArgs& a) {
-  Loaded loaded = load_checked(a);
+  trials::Loaded loaded = load_checked(a);
   auto& [office, model, modules, perception_config, perceiver, primitives] = loaded;
   const robot::Pose2 start = parse_pose(a.start, office);
   std::string rooms;  // the office's room ids, for the messages
@@ -188,7 +188,7 @@ void run_episode_command(const EpisodeArgs& a) {
   const world::Oracle oracle(office, sim::oracle_config(model, doors));
   const sim::DeliveryYardstick yardstick = sim::delivery_yardstick(
       oracle, office, {start.x, start.y}, a.from, a.to, sim::cruise_speed(modules, model), world.config().step);
-  std::optional<EpisodeVideo> video = open_video(a, world, model, "delivery " + task + ", seed " + std::to_string(a.seed));
+  std::optional<render::EpisodeVideo> video = open_video(a, world, model, "delivery " + task + ", seed " + std::to_string(a.seed));
   const std::filesystem::path out = a.out;
   prepare_out_dir(out);
   render::OsmesaCamera camera(office);
@@ -198,7 +198,7 @@ void run_episode_command(const EpisodeArgs& a) {
   sim::DeliveryCsvTrace trace(trace_text);
   std::vector<sim::DeliveryObserver*> observers{&trace};
   if (video) observers.push_back(&*video);
-  std::optional<EpisodeReplay> replay = open_replay(a, world, "delivery " + task + ", seed " + std::to_string(a.seed));
+  std::optional<render::EpisodeReplay> replay = open_replay(a, world, "delivery " + task + ", seed " + std::to_string(a.seed));
   if (replay) observers.push_back(&*replay);
   sim::DeliveryConfig config;
   config.max_steps = a.max_steps > 0 ? a.max_steps : sim::delivery_step_cap(office, model, world.config().step);
@@ -218,12 +218,12 @@ void run_episode_command(const EpisodeArgs& a) {
   std::vector<render::Trajectory> paths;
   render::Trajectory path{"delivery " + task + ", seed " + std::to_string(a.seed), result.path, {0.1f, 0.1f, 0.1f}, {}};
   for (int m : result.path_module) {
-    path.segment_colours.push_back(m < 0 ? world::Rgb{0.1f, 0.1f, 0.1f} : subgoal_colour(static_cast<std::size_t>(m)));
+    path.segment_colours.push_back(m < 0 ? world::Rgb{0.1f, 0.1f, 0.1f} : render::subgoal_colour(static_cast<std::size_t>(m)));
   }
   paths.push_back(path);
   for (std::size_t m = 0; m < result.modules.size(); ++m) {
     paths.push_back({result.modules[m].label + " (step " + std::to_string(result.modules[m].step) + ")", {},
-                     subgoal_colour(m), {}});
+                     render::subgoal_colour(m), {}});
   }
   const std::string title = office.name + ": delivery " + task + ", " + std::to_string(result.steps) + " steps, " +
                             (result.success ? "delivered" : "failed");
@@ -271,7 +271,7 @@ void run_episode_command(const EpisodeArgs& a) {
 // officebot episode --tasks FILE: every task of a task file in one episode, sequenced by the
 // deliberative planner (Eq. (3)-(5), feedback, scripted events).
 void run_tasks_command(const EpisodeArgs& a) {
-  Loaded loaded = load_checked(a);
+  trials::Loaded loaded = load_checked(a);
   auto& [office, model, modules, perception_config, perceiver, primitives] = loaded;
   const robot::Pose2 start = parse_pose(a.start, office);
   planner::PlannerSettings settings = planner::PlannerSettings::load(a.planner);
@@ -285,7 +285,7 @@ void run_tasks_command(const EpisodeArgs& a) {
   planner::Planner plan(settings, library, rooms);
   world::World world(office);
   robot::Robot robot(model, world, start);
-  std::optional<EpisodeVideo> video =
+  std::optional<render::EpisodeVideo> video =
       open_video(a, world, model, tasks.name + (settings.adjustment ? ", adjustment on" : ", adjustment off") + ", seed " +
                                       std::to_string(a.seed));
   const std::filesystem::path out = a.out;
@@ -297,7 +297,7 @@ void run_tasks_command(const EpisodeArgs& a) {
   sim::DeliveryCsvTrace trace(trace_text);
   std::vector<sim::DeliveryObserver*> observers{&trace};
   if (video) observers.push_back(&*video);
-  std::optional<EpisodeReplay> replay =
+  std::optional<render::EpisodeReplay> replay =
       open_replay(a, world, tasks.name + (settings.adjustment ? ", adjustment on" : ", adjustment off") + ", seed " +
                                 std::to_string(a.seed));
   if (replay) observers.push_back(&*replay);
@@ -322,7 +322,7 @@ void run_tasks_command(const EpisodeArgs& a) {
                               std::to_string(a.seed),
                           result.episode.path, {0.1f, 0.1f, 0.1f}, {}};
   for (int m : result.episode.path_module) {
-    path.segment_colours.push_back(m < 0 ? world::Rgb{0.1f, 0.1f, 0.1f} : subgoal_colour(static_cast<std::size_t>(m)));
+    path.segment_colours.push_back(m < 0 ? world::Rgb{0.1f, 0.1f, 0.1f} : render::subgoal_colour(static_cast<std::size_t>(m)));
   }
   const std::string title = office.name + ": " + tasks.name + ", " + std::to_string(result.episode.steps) + " steps, " +
                             result.episode.outcome;
@@ -405,7 +405,7 @@ void add_episode_command(CLI::App& app) {
   cmd->add_option("--modules", args->modules, "Module-set file (behaviour networks)")->check(CLI::ExistingFile)->default_str(asset_label("networks/paper.yaml"));
   cmd->add_option("--perception", args->perception, "Perception thresholds file")->check(CLI::ExistingFile)->default_str(asset_label("networks/perception.yaml"));
   std::string formats;
-  for (const auto& f : video_formats()) formats += (formats.empty() ? "" : ", ") + f.extension + ": " + f.description;
+  for (const auto& f : render::video_formats()) formats += (formats.empty() ? "" : ", ") + f.extension + ": " + f.description;
   auto* video = cmd->add_option("--video", args->video,
                   "Also write a video of the run: the camera frame (x3) beside the office from above with the path and the "
                   "robot, and the step, sub-goal, module, behaviour, arbitration reason and events under them. The "

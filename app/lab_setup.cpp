@@ -5,8 +5,10 @@
 
 #include <CLI/Version.hpp>
 
-#include "trajectory_figure.hpp"
-#include "trial_kinds.hpp"
+#include "cli_common.hpp"
+#include "officebot/render/trajectory_figure.hpp"
+#include "officebot/render/trial_media.hpp"
+#include "officebot/trials/kinds.hpp"
 
 namespace officebot::app {
 
@@ -14,9 +16,10 @@ void register_lab(lab::Registry& registry) {
   lab::register_builtin_kinds(registry);
   // The simulator-backed kinds and the figure drawn from their runs' paths; the kinds tell the
   // figure which office files they ran in.
-  auto offices = std::make_shared<OfficeCatalogue>();
-  register_trial_kinds(registry, offices);
-  registry.add_figure(make_trajectory_figure(offices));
+  // The shipped offices are where `officebot report` and `merge` find an office again.
+  auto offices = std::make_shared<trials::OfficeCatalogue>(assets_dir() / "office");
+  trials::register_trial_kinds(registry, offices, render::trial_media());
+  registry.add_figure(render::make_trajectory_figure(offices));
 }
 
 lab::AppInfo lab_app_info(const std::string& command) {

@@ -1,7 +1,7 @@
 # cmake --install: the engine's libraries and render (static), their public headers, the officebot
 # binary, the shipped assets and experiment files, and the officebot CMake package
 # (officebotConfig.cmake, officebotConfigVersion.cmake, officebotTargets.cmake) exporting them as
-# officebot::core, ::world, ... ::render and officebot::officebot. docs/install.md shows the tree.
+# officebot::core, ::world, ... ::trials, ::render, ::render_trials and officebot::officebot. docs/install.md shows the tree.
 include(CMakePackageConfigHelpers)
 
 set(OFFICEBOT_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/officebot" CACHE STRING
@@ -9,19 +9,23 @@ set(OFFICEBOT_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/officebot" CACHE S
 set(OFFICEBOT_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/officebot")
 
 # Area -> its folder of public headers (include/officebot/AREA/*.hpp).
-set(officebot_exported_areas core world robot perception perception_eval behaviour planner sim lab render)
+set(officebot_exported_areas core world robot perception perception_eval behaviour planner sim lab trials render render_trials)
 set(officebot_area_dir_perception_eval engine/perception/eval)
 set(officebot_area_dir_render render)
+# render_trials' headers are in render/include with render's (installed once, with render).
+set(officebot_area_dir_render_trials "")
 set(officebot_exported_targets "")
 foreach(area IN LISTS officebot_exported_areas)
   set_target_properties(officebot_${area} PROPERTIES EXPORT_NAME ${area})
   list(APPEND officebot_exported_targets officebot_${area})
   if(DEFINED officebot_area_dir_${area})
-    set(dir ${officebot_area_dir_${area}})
+    set(dir "${officebot_area_dir_${area}}")
   else()
     set(dir engine/${area})
   endif()
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT officebot)
+  if(NOT dir STREQUAL "")
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT officebot)
+  endif()
 endforeach()
 
 install(TARGETS ${officebot_exported_targets} officebot EXPORT officebotTargets

@@ -1,6 +1,6 @@
 # One library target per area (STYLE.md); the pure ones (behaviour, planner) link no Bullet,
 # OpenCV or GL.
-foreach(area core world robot perception behaviour planner sim lab)
+foreach(area core world robot perception behaviour planner sim lab trials)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

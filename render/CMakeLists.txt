@@ -19,7 +19,8 @@ add_library(officebot_render
   src/ground_truth.cpp
   src/camera_effects.cpp
   src/dataset.cpp
-  src/bare_frame.cpp)
+  src/bare_frame.cpp
+  src/noisy_camera.cpp)
 add_library(officebot::render ALIAS officebot_render)
 target_include_directories(officebot_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
@@ -33,8 +34,8 @@ else()
 endif()
 
 target_link_libraries(officebot_render
-  PUBLIC officebot::world ${officebot_render_robot} Eigen3::Eigen
-  PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:officebot_options>)
+  PUBLIC officebot::world ${officebot_render_robot} Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE ${OpenCV_LIBS} ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:officebot_options>)
 # gl_api.hpp includes <GL/glcorearb.h>: its folder is public (usually /usr/include, then a no-op).
 target_include_directories(officebot_render SYSTEM PUBLIC $<BUILD_INTERFACE:${OFFICEBOT_GLCOREARB_INCLUDE_DIR}>)
 target_include_directories(officebot_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
@@ -46,3 +47,13 @@ if(OFFICEBOT_WITH_OSMESA)
 else()
   target_compile_definitions(officebot_render PRIVATE OFFICEBOT_WITH_OSMESA=0)
 endif()
+
+# officebot::render_trials — what the lab's trial kinds take from the renderer
+# (trials::Media: an OsmesaCamera per worker, the noisy camera of the faults, the video and
+# replay observers) and the `trajectory` figure maker (the paper's Figs. 4 and 5). OpenCV's
+# videoio (FFmpeg) encodes the video, imgcodecs the replay's frames; drawing is imgproc.
+add_library(officebot_render_trials src/trial_media.cpp src/episode_video.cpp src/episode_replay.cpp src/trajectory_figure.cpp)
+add_library(officebot::render_trials ALIAS officebot_render_trials)
+target_link_libraries(officebot_render_trials PUBLIC officebot::render officebot::trials officebot::lab officebot::sim
+  PRIVATE opencv_videoio opencv_imgcodecs opencv_imgproc opencv_core $<BUILD_INTERFACE:officebot_options>)
+target_include_directories(officebot_render_trials SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

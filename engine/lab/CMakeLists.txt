@@ -19,10 +19,11 @@ add_library(officebot_lab
   src/provenance.cpp
   src/cluster.cpp
   src/runner.cpp
-  src/abstract_tasks.cpp)
+  src/abstract_tasks.cpp
+  src/run_path.cpp)
 add_library(officebot::lab ALIAS officebot_lab)
 target_include_directories(officebot_lab PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE src)
-target_link_libraries(officebot_lab PUBLIC officebot::core nlohmann_json::nlohmann_json
+target_link_libraries(officebot_lab PUBLIC officebot::core nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE officebot::planner PkgConfig::PLPLOT Threads::Threads $<BUILD_INTERFACE:officebot_options>)
 target_compile_definitions(officebot_lab PRIVATE OFFICEBOT_PLPLOT_VERSION="${PLPLOT_VERSION}"
   OFFICEBOT_YAMLCPP_VERSION="${yaml-cpp_VERSION}" OFFICEBOT_LAB_VERSION_STRING="${PROJECT_VERSION}")

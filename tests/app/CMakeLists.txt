@@ -27,7 +27,7 @@ officebot_add_test(officebot_lab_kinds_test
 target_include_directories(officebot_lab_kinds_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(officebot_lab_kinds_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
 add_dependencies(officebot_lab_kinds_test officebot)
-# --video (app/episode_video.*): real episodes filmed, read back with OpenCV's VideoCapture.
+# --video (render/src/episode_video.cpp): real episodes filmed, read back with OpenCV's VideoCapture.
 officebot_add_test(officebot_episode_video_test
   SOURCES episode_video_test.cpp
   LIBS officebot::app opencv_videoio opencv_core nlohmann_json::nlohmann_json)
@@ -35,7 +35,7 @@ target_include_directories(officebot_episode_video_test PRIVATE ${PROJECT_SOURCE
 target_include_directories(officebot_episode_video_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(officebot_episode_video_test PRIVATE OFFICEBOT_BIN="$<TARGET_FILE:officebot>")
 add_dependencies(officebot_episode_video_test officebot)
-# --replay (app/episode_replay.*): replay.html of real episodes, its JSON blob read back and checked
+# --replay (render/src/episode_replay.cpp): replay.html of real episodes, its JSON blob read back and checked
 # against the episode's own records; the command line, the lab's replay: true and the report's links.
 officebot_add_test(officebot_episode_replay_test
   SOURCES episode_replay_test.cpp

@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "episode_replay.hpp"
+#include "officebot/render/episode_replay.hpp"
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
-namespace officebot::app {
+namespace officebot::render {
 namespace {
 
 namespace fs = std::filesystem;
@@ -132,4 +132,4 @@ TEST_F(ReplayInChromium, PlayAdvancesTheSlider) {
 }
 
 }  // namespace
-}  // namespace officebot::app
+}  // namespace officebot::render

@@ -1,4 +1,4 @@
-// Tests app/episode_replay.*: replay.html of real episodes (Bullet, OSMesa, OpenCV) — its JSON
+// Tests render/src/episode_replay.cpp: replay.html of real episodes (Bullet, OSMesa, OpenCV) — its JSON
 // blob's records against what the episode's observers saw at those steps (counts, steps, poses,
 // propositions, activations, frames decoded against the robot's frames), that the page fetches
 // nothing, the command line's --replay / --replay-every and the lab's replay: true, the report's
@@ -13,8 +13,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "episode_replay.hpp"
-#include "episode_setup.hpp"
+#include "officebot/render/episode_replay.hpp"
+#include "officebot/trials/episode_setup.hpp"
 #include "lab_setup.hpp"
 #include "officebot/core/error.hpp"
 #include "officebot/lab/spec.hpp"
@@ -25,7 +25,7 @@
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
-namespace officebot::app {
+namespace officebot::render {
 namespace {
 
 namespace fs = std::filesystem;
@@ -117,7 +117,7 @@ struct Episode {
 
 // A delivery 2 -> 1 from the corridor, capped at `steps`, recorded every `every` steps.
 Episode run_episode(long steps, int every, int camera_every) {
-  Loaded l(EpisodeFiles{test::asset("office/office.yaml"), test::asset("robots/khepera2.yaml"),
+  trials::Loaded l(trials::EpisodeFiles{test::asset("office/office.yaml"), test::asset("robots/khepera2.yaml"),
                         test::asset("networks/paper.yaml"), test::asset("networks/perception.yaml"), std::nullopt});
   const auto* start = l.office.start("corridor");
   world::World world(l.office);
@@ -320,10 +320,10 @@ TEST(EpisodeReplayCli, BadReplayValuesExitTwoAndWriteNothing) {
 // --- the lab's kinds --------------------------------------------------------------------------
 
 fs::path experiment(const fs::path& dir, const std::string& kind, const std::string& params) {
-  return test_support::lab_experiment(dir, "replay", kind, params);
+  return app::test_support::lab_experiment(dir, "replay", kind, params);
 }
 
-using test_support::run_lab;
+using app::test_support::run_lab;
 
 TEST(EpisodeReplayLab, ReplayTrueWritesReplayHtmlForBothKindsAndTheReportLinksIt) {
   const auto dir = test::scratch("replay_lab");
@@ -334,7 +334,7 @@ TEST(EpisodeReplayLab, ReplayTrueWritesReplayHtmlForBothKindsAndTheReportLinksIt
                  10}},  // 90 / 9
   };
   for (const auto& [kind, spec] : kinds) {
-    const json results = run_lab(experiment(dir / kind, kind, spec.first), dir / kind / "out");
+    const json results = app::test_support::run_lab(experiment(dir / kind, kind, spec.first), dir / kind / "out");
     const json& t = results.at("trials").at(0);
     const json& artefacts = t.at("artefacts");
     EXPECT_NE(std::find(artefacts.begin(), artefacts.end(), "replay.html"), artefacts.end()) << kind << artefacts.dump();
@@ -351,7 +351,7 @@ TEST(EpisodeReplayLab, ReplayTrueWritesReplayHtmlForBothKindsAndTheReportLinksIt
     EXPECT_NE(md.find("[" + src + "](" + src + ")"), std::string::npos) << md;
   }
   // No replay asked: no replay artefact, no Replays section.
-  const json results = run_lab(experiment(dir / "none", "delivery", "  from: 2\n  to: 1\n  max_steps: 20\n"), dir / "none/out");
+  const json results = app::test_support::run_lab(experiment(dir / "none", "delivery", "  from: 2\n  to: 1\n  max_steps: 20\n"), dir / "none/out");
   EXPECT_EQ(results.at("trials").at(0).at("artefacts"), json::parse(R"(["path.json"])"));
   EXPECT_EQ(test::read_file(dir / "none/out/report.html").find("Replays"), std::string::npos);
 }
@@ -359,7 +359,7 @@ TEST(EpisodeReplayLab, ReplayTrueWritesReplayHtmlForBothKindsAndTheReportLinksIt
 TEST(EpisodeReplayLab, BadReplayParamsAreRefusedAtTheirLine) {
   const auto dir = test::scratch("replay_lab_bad");
   lab::Registry registry;
-  register_lab(registry);
+  app::register_lab(registry);
   // Line 9 is "params:", so the third parameter is on line 12.
   const std::vector<std::tuple<std::string, std::string, int, std::string>> cases{
       {"delivery", "  from: 2\n  to: 1\n  replay: \"yes\"\n", 12, "replay: expected true or false, got the string \"yes\""},
@@ -393,4 +393,4 @@ TEST(EpisodeReplayLab, BadReplayParamsAreRefusedAtTheirLine) {
 }
 
 }  // namespace
-}  // namespace officebot::app
+}  // namespace officebot::render

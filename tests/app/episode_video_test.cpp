@@ -1,4 +1,4 @@
-// Tests app/episode_video.*: the --video observer on real episodes (Bullet, OSMesa, OpenCV), its
+// Tests render/src/episode_video.cpp: the --video observer on real episodes (Bullet, OSMesa, OpenCV), its
 // file read back with cv::VideoCapture — frame count, size, the camera panel against the frames
 // the robot saw, text in the text strip, the robot's marker at its true pose — and the command
 // line and lab parameters that ask for it, including bad paths that must leave nothing behind.
@@ -11,8 +11,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "episode_setup.hpp"
-#include "episode_video.hpp"
+#include "officebot/trials/episode_setup.hpp"
+#include "officebot/render/episode_video.hpp"
 #include "lab_setup.hpp"
 #include "officebot/core/error.hpp"
 #include "officebot/lab/report.hpp"
@@ -24,7 +24,7 @@
 #include "support/paths.hpp"
 #include "support/process.hpp"
 
-namespace officebot::app {
+namespace officebot::render {
 namespace {
 
 namespace fs = std::filesystem;
@@ -97,7 +97,7 @@ class FramesSeen final : public sim::DeliveryObserver {
 // A delivery 2 -> 1 from the corridor, capped at 200 steps, filmed every 7th step.
 TEST(EpisodeVideo, EachFrameShowsTheCameraFrameOfItsStepTheTextAndTheRobotAtItsPose) {
   const auto dir = test::scratch("video_api");
-  Loaded l(EpisodeFiles{test::asset("office/office.yaml"), test::asset("robots/khepera2.yaml"),
+  trials::Loaded l(trials::EpisodeFiles{test::asset("office/office.yaml"), test::asset("robots/khepera2.yaml"),
                         test::asset("networks/paper.yaml"), test::asset("networks/perception.yaml"), std::nullopt});
   const auto* start = l.office.start("corridor");
   ASSERT_NE(start, nullptr);
@@ -377,10 +377,10 @@ TEST(EpisodeVideoCli, ABadVideoPathExitsTwoAndWritesNothing) {
 // --- the lab's kinds --------------------------------------------------------------------------
 
 fs::path experiment(const fs::path& dir, const std::string& kind, const std::string& params) {
-  return test_support::lab_experiment(dir, "video", kind, params);
+  return app::test_support::lab_experiment(dir, "video", kind, params);
 }
 
-using test_support::run_lab;
+using app::test_support::run_lab;
 
 TEST(EpisodeVideoLab, VideoTrueWritesVideoMp4AsAnArtefactOfBothKinds) {
   const auto dir = test::scratch("video_lab");
@@ -391,7 +391,7 @@ TEST(EpisodeVideoLab, VideoTrueWritesVideoMp4AsAnArtefactOfBothKinds) {
                  10}},  // 90 / 9
   };
   for (const auto& [kind, spec] : kinds) {
-    const json results = run_lab(experiment(dir / kind, kind, spec.first), dir / kind / "out");
+    const json results = app::test_support::run_lab(experiment(dir / kind, kind, spec.first), dir / kind / "out");
     const json& t = results.at("trials").at(0);
     EXPECT_EQ(t.at("artefacts"), json::parse(R"(["path.json", "video.mp4"])")) << kind;
     const fs::path run_dir = dir / kind / "out/runs" / t.at("run").get<std::string>();
@@ -437,7 +437,7 @@ TEST(EpisodeVideoLab, TheReportLinksAnMp4vVideoAndSaysBrowsersDoNotPlayIt) {
 TEST(EpisodeVideoLab, BadVideoParamsAreRefusedAtTheirLine) {
   const auto dir = test::scratch("video_lab_bad");
   lab::Registry registry;
-  register_lab(registry);
+  app::register_lab(registry);
   // Line 9 is "params:", so the third parameter is on line 12.
   const std::vector<std::tuple<std::string, int, std::string>> cases{
       {"  from: 2\n  to: 1\n  video: maybe\n", 12, "expected true or false for video, got 'maybe'"},
@@ -463,4 +463,4 @@ TEST(EpisodeVideoLab, BadVideoParamsAreRefusedAtTheirLine) {
 }
 
 }  // namespace
-}  // namespace officebot::app
+}  // namespace officebot::render

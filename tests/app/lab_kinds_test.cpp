@@ -1,4 +1,4 @@
-// Tests app/trial_kinds.cpp and app/trajectory_figure.cpp: the simulator-backed trial kinds run
+// Tests engine/trials/src/trial_kinds.cpp and render/src/trajectory_figure.cpp: the simulator-backed trial kinds run
 // through the lab's runner (real episodes: Bullet, OSMesa, OpenCV, the behaviour networks), their
 // metrics and artefacts, their independence of the job count, the trajectory figure, and the
 // refusal of bad parameters at their file:line:column.
@@ -24,8 +24,11 @@
 #include "support/paths.hpp"
 #include "support/process.hpp"
 #include "sim/delivery_support.hpp"
-#include "trajectory_figure.hpp"
-#include "fault_params.hpp"
+#include "officebot/lab/run_path.hpp"
+#include "officebot/render/noisy_camera.hpp"
+#include "officebot/render/trial_media.hpp"
+#include "officebot/render/trajectory_figure.hpp"
+#include "officebot/trials/fault_params.hpp"
 #include "officebot/sim/faults.hpp"
 
 namespace officebot::app {
@@ -116,7 +119,7 @@ TEST_F(DeliveryKind, ACappedDeliveryReportsTheCapTheModulesAndThePath) {
     EXPECT_EQ(t.at("artefacts"), json::parse(R"(["path.json"])"));
 
     // path.json: the start and one point per step, every step under sub-goal 0.
-    const RunPath path = RunPath::from_json(json::parse(read_file(dir() / "one/runs" / t.at("run").get<std::string>() / "path.json")));
+    const lab::RunPath path = lab::RunPath::from_json(json::parse(read_file(dir() / "one/runs" / t.at("run").get<std::string>() / "path.json")));
     ASSERT_EQ(path.points.size(), 601u);
     ASSERT_EQ(path.module.size(), 600u);
     EXPECT_EQ(std::count(path.module.begin(), path.module.end(), 0), 600);
@@ -246,7 +249,7 @@ TEST_F(DeliveryKind, RandomRoomsAndStartsAreDrawnFromTheTrialSeed) {
 
 TEST_F(DeliveryKind, TheTrajectoryFigureHasTheTopDownSizeAndThePathsColours) {
   const Image img = render::read_png(dir() / "one/figures/delivery-test-path.png");
-  const render::TopDownOptions options = trajectory_figure_options();
+  const render::TopDownOptions options = render::trajectory_figure_options();
   render::TopDownFigure reference(office(), options);
   const render::TopDownView& view = reference.view();
   EXPECT_EQ(img.width, view.width());
@@ -254,7 +257,7 @@ TEST_F(DeliveryKind, TheTrajectoryFigureHasTheTopDownSizeAndThePathsColours) {
   EXPECT_EQ(img.width, 2 * options.margin + 810 + options.legend_width);  // the office is 1.62 m wide at 500 px/m
   // Halfway along the path the line is go-to-room's colour (0.12, 0.47, 0.71) of the palette.
   const json& t = trial(results(), "corridor", 0);
-  const RunPath path = RunPath::from_json(json::parse(read_file(dir() / "one/runs" / t.at("run").get<std::string>() / "path.json")));
+  const lab::RunPath path = lab::RunPath::from_json(json::parse(read_file(dir() / "one/runs" / t.at("run").get<std::string>() / "path.json")));
   const Eigen::Vector2d px = view.to_pixel(path.points[300]);
   const std::uint8_t* c = img.at(static_cast<int>(px.x()), static_cast<int>(px.y()));
   EXPECT_NEAR(c[0], 31, 40);
@@ -366,6 +369,54 @@ TEST(DeliveryKindParams, BadParametersAreRefusedAtTheirLine) {
                  "variants:\n  - name: ok\n  - name: wrong\n    params: {to: 5}\n");
 }
 
+TEST(DeliveryKindParams, LightingAndBackgroundAreCheckedAtTheirLine) {
+  expect_refused("  from: 2\n  to: 1\n  lighting: sunset\n", 10,
+                 "lighting: unknown lighting preset 'sunset' (expected one of default, flat, lambert, headlight, shadows, specular, dim)");
+  expect_refused("  from: 2\n  to: 1\n  background: purple\n", 10,
+                 "background: background 'purple': expected black, white, default or R,G,B with channels in [0, 1]");
+  expect_refused("  from: 2\n  to: 1\n  lighting: 3\n", 10, "lighting");
+}
+
+// Mean of one channel-averaged row band [y0, y1) of a frame, in 8-bit levels.
+double band_mean(const Image& f, int y0, int y1) {
+  double sum = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < f.width; ++x) {
+      for (int c = 0; c < 3; ++c) sum += f.rgb[static_cast<std::size_t>((y * f.width + x) * 3 + c)];
+    }
+  }
+  return sum / (3.0 * f.width * (y1 - y0));
+}
+
+// The trial kinds' light (params lighting, background) reaches their camera: render's media makes
+// the camera under the preset asked for, and the office's own light when none is.
+TEST(TrialMedia, TheCameraSeesTheTrialsLight) {
+  const world::OfficeModel office = world::load_office(officebot::test::asset("office/office.yaml"));
+  const world::World world(office);
+  const auto media = render::trial_media();
+  const auto* start = office.start("corridor");
+  const Eigen::Isometry3d pose = Eigen::Translation3d(start->pose.x(), start->pose.y(), 0.03) *
+                                 Eigen::AngleAxisd(start->pose.z(), Eigen::Vector3d::UnitZ());
+  const auto frame = [&](const trials::CameraLight& light) {
+    return media->camera(office, light)->capture(world.scene(), pose, robot::CameraIntrinsics{});
+  };
+  const Image today = frame({}), named = frame({"default", ""}), dim = frame({"dim", ""}), black = frame({"", "black"});
+  ASSERT_EQ(today.rgb.size(), static_cast<std::size_t>(160 * 120 * 3));
+  EXPECT_EQ(today.rgb, named.rgb);  // the office names no preset: the default's bytes
+  // dim: a quarter of every light, so about a quarter of the floor's brightness (8-bit rounding
+  // aside; the background above the walls is no light and keeps its colour).
+  const double floor = band_mean(today, 100, 120), quarter = band_mean(dim, 100, 120);
+  EXPECT_GT(floor, 40.0);
+  EXPECT_NEAR(quarter / floor, 0.25, 0.03) << quarter << " of " << floor;
+  // background: black: the rows above the walls go black; the floor below the horizon keeps its light.
+  EXPECT_GT(band_mean(today, 0, 4), 40.0);
+  EXPECT_LT(band_mean(black, 0, 4), 1.0);
+  EXPECT_NEAR(band_mean(black, 100, 120), band_mean(today, 100, 120), 0.5);
+  EXPECT_THROW(media->check_light({"sunset", ""}), std::invalid_argument);
+  EXPECT_THROW(media->check_light({"", "2,0,0"}), std::invalid_argument);
+  EXPECT_NO_THROW(media->check_light({"headlight", "black"}));
+}
+
 TEST(DeliveryKindParams, ValidateExitsWithTwoAndFileLineColumn) {
   const auto dir = officebot::test::scratch("lab_kinds_cli");
   const fs::path file = bad_file(dir, "  from: 3\n  to: 3\n");
@@ -440,7 +491,7 @@ TEST(NoisyCamera, AddsSeededReadNoiseToEveryFrame) {
   } grey;
   render::CameraEffects e;
   e.gaussian_sigma = 8;
-  NoisyCamera a(grey, e, 5), b(grey, e, 5), c(grey, e, 6);
+  render::NoisyCamera a(grey, e, 5), b(grey, e, 5), c(grey, e, 6);
   const robot::CameraIntrinsics in{16, 16};
   const Image a0 = a.capture({}, Eigen::Isometry3d::Identity(), in), a1 = a.capture({}, Eigen::Isometry3d::Identity(), in);
   EXPECT_EQ(a0.rgb, b.capture({}, Eigen::Isometry3d::Identity(), in).rgb);
@@ -523,7 +574,7 @@ TEST(TasksKind, APlannerEpisodeReportsEachTaskAndItsPath) {
   const std::string csv = read_file(run_dir / "trace.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1501);
   EXPECT_NE(read_file(run_dir / "planner.log").find("activate"), std::string::npos);
-  const RunPath path = RunPath::from_json(json::parse(read_file(run_dir / "path.json")));
+  const lab::RunPath path = lab::RunPath::from_json(json::parse(read_file(run_dir / "path.json")));
   EXPECT_EQ(path.points.size(), 1501u);
   for (const char* f : {"tasks-test-timeline", "tasks-test-path"}) {
     EXPECT_GT(render::read_png(dir / "out/figures" / (std::string(f) + ".png")).width, 800) << f;

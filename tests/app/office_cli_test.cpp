@@ -1,5 +1,5 @@
 // Tests app/cmd_office.cpp and the `office: {corridor, rooms, seed}` trial parameter
-// (app/office_param.cpp): run as a user would, through the officebot binary.
+// (engine/trials/src/office_param.cpp): run as a user would, through the officebot binary.
 #include <gtest/gtest.h>
 
 #include <algorithm>

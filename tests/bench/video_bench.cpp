@@ -1,4 +1,4 @@
-// The cost of --video (app/episode_video.*): one video frame (compose: camera panel, top-down
+// The cost of --video (render/src/episode_video.cpp): one video frame (compose: camera panel, top-down
 // panel with path and robot, text; encode) for each codec, the same with the top-down background
 // rendered again (a door toggled every frame), and a step that writes no frame. (`officebot bench`,
 // [video], gives H.264 against mp4v as process CPU time over an episode.)
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "episode_video.hpp"
+#include "officebot/render/episode_video.hpp"
 #include "officebot/render/camera.hpp"
 #include "officebot/robot/robot.hpp"
 #include "officebot/world/world.hpp"
@@ -57,12 +57,12 @@ void BM_VideoFrame(benchmark::State& state) {
   const bool avi = state.range(0) == 1, toggle = state.range(1) == 1;
   world::World world(assets().office);
   const fs::path file = fs::temp_directory_path() / (avi ? "officebot-bench-video.avi" : "officebot-bench-video.mp4");
-  app::VideoOptions o;
+  render::VideoOptions o;
   o.every = 1;
   o.forbid = state.range(0) == 0 ? std::vector<std::string>{"avc1"} : std::vector<std::string>{};
   o.quiet = true;
   {
-    app::EpisodeVideo video(world, assets().model, file, o);
+    render::EpisodeVideo video(world, assets().model, file, o);
     sim::DeliveryRecord r;
     r.subgoal = "go-to-room 2";
     r.module = "navigate";
@@ -89,10 +89,10 @@ BENCHMARK(BM_VideoFrame)->ArgsProduct({{0, 1, 2}, {0, 1}})->ArgNames({"codec", "
 void BM_VideoStepWithoutFrame(benchmark::State& state) {
   world::World world(assets().office);
   const fs::path file = fs::temp_directory_path() / "officebot-bench-video-skip.mp4";
-  app::VideoOptions o;
+  render::VideoOptions o;
   o.every = 1 << 30;
   {
-    app::EpisodeVideo video(world, assets().model, file, o);
+    render::EpisodeVideo video(world, assets().model, file, o);
     sim::DeliveryRecord r;
     r.subgoal = "go-to-room 2";
     long step = 0;

@@ -11,3 +11,7 @@ find_package(officebot 0.1 REQUIRED)
 
 add_executable(deliver deliver.cpp)
 target_link_libraries(deliver PRIVATE officebot::sim officebot::render officebot::lab)
+
+# The lab's simulator-backed kinds from the installed engine, with media of the program's own.
+add_executable(trial trial.cpp)
+target_link_libraries(trial PRIVATE officebot::trials officebot::render_trials officebot::lab)

@@ -18,6 +18,8 @@ foreach(f
     ${CMAKE_INSTALL_BINDIR}/officebot
     ${CMAKE_INSTALL_LIBDIR}/libofficebot_core.a ${CMAKE_INSTALL_LIBDIR}/libofficebot_sim.a
     ${CMAKE_INSTALL_LIBDIR}/libofficebot_render.a ${CMAKE_INSTALL_LIBDIR}/libofficebot_lab.a
+    ${CMAKE_INSTALL_LIBDIR}/libofficebot_trials.a ${CMAKE_INSTALL_LIBDIR}/libofficebot_render_trials.a
+    ${CMAKE_INSTALL_INCLUDEDIR}/officebot/trials/kinds.hpp ${CMAKE_INSTALL_INCLUDEDIR}/officebot/render/trial_media.hpp
     ${CMAKE_INSTALL_INCLUDEDIR}/officebot/sim/delivery.hpp ${CMAKE_INSTALL_INCLUDEDIR}/officebot/render/camera.hpp
     ${CMAKE_INSTALL_LIBDIR}/cmake/officebot/officebotConfig.cmake
     ${CMAKE_INSTALL_LIBDIR}/cmake/officebot/officebotConfigVersion.cmake
@@ -31,8 +33,8 @@ foreach(f
 endforeach()
 file(GLOB libs "${STAGE}/${CMAKE_INSTALL_LIBDIR}/libofficebot_*.a")
 list(LENGTH libs n)
-if(NOT n EQUAL 10)
-  message(FATAL_ERROR "expected the 10 officebot libraries in ${CMAKE_INSTALL_LIBDIR}, found ${n}: ${libs}")
+if(NOT n EQUAL 12)
+  message(FATAL_ERROR "expected the 12 officebot libraries in ${CMAKE_INSTALL_LIBDIR}, found ${n}: ${libs}")
 endif()
 # The package names no folder of the build machine's source or build tree.
 file(GLOB cmake_files "${STAGE}/${CMAKE_INSTALL_LIBDIR}/cmake/officebot/*.cmake")
@@ -67,4 +69,13 @@ string(REGEX MATCH "path_length_m ([0-9.]+)" _ "${run_out}")
 set(path "${CMAKE_MATCH_1}")
 if(NOT rooms EQUAL 4 OR NOT steps EQUAL 300 OR NOT path GREATER 0.05)
   message(FATAL_ERROR "expected 4 rooms, 300 steps and more than 0.05 m driven; got ${rooms}, ${steps}, ${path}")
+endif()
+
+# The lab's `delivery` kind from the installed officebot::trials, with the program's own media
+# around render::trial_media(): two capped trials, one camera, a noisy camera per trial.
+run("downstream trial" ${CMAKE_COMMAND} -E env LP_NUM_THREADS=0
+  "${WORK}/trial" "${STAGE}/${CMAKE_INSTALL_DATADIR}/officebot/assets" "${WORK}/trial-run")
+message("${run_out}")
+if(NOT run_out MATCHES "trials 2 steps 300 cameras 1 noisy 2")
+  message(FATAL_ERROR "expected 2 trials of 150 steps, 1 camera and 2 noisy cameras; got: ${run_out}")
 endif()

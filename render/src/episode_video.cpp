@@ -1,4 +1,4 @@
-#include "episode_video.hpp"
+#include "officebot/render/episode_video.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -16,7 +16,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-namespace officebot::app {
+namespace officebot::render {
 
 namespace fs = std::filesystem;
 
@@ -439,4 +439,4 @@ const VideoCodec& EpisodeVideo::codec() const noexcept { return *impl_->codec; }
 const std::string& EpisodeVideo::fallback_warning() const noexcept { return impl_->fallback_warning; }
 int EpisodeVideo::background_renders() const noexcept { return impl_->background_renders; }
 
-}  // namespace officebot::app
+}  // namespace officebot::render

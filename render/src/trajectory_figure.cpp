@@ -1,25 +1,19 @@
 // The `trajectory` figure: runs drawn over render::TopDownFigure, as `officebot episode` draws its
 // trajectory.png (segments coloured by the sub-goal active then, a legend entry per sub-goal).
-#include "trajectory_figure.hpp"
-
-#include "fault_params.hpp"
-#include "officebot/sim/faults.hpp"
-
-#include <unistd.h>
+#include "officebot/render/trajectory_figure.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <random>
-#include <sstream>
 #include <stdexcept>
 
-#include "cli_common.hpp"
 #include "officebot/lab/files.hpp"
+#include "officebot/lab/run_path.hpp"
 #include "officebot/render/png.hpp"
-#include "office_param.hpp"
+#include "officebot/sim/faults.hpp"
+#include "officebot/trials/fault_params.hpp"
+#include "officebot/trials/office_param.hpp"
 #include "officebot/world/office.hpp"
 
-namespace officebot::app {
+namespace officebot::render {
 namespace {
 
 namespace fs = std::filesystem;
@@ -39,8 +33,6 @@ const world::Rgb kRunColours[] = {
 };
 constexpr world::Rgb kPathDark{0.1f, 0.1f, 0.1f};
 constexpr std::size_t kMaxRuns = 8;
-
-double rounded(double v) { return std::round(v * 1e6) / 1e6; }
 
 bool is_selector_word(const std::string& s) { return s == "min" || s == "median" || s == "max"; }
 
@@ -95,7 +87,7 @@ std::string run_label(const json& trial, const json& selector) {
 
 class TrajectoryFigure final : public lab::FigureMaker {
  public:
-  explicit TrajectoryFigure(std::shared_ptr<OfficeCatalogue> offices) : offices_(std::move(offices)) {}
+  explicit TrajectoryFigure(std::shared_ptr<trials::OfficeCatalogue> offices) : offices_(std::move(offices)) {}
 
   std::string_view type() const override { return "trajectory"; }
 
@@ -140,22 +132,22 @@ class TrajectoryFigure final : public lab::FigureMaker {
     }
     const std::string colour_by = o.value("colour_by", runs.size() == 1 ? "module" : "run");
 
-    std::vector<RunPath> paths;
+    std::vector<lab::RunPath> paths;
     for (const auto& [t, s] : runs) {
       const fs::path file = in.dir / "runs" / t->at("run").get<std::string>() / "path.json";
       if (!fs::is_regular_file(file)) {
         throw std::runtime_error("run " + t->at("run").get<std::string>() +
                                  " has no path.json (only the delivery and tasks kinds write one)");
       }
-      paths.push_back(RunPath::from_json(json::parse(lab::read_text(file))));
+      paths.push_back(lab::RunPath::from_json(json::parse(lab::read_text(file))));
     }
-    const RunPath& first = paths.front();
+    const lab::RunPath& first = paths.front();
     for (const auto& p : paths) {
       if (p.office_sha256 != first.office_sha256) throw std::runtime_error("the runs were made in different offices");
     }
     // A generated office is made again from the run's params (`officebot report` and `merge`
     // run where the process that ran the trials kept it is gone).
-    if (const auto spec = office_param(runs.front().first->value("params", json::object()))) (void)offices_->generated(*spec);
+    if (const auto spec = trials::office_param(runs.front().first->value("params", json::object()))) (void)offices_->generated(*spec);
     const auto office_file = offices_->find(first.office_sha256);
     if (!office_file) {
       throw std::runtime_error("the office '" + first.office + "' of these runs (SHA-256 " + first.office_sha256.substr(0, 12) +
@@ -173,7 +165,7 @@ class TrajectoryFigure final : public lab::FigureMaker {
       return kModuleColours[static_cast<std::size_t>(it - seen.begin()) % std::size(kModuleColours)];
     };
     for (std::size_t r = 0; r < paths.size(); ++r) {
-      const RunPath& p = paths[r];
+      const lab::RunPath& p = paths[r];
       render::Trajectory t;
       t.label = run_label(*runs[r].first, runs[r].second);
       t.points = p.points;
@@ -205,8 +197,8 @@ class TrajectoryFigure final : public lab::FigureMaker {
     world::SceneState scene;
     const json& params = runs.front().first->value("params", json::object());
     if (params.contains("faults") && params.at("faults").contains("blocked_corridor")) {
-      FaultContext context;
-      const sim::FaultConfig faults = fault_config(json{{"blocked_corridor", params.at("faults").at("blocked_corridor")}}, office, context);
+      trials::FaultContext context;
+      const sim::FaultConfig faults = trials::fault_config(json{{"blocked_corridor", params.at("faults").at("blocked_corridor")}}, office, context);
       if (faults.block) {
         const world::ObstacleSpec box = sim::box_spec(*faults.block, office);
         scene.obstacles.push_back({box.shape, box.pose, box.half_extents, box.colour});
@@ -217,116 +209,19 @@ class TrajectoryFigure final : public lab::FigureMaker {
   }
 
  private:
-  std::shared_ptr<OfficeCatalogue> offices_;
+  std::shared_ptr<trials::OfficeCatalogue> offices_;
 };
 
 }  // namespace
 
-json RunPath::to_json() const {
-  json pts = json::array();
-  for (const auto& p : points) pts.push_back({rounded(p.x()), rounded(p.y())});
-  json seq = json::array();
-  for (std::size_t i = 0; i < labels.size(); ++i) seq.push_back({{"step", i < starts.size() ? starts[i] : 0}, {"label", labels[i]}});
-  return {{"format", "officebot-path/1"},
-          {"office", {{"name", office}, {"sha256", office_sha256}}},
-          {"modules", seq},
-          {"module", module},
-          {"points", pts}};
-}
-
-RunPath RunPath::from_json(const json& j) {
-  try {
-    if (j.at("format") != "officebot-path/1") throw std::runtime_error("format is not officebot-path/1");
-    RunPath p;
-    p.office = j.at("office").at("name").get<std::string>();
-    p.office_sha256 = j.at("office").at("sha256").get<std::string>();
-    for (const auto& m : j.at("modules")) {
-      p.labels.push_back(m.at("label").get<std::string>());
-      p.starts.push_back(m.at("step").get<long>());
-    }
-    p.module = j.at("module").get<std::vector<int>>();
-    for (const auto& pt : j.at("points")) p.points.emplace_back(pt.at(0).get<double>(), pt.at(1).get<double>());
-    if (p.points.empty() || p.module.size() + 1 != p.points.size()) {
-      throw std::runtime_error("expected one more point than module entries (the start, then one per step)");
-    }
-    return p;
-  } catch (const json::exception& e) {
-    throw std::runtime_error(std::string("path.json: ") + e.what());
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string("path.json: ") + e.what());
-  }
-}
-
-std::string OfficeCatalogue::sha256(const fs::path& yaml) {
-  const fs::path key = fs::weakly_canonical(yaml);
-  {
-    std::lock_guard lock(mutex_);
-    if (auto it = sha_of_.find(key); it != sha_of_.end()) return it->second;
-  }
-  const std::string sha = lab::sha256_file(key);
-  std::lock_guard lock(mutex_);
-  sha_of_.emplace(key, sha);
-  return sha;
-}
-
-OfficeCatalogue::~OfficeCatalogue() {
-  std::error_code ec;
-  if (!generated_root_.empty()) fs::remove_all(generated_root_, ec);
-}
-
-fs::path OfficeCatalogue::generated(const world::OfficeSpec& spec) {
-  fs::path yaml;
-  {
-    std::lock_guard lock(generate_mutex_);
-    if (generated_root_.empty()) {
-      // One folder per catalogue (so per process): never a stale office of an older generator.
-      std::random_device device;
-      std::ostringstream name;
-      name << "officebot-offices-" << ::getpid() << "-" << std::hex << device();
-      generated_root_ = fs::temp_directory_path() / name.str();
-    }
-    yaml = world::cached_office(spec, generated_root_);
-  }
-  add(yaml);
-  return yaml;
-}
-
-std::string OfficeCatalogue::add(const fs::path& yaml) {
-  const std::string sha = sha256(yaml);
-  std::lock_guard lock(mutex_);
-  by_sha_.emplace(sha, fs::weakly_canonical(yaml));
-  return sha;
-}
-
-std::optional<fs::path> OfficeCatalogue::find(const std::string& sha) {
-  {
-    std::lock_guard lock(mutex_);
-    if (auto it = by_sha_.find(sha); it != by_sha_.end()) return it->second;
-  }
-  // The shipped offices, in name order (several YAML files may share a mesh; any one will do).
-  std::error_code ec;
-  const fs::path dir = assets_dir() / "office";
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) {
-    if (sha256(f) != sha) continue;
-    add(f);
-    return fs::weakly_canonical(f);
-  }
-  return std::nullopt;
-}
-
-render::TopDownOptions trajectory_figure_options() {
-  render::TopDownOptions o;
+TopDownOptions trajectory_figure_options() {
+  TopDownOptions o;
   o.legend_width = 420;
   return o;
 }
 
-std::unique_ptr<lab::FigureMaker> make_trajectory_figure(std::shared_ptr<OfficeCatalogue> offices) {
+std::unique_ptr<lab::FigureMaker> make_trajectory_figure(std::shared_ptr<trials::OfficeCatalogue> offices) {
   return std::make_unique<TrajectoryFigure>(std::move(offices));
 }
 
-}  // namespace officebot::app
+}  // namespace officebot::render

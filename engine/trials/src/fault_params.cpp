@@ -1,5 +1,5 @@
-// The `faults` parameter of the trial kinds: checks, reading, the noisy camera port.
-#include "fault_params.hpp"
+// The `faults` parameter of the trial kinds: its checks and its reading into sim::FaultConfig.
+#include "officebot/trials/fault_params.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "officebot/sim/delivery.hpp"
 #include "officebot/world/floor.hpp"
 
-namespace officebot::app {
+namespace officebot::trials {
 namespace {
 
 using nlohmann::json;
@@ -76,16 +76,8 @@ int room_of(const json& v, const FaultContext& rooms) {
 
 }  // namespace
 
-render::CameraEffects camera_noise(const json& value) {
-  if (value.is_number()) {
-    render::CameraEffects e;
-    e.gaussian_sigma = value.get<double>();
-    return e;
-  }
-  return render::parse_effects(value.get<std::string>());
-}
-
-void check_faults(const YamlDoc& doc, const YAML::Node& f, const world::OfficeModel& office, const FaultContext& rooms) {
+void check_faults(const YamlDoc& doc, const YAML::Node& f, const world::OfficeModel& office, const FaultContext& rooms,
+                  const Media& media) {
   if (!f.IsMap()) {
     doc.fail(f, "faults: expected a map of doors, blocked_corridor, people, object_removed, ir_noise, light_noise, "
                 "camera_noise, wheel_slip, light_fails");
@@ -188,7 +180,7 @@ void check_faults(const YamlDoc& doc, const YAML::Node& f, const world::OfficeMo
       if (*v < 0 || *v > kMaxCameraSigma) doc.fail(c, "camera_noise: expected a read-noise sigma in [0, 64] (8-bit levels) or an effects spec");
     } else {
       try {
-        (void)render::parse_effects(doc.as_string(c, "camera_noise"));
+        (void)media.camera_effects(json(doc.as_string(c, "camera_noise")));
       } catch (const std::invalid_argument& e) {
         doc.fail(c, std::string("camera_noise: ") + e.what());
       }
@@ -211,7 +203,7 @@ void check_faults(const YamlDoc& doc, const YAML::Node& f, const world::OfficeMo
   }
 }
 
-sim::FaultConfig fault_config(const json& f, const world::OfficeModel& office, const FaultContext& rooms) {
+sim::FaultConfig fault_config(const json& f, const world::OfficeModel& office, const FaultContext& rooms, const Media* media) {
   sim::FaultConfig c;
   if (f.contains("doors")) {
     const json& d = f.at("doors");
@@ -260,25 +252,8 @@ sim::FaultConfig fault_config(const json& f, const world::OfficeModel& office, c
   if (f.contains("ir_noise")) c.ir_noise = f.at("ir_noise").get<double>();
   if (f.contains("light_noise")) c.light_noise = f.at("light_noise").get<double>();
   if (f.contains("wheel_slip")) c.wheel_slip = f.at("wheel_slip").get<double>();
-  if (f.contains("camera_noise")) {
-    const render::CameraEffects e = camera_noise(f.at("camera_noise"));
-    if (!e.is_identity()) c.camera_noise = render::to_string(e);
-  }
+  if (media != nullptr && f.contains("camera_noise")) c.camera_noise = media->camera_effects(f.at("camera_noise"));
   return c;
 }
 
-Image NoisyCamera::capture(const world::SceneState& scene, const Eigen::Isometry3d& camera_to_world,
-                           const robot::CameraIntrinsics& intrinsics) {
-  Image out;
-  capture_into(scene, camera_to_world, intrinsics, out);
-  return out;
-}
-
-void NoisyCamera::capture_into(const world::SceneState& scene, const Eigen::Isometry3d& camera_to_world,
-                               const robot::CameraIntrinsics& intrinsics, Image& out) {
-  inner_.capture_into(scene, camera_to_world, intrinsics, out);
-  Rng noise = render::effects_stream(seed_, frames_++, "faults-camera");
-  render::apply_effects(effects_, out, noise);
-}
-
-}  // namespace officebot::app
+}  // namespace officebot::trials

@@ -1,8 +1,8 @@
-#include "episode_setup.hpp"
+#include "officebot/trials/episode_setup.hpp"
 
 #include "officebot/behaviour/loader.hpp"
 
-namespace officebot::app {
+namespace officebot::trials {
 
 Loaded::Loaded(const EpisodeFiles& files)
     : office(world::load_office(files.office)),
@@ -38,4 +38,4 @@ perception::Perceiver& Loaded::fresh_perceiver() {
   return perceiver.emplace(modules.vocabulary(), model, perception_config);
 }
 
-}  // namespace officebot::app
+}  // namespace officebot::trials

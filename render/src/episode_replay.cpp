@@ -1,4 +1,4 @@
-#include "episode_replay.hpp"
+#include "officebot/render/episode_replay.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -10,11 +10,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "episode_video.hpp"
+#include "officebot/render/episode_video.hpp"
 #include "officebot/lab/report.hpp"
 #include "officebot/render/top_down.hpp"
 
-namespace officebot::app {
+namespace officebot::render {
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
@@ -409,4 +409,4 @@ nlohmann::json replay_data(const std::string& html) {
   return data;
 }
 
-}  // namespace officebot::app
+}  // namespace officebot::render

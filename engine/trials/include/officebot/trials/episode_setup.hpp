@@ -16,7 +16,7 @@
 #include "officebot/sim/primitives.hpp"
 #include "officebot/world/office.hpp"
 
-namespace officebot::app {
+namespace officebot::trials {
 
 /// The files an episode is assembled from.
 struct EpisodeFiles {
@@ -54,4 +54,4 @@ struct Loaded {
   perception::Perceiver& fresh_perceiver();
 };
 
-}  // namespace officebot::app
+}  // namespace officebot::trials

@@ -11,7 +11,7 @@
 #include "officebot/core/yaml.hpp"
 #include "officebot/world/generate.hpp"
 
-namespace officebot::app {
+namespace officebot::trials {
 
 /// The spec of `params.office` when it is a map, checked at load: keys corridor (straight, L, T, U),
 /// rooms (an integer the shape holds) and seed (an integer >= 0, default 1); doc.fail at the bad
@@ -21,4 +21,4 @@ namespace officebot::app {
 /// The same from a trial's (validated) params; nullopt when there is no `office`.
 [[nodiscard]] std::optional<world::OfficeSpec> office_param(const nlohmann::json& params);
 
-}  // namespace officebot::app
+}  // namespace officebot::trials

@@ -19,7 +19,7 @@
 #include "officebot/sim/delivery.hpp"
 #include "officebot/world/world.hpp"
 
-namespace officebot::app {
+namespace officebot::render {
 
 /// The colour of the i-th sub-goal of an episode, as trajectory.png and the video draw it.
 [[nodiscard]] const world::Rgb& subgoal_colour(std::size_t index);
@@ -114,4 +114,4 @@ class EpisodeVideo final : public sim::DeliveryObserver {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace officebot::app
+}  // namespace officebot::render

@@ -1,9 +1,9 @@
-#include "office_param.hpp"
+#include "officebot/trials/office_param.hpp"
 
 #include <stdexcept>
 #include <string>
 
-namespace officebot::app {
+namespace officebot::trials {
 
 std::optional<world::OfficeSpec> office_param(const YamlDoc& doc, const YAML::Node& params) {
   if (!params.IsMap() || !params["office"]) return std::nullopt;
@@ -54,4 +54,4 @@ std::optional<world::OfficeSpec> office_param(const nlohmann::json& params) {
   return spec;
 }
 
-}  // namespace officebot::app
+}  // namespace officebot::trials

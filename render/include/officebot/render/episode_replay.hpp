@@ -17,7 +17,7 @@
 #include "officebot/sim/delivery.hpp"
 #include "officebot/world/world.hpp"
 
-namespace officebot::app {
+namespace officebot::render {
 
 /// The replay's format tag, in its JSON blob (docs/formats.md).
 inline constexpr const char* kReplayFormat = "officebot-replay/1";
@@ -64,4 +64,4 @@ class EpisodeReplay final : public sim::DeliveryObserver {
 /// id="replay-data">). Throws std::runtime_error when the page has none or it is not a replay.
 [[nodiscard]] nlohmann::json replay_data(const std::string& html);
 
-}  // namespace officebot::app
+}  // namespace officebot::render
