@@ -113,67 +113,121 @@ const json* representative(const FigureSpec& f, const std::vector<const json*>& 
   return ranked[(ranked.size() - 1) / 2].second;
 }
 
-void draw_figure(const FigureSpec& f, const FigureInput& input, const Registry& registry, const std::filesystem::path& png) {
+namespace {
+
+// `bars`: the mean of a metric per variant with its CI, beside the paper's (from a table).
+void bars_figure(const FigureSpec& f, const FigureInput& input, const std::filesystem::path& png) {
   const auto& trials = input.trials;
-  if (f.type == "bars") {
-    charts::Bars bars;
-    bars.title = f.title;
-    const std::string metric = f.options.at("metric").get<std::string>();
-    bars.ylabel = f.options.value("ylabel", metric + " (mean, 95 % CI)");
-    json paper;
-    if (f.options.contains("paper")) {
-      for (const auto& t : input.results.at("tables")) {
-        if (t.at("id") == f.options.at("paper")) {
-          for (const auto& row : t.at("rows")) {
-            paper[row.at("variant").get<std::string>()] =
-                row.at("paper").is_object() ? row.at("paper").value("mean", json()) : row.at("paper");
-          }
+  charts::Bars bars;
+  bars.title = f.title;
+  const std::string metric = f.options.at("metric").get<std::string>();
+  bars.ylabel = f.options.value("ylabel", metric + " (mean, 95 % CI)");
+  json paper;
+  if (f.options.contains("paper")) {
+    for (const auto& t : input.results.at("tables")) {
+      if (t.at("id") == f.options.at("paper")) {
+        for (const auto& row : t.at("rows")) {
+          paper[row.at("variant").get<std::string>()] =
+              row.at("paper").is_object() ? row.at("paper").value("mean", json()) : row.at("paper");
         }
       }
     }
-    for (const auto& v : variants_of(f)) {
-      const Summary s = summarize(metric_values(trials, v, metric).value);
-      bars.labels.push_back(v);
-      bars.mean.push_back(s.mean);
-      bars.low.push_back(s.ci_low);
-      bars.high.push_back(s.ci_high);
-      bars.paper.push_back(paper.contains(v) && paper.at(v).is_number() ? paper.at(v).get<double>() : NAN);
+  }
+  for (const auto& v : variants_of(f)) {
+    const Summary s = summarize(metric_values(trials, v, metric).value);
+    bars.labels.push_back(v);
+    bars.mean.push_back(s.mean);
+    bars.low.push_back(s.ci_low);
+    bars.high.push_back(s.ci_high);
+    bars.paper.push_back(paper.contains(v) && paper.at(v).is_number() ? paper.at(v).get<double>() : NAN);
+  }
+  bars.paper_label = "paper (Yoon & Cho 2012)";
+  charts::bar_chart(png, bars);
+}
+
+// `heatmap`: the mean of a metric over a 2-D sweep.
+void heatmap_figure(const FigureSpec& f, const FigureInput& input, const std::filesystem::path& png) {
+  const auto& trials = input.trials;
+  const std::string metric = f.options.at("metric").get<std::string>();
+  const std::string x = f.options.at("x").get<std::string>(), y = f.options.at("y").get<std::string>();
+  const auto selected = variants_of(f);
+  std::vector<std::string> xs, ys;
+  std::map<std::pair<std::string, std::string>, std::vector<double>> cells;
+  for (const auto& e : input.results.at("plan").at("experiments")) {
+    for (const auto& v : e.at("variants")) {
+      const std::string name = v.at("name").get<std::string>();
+      if (std::find(selected.begin(), selected.end(), name) == selected.end() || !v.at("sweep").contains(x) ||
+          !v.at("sweep").contains(y) || trials.empty() || trials.front()->at("experiment") != e.at("name")) {
+        continue;
+      }
+      const std::string xl = label_of(v.at("sweep").at(x)), yl = label_of(v.at("sweep").at(y));
+      if (std::find(xs.begin(), xs.end(), xl) == xs.end()) xs.push_back(xl);
+      if (std::find(ys.begin(), ys.end(), yl) == ys.end()) ys.push_back(yl);
+      auto values = metric_values(trials, name, metric).value;
+      auto& cell = cells[{xl, yl}];
+      cell.insert(cell.end(), values.begin(), values.end());
     }
-    bars.paper_label = "paper (Yoon & Cho 2012)";
-    charts::bar_chart(png, bars);
+  }
+  charts::Heatmap map{f.title, x, y, "mean " + metric, xs, ys, {}};
+  for (const auto& yl : ys) {
+    std::vector<double> row;
+    for (const auto& xl : xs) row.push_back(summarize(cells[{xl, yl}]).mean);
+    map.values.push_back(std::move(row));
+  }
+  charts::heatmap_chart(png, map);
+}
+
+// `trace`: columns of the trial's trace.csv against its x column, module changes as markers.
+void trace_figure(const FigureSpec& f, const FigureInput& input, const json* trial, const std::vector<charts::Segment>& segments,
+                  const std::filesystem::path& png) {
+  const auto csv = input.dir / "runs" / trial->at("run").get<std::string>() / "trace.csv";
+  std::istringstream in(read_text(csv));
+  std::string line;
+  std::getline(in, line);
+  const auto header = csv_fields(line);
+  const std::string xcol = f.options.value("x", "step");
+  auto column = [&](const std::string& name) -> std::size_t {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error(csv.filename().string() + " has no column '" + name + "'");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t xi = column(xcol);
+  std::vector<charts::Line> lines;
+  std::vector<std::size_t> idx;
+  for (const auto& c : f.options.at("columns")) {
+    idx.push_back(column(c.get<std::string>()));
+    lines.push_back({c.get<std::string>(), {}, {}});
+}
+while (std::getline(in, line)) {
+  const auto fields = csv_fields(line);
+  if (fields.size() != header.size()) continue;
+  const double xv = std::strtod(fields[xi].c_str(), nullptr);
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    char* end = nullptr;
+    const double v = std::strtod(fields[idx[k]].c_str(), &end);
+    if (end == fields[idx[k]].c_str()) continue;
+    lines[k].x.push_back(xv);
+    lines[k].y.push_back(v);
+  }
+}
+std::vector<charts::Event> markers;
+for (const auto& s : segments) markers.push_back({s.start, s.label});
+charts::line_chart(png, f.title + " - " + run_label(*trial), xcol, f.options.value("ylabel", ""), lines, markers);
+}
+
+}  // namespace
+
+void draw_figure(const FigureSpec& f, const FigureInput& input, const Registry& registry, const std::filesystem::path& png) {
+  const auto& trials = input.trials;
+  if (f.type == "bars") {
+    bars_figure(f, input, png);
   } else if (f.type == "histogram") {
     const std::string metric = f.options.at("metric").get<std::string>();
     std::vector<charts::Series> series;
     for (const auto& v : variants_of(f)) series.push_back({v, metric_values(trials, v, metric).value});
     charts::histogram_chart(png, f.title, f.options.value("xlabel", metric), series, f.options.value("bins", 10));
   } else if (f.type == "heatmap") {
-    const std::string metric = f.options.at("metric").get<std::string>();
-    const std::string x = f.options.at("x").get<std::string>(), y = f.options.at("y").get<std::string>();
-    const auto selected = variants_of(f);
-    std::vector<std::string> xs, ys;
-    std::map<std::pair<std::string, std::string>, std::vector<double>> cells;
-    for (const auto& e : input.results.at("plan").at("experiments")) {
-      for (const auto& v : e.at("variants")) {
-        const std::string name = v.at("name").get<std::string>();
-        if (std::find(selected.begin(), selected.end(), name) == selected.end() || !v.at("sweep").contains(x) ||
-            !v.at("sweep").contains(y) || trials.empty() || trials.front()->at("experiment") != e.at("name")) {
-          continue;
-        }
-        const std::string xl = label_of(v.at("sweep").at(x)), yl = label_of(v.at("sweep").at(y));
-        if (std::find(xs.begin(), xs.end(), xl) == xs.end()) xs.push_back(xl);
-        if (std::find(ys.begin(), ys.end(), yl) == ys.end()) ys.push_back(yl);
-        auto values = metric_values(trials, name, metric).value;
-        auto& cell = cells[{xl, yl}];
-        cell.insert(cell.end(), values.begin(), values.end());
-      }
-    }
-    charts::Heatmap map{f.title, x, y, "mean " + metric, xs, ys, {}};
-    for (const auto& yl : ys) {
-      std::vector<double> row;
-      for (const auto& xl : xs) row.push_back(summarize(cells[{xl, yl}]).mean);
-      map.values.push_back(std::move(row));
-    }
-    charts::heatmap_chart(png, map);
+    heatmap_figure(f, input, png);
   } else if (f.type == "timeline" || f.type == "trace") {
     const json* trial = representative(f, trials);
     if (trial == nullptr) throw std::runtime_error("no trial of variant '" + f.options.value("variant", "") + "' to show");
@@ -184,40 +238,7 @@ void draw_figure(const FigureSpec& f, const FigureInput& input, const Registry& 
                              timeline_events(*trial, f.options.value("events", json())));
       return;
     }
-    // trace: columns of the run's trace.csv against its x column, module changes as markers.
-    const auto csv = input.dir / "runs" / trial->at("run").get<std::string>() / "trace.csv";
-    std::istringstream in(read_text(csv));
-    std::string line;
-    std::getline(in, line);
-    const auto header = csv_fields(line);
-    const std::string xcol = f.options.value("x", "step");
-    auto column = [&](const std::string& name) -> std::size_t {
-      const auto it = std::find(header.begin(), header.end(), name);
-      if (it == header.end()) throw std::runtime_error(csv.filename().string() + " has no column '" + name + "'");
-      return static_cast<std::size_t>(it - header.begin());
-    };
-    const std::size_t xi = column(xcol);
-    std::vector<charts::Line> lines;
-    std::vector<std::size_t> idx;
-    for (const auto& c : f.options.at("columns")) {
-      idx.push_back(column(c.get<std::string>()));
-      lines.push_back({c.get<std::string>(), {}, {}});
-    }
-    while (std::getline(in, line)) {
-      const auto fields = csv_fields(line);
-      if (fields.size() != header.size()) continue;
-      const double xv = std::strtod(fields[xi].c_str(), nullptr);
-      for (std::size_t k = 0; k < idx.size(); ++k) {
-        char* end = nullptr;
-        const double v = std::strtod(fields[idx[k]].c_str(), &end);
-        if (end == fields[idx[k]].c_str()) continue;
-        lines[k].x.push_back(xv);
-        lines[k].y.push_back(v);
-      }
-    }
-    std::vector<charts::Event> markers;
-    for (const auto& s : segments) markers.push_back({s.start, s.label});
-    charts::line_chart(png, f.title + " - " + run_label(*trial), xcol, f.options.value("ylabel", ""), lines, markers);
+    trace_figure(f, input, trial, segments, png);
   } else if (const FigureMaker* maker = registry.figure(f.type)) {
     maker->make(input, png);
   } else {

@@ -39,102 +39,122 @@ std::string diff_text(const json& d, const json& pct) {
   return s;
 }
 
+// A `compare` table: the variants' means, then the reduction between the two.
+void compare_tables(const json& t, const std::string& metric, const std::string& conf, std::vector<TextTable>& out) {
+  TextTable a{t.at("title").get<std::string>(),
+              {"variant", "n", "mean " + metric, conf, "sd", "min", "max", "paper", "ours - paper"},
+              {},
+              "Mean over trials; " + conf + " of the mean by Student's t (n - 1 degrees of freedom)."};
+  for (const auto& r : t.at("rows")) {
+    a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>()), format_number(r.at("mean")),
+                      ci(r.at("ci_low"), r.at("ci_high")), format_number(r.at("sd")), format_number(r.at("min")),
+                      format_number(r.at("max")), r.at("paper").is_number() ? format_number(r.at("paper")) : "",
+                      diff_text(r.at("difference"), r.at("difference_percent"))});
+  }
+  out.push_back(std::move(a));
+  const json& red = t.at("reduction");
+  const std::string how = red.at("paired").get<bool>()
+                              ? "paired by seed (trial i of both variants shares its seed), n = " +
+                                    std::to_string(red.at("n_baseline").get<long>()) + " pairs"
+                              : "unpaired (Welch), n = " + std::to_string(red.at("n_baseline").get<long>()) + " and " +
+                                    std::to_string(red.at("n_treatment").get<long>());
+  TextTable b{"Reduction of " + metric + " from " + red.at("baseline").get<std::string>() + " to " +
+                  red.at("treatment").get<std::string>(),
+              {"quantity", "ours", conf, "paper", "ours - paper"},
+              {},
+              "Reduction = 1 - mean(treatment) / mean(baseline), its CI by the delta method; " + how + "."};
+  b.rows.push_back({"reduction (%)", format_number(red.at("percent")), ci(red.at("percent_low"), red.at("percent_high")),
+                    red.at("paper_percent").is_number() ? format_number(red.at("paper_percent")) : "",
+                    red.at("difference_points").is_number() ? format_number(red.at("difference_points")) + " points" : ""});
+  b.rows.push_back({"difference of means (" + metric + ")", format_number(red.at("difference")),
+                    ci(red.at("difference_low"), red.at("difference_high")), "", ""});
+  out.push_back(std::move(b));
+}
+
+// A `summary` table: min, mean, CI, median, 90th percentile, max and sd per variant.
+void summary_table(const json& t, const std::string& metric, const std::string& conf, std::vector<TextTable>& out) {
+  TextTable a{t.at("title").get<std::string>(),
+              {"variant", "n", "min", "mean", conf, "median", "90th pct", "max", "sd", "paper min / mean / max",
+               "ours - paper (min / mean / max)"},
+              {},
+              "min, mean, median, 90th percentile (linear interpolation) and max of " + metric + " over the trials; " +
+                  conf + " of the mean by Student's t."};
+  for (const auto& r : t.at("rows")) {
+    std::string paper, diff;
+    if (r.at("paper").is_object()) {
+      const json& p = r.at("paper");
+      paper = format_number(p.value("min", json())) + " / " + format_number(p.value("mean", json())) + " / " +
+              format_number(p.value("max", json()));
+      diff = format_number(r.at("difference_min")) + " / " + format_number(r.at("difference_mean")) + " / " +
+             format_number(r.at("difference_max"));
+    }
+    const int digits = t.value("decimals", 1);  // the table's `decimals`: ratios want 3
+    a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>()),
+                      format_number(r.at("min"), digits), format_number(r.at("mean"), digits),
+                      ci(r.at("ci_low"), r.at("ci_high"), digits), format_number(r.value("median", json()), digits),
+                      format_number(r.value("p90", json()), digits), format_number(r.at("max"), digits),
+                      format_number(r.at("sd"), digits), paper, diff});
+  }
+  out.push_back(std::move(a));
+}
+
+// A `spread` table: each set, pooled, then how a set's statistics move over the sets.
+void spread_tables(const json& t, const std::string& metric, const std::string& conf, std::vector<TextTable>& out) {
+  TextTable a{t.at("title").get<std::string>(),
+              {"variant", "seed", "n", "min", "mean", conf, "max", "sd"},
+              {},
+              "Each variant repeats the same trials under its own experiment seed (other rooms, starts and "
+              "noise); " + conf + " of the mean by Student's t within the set."};
+  for (const auto& r : t.at("rows")) {
+    a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("seed").get<std::uint64_t>()),
+                      std::to_string(r.at("n").get<long>()), format_number(r.at("min")), format_number(r.at("mean")),
+                      ci(r.at("ci_low"), r.at("ci_high")), format_number(r.at("max")), format_number(r.at("sd"))});
+  }
+  const json& p = t.at("pooled");
+  a.rows.push_back({"all, pooled", "", std::to_string(p.at("n").get<long>()), format_number(p.at("min")),
+                    format_number(p.at("mean")), ci(p.at("ci_low"), p.at("ci_high")), format_number(p.at("max")),
+                    format_number(p.at("sd"))});
+  out.push_back(std::move(a));
+  TextTable b{"Spread over the sets of " + metric,
+              {"statistic of a set", "sets", "mean over the sets", "sd", "lowest", "highest", "paper (one set)"},
+              {},
+              "How much a set's min, mean and max move when the same experiment is drawn again under another "
+              "seed; sd over the sets (n - 1)."};
+  for (const auto& r : t.at("across")) {
+    b.rows.push_back({r.at("statistic").get<std::string>(), std::to_string(r.at("sets").get<long>()),
+                      format_number(r.at("mean")), format_number(r.at("sd")), format_number(r.at("low")),
+                      format_number(r.at("high")), r.at("paper").is_number() ? format_number(r.at("paper")) : ""});
+  }
+  out.push_back(std::move(b));
+}
+
+// An `outcomes` table: the trials by value of the metric.
+void outcomes_table(const json& t, const std::string& metric, std::vector<TextTable>& out) {
+  TextTable a{t.at("title").get<std::string>(), {"variant", "n"}, {}, "Trials by value of " + metric + "."};
+  for (const auto& v : t.at("values")) a.header.push_back(v.get<std::string>());
+  a.header.push_back("paper");
+  for (const auto& r : t.at("rows")) {
+    std::vector<std::string> row{r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>())};
+    for (const auto& v : t.at("values")) row.push_back(std::to_string(r.at("counts").value(v.get<std::string>(), 0)));
+    row.push_back(r.at("paper").is_null() ? "" : r.at("paper").dump());
+    a.rows.push_back(std::move(row));
+  }
+  out.push_back(std::move(a));
+}
+
 std::vector<TextTable> text_tables(const json& t) {
   const std::string type = t.at("type").get<std::string>();
   const std::string metric = t.at("metric").get<std::string>();
   const std::string conf = format_number(100 * t.at("confidence").get<double>(), 0) + " % CI";
   std::vector<TextTable> out;
   if (type == "compare") {
-    TextTable a{t.at("title").get<std::string>(),
-                {"variant", "n", "mean " + metric, conf, "sd", "min", "max", "paper", "ours - paper"},
-                {},
-                "Mean over trials; " + conf + " of the mean by Student's t (n - 1 degrees of freedom)."};
-    for (const auto& r : t.at("rows")) {
-      a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>()), format_number(r.at("mean")),
-                        ci(r.at("ci_low"), r.at("ci_high")), format_number(r.at("sd")), format_number(r.at("min")),
-                        format_number(r.at("max")), r.at("paper").is_number() ? format_number(r.at("paper")) : "",
-                        diff_text(r.at("difference"), r.at("difference_percent"))});
-    }
-    out.push_back(std::move(a));
-    const json& red = t.at("reduction");
-    const std::string how = red.at("paired").get<bool>()
-                                ? "paired by seed (trial i of both variants shares its seed), n = " +
-                                      std::to_string(red.at("n_baseline").get<long>()) + " pairs"
-                                : "unpaired (Welch), n = " + std::to_string(red.at("n_baseline").get<long>()) + " and " +
-                                      std::to_string(red.at("n_treatment").get<long>());
-    TextTable b{"Reduction of " + metric + " from " + red.at("baseline").get<std::string>() + " to " +
-                    red.at("treatment").get<std::string>(),
-                {"quantity", "ours", conf, "paper", "ours - paper"},
-                {},
-                "Reduction = 1 - mean(treatment) / mean(baseline), its CI by the delta method; " + how + "."};
-    b.rows.push_back({"reduction (%)", format_number(red.at("percent")), ci(red.at("percent_low"), red.at("percent_high")),
-                      red.at("paper_percent").is_number() ? format_number(red.at("paper_percent")) : "",
-                      red.at("difference_points").is_number() ? format_number(red.at("difference_points")) + " points" : ""});
-    b.rows.push_back({"difference of means (" + metric + ")", format_number(red.at("difference")),
-                      ci(red.at("difference_low"), red.at("difference_high")), "", ""});
-    out.push_back(std::move(b));
+    compare_tables(t, metric, conf, out);
   } else if (type == "summary") {
-    TextTable a{t.at("title").get<std::string>(),
-                {"variant", "n", "min", "mean", conf, "median", "90th pct", "max", "sd", "paper min / mean / max",
-                 "ours - paper (min / mean / max)"},
-                {},
-                "min, mean, median, 90th percentile (linear interpolation) and max of " + metric + " over the trials; " +
-                    conf + " of the mean by Student's t."};
-    for (const auto& r : t.at("rows")) {
-      std::string paper, diff;
-      if (r.at("paper").is_object()) {
-        const json& p = r.at("paper");
-        paper = format_number(p.value("min", json())) + " / " + format_number(p.value("mean", json())) + " / " +
-                format_number(p.value("max", json()));
-        diff = format_number(r.at("difference_min")) + " / " + format_number(r.at("difference_mean")) + " / " +
-               format_number(r.at("difference_max"));
-      }
-      const int digits = t.value("decimals", 1);  // the table's `decimals`: ratios want 3
-      a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>()),
-                        format_number(r.at("min"), digits), format_number(r.at("mean"), digits),
-                        ci(r.at("ci_low"), r.at("ci_high"), digits), format_number(r.value("median", json()), digits),
-                        format_number(r.value("p90", json()), digits), format_number(r.at("max"), digits),
-                        format_number(r.at("sd"), digits), paper, diff});
-    }
-    out.push_back(std::move(a));
+    summary_table(t, metric, conf, out);
   } else if (type == "spread") {
-    TextTable a{t.at("title").get<std::string>(),
-                {"variant", "seed", "n", "min", "mean", conf, "max", "sd"},
-                {},
-                "Each variant repeats the same trials under its own experiment seed (other rooms, starts and "
-                "noise); " + conf + " of the mean by Student's t within the set."};
-    for (const auto& r : t.at("rows")) {
-      a.rows.push_back({r.at("variant").get<std::string>(), std::to_string(r.at("seed").get<std::uint64_t>()),
-                        std::to_string(r.at("n").get<long>()), format_number(r.at("min")), format_number(r.at("mean")),
-                        ci(r.at("ci_low"), r.at("ci_high")), format_number(r.at("max")), format_number(r.at("sd"))});
-    }
-    const json& p = t.at("pooled");
-    a.rows.push_back({"all, pooled", "", std::to_string(p.at("n").get<long>()), format_number(p.at("min")),
-                      format_number(p.at("mean")), ci(p.at("ci_low"), p.at("ci_high")), format_number(p.at("max")),
-                      format_number(p.at("sd"))});
-    out.push_back(std::move(a));
-    TextTable b{"Spread over the sets of " + metric,
-                {"statistic of a set", "sets", "mean over the sets", "sd", "lowest", "highest", "paper (one set)"},
-                {},
-                "How much a set's min, mean and max move when the same experiment is drawn again under another "
-                "seed; sd over the sets (n - 1)."};
-    for (const auto& r : t.at("across")) {
-      b.rows.push_back({r.at("statistic").get<std::string>(), std::to_string(r.at("sets").get<long>()),
-                        format_number(r.at("mean")), format_number(r.at("sd")), format_number(r.at("low")),
-                        format_number(r.at("high")), r.at("paper").is_number() ? format_number(r.at("paper")) : ""});
-    }
-    out.push_back(std::move(b));
+    spread_tables(t, metric, conf, out);
   } else {
-    TextTable a{t.at("title").get<std::string>(), {"variant", "n"}, {}, "Trials by value of " + metric + "."};
-    for (const auto& v : t.at("values")) a.header.push_back(v.get<std::string>());
-    a.header.push_back("paper");
-    for (const auto& r : t.at("rows")) {
-      std::vector<std::string> row{r.at("variant").get<std::string>(), std::to_string(r.at("n").get<long>())};
-      for (const auto& v : t.at("values")) row.push_back(std::to_string(r.at("counts").value(v.get<std::string>(), 0)));
-      row.push_back(r.at("paper").is_null() ? "" : r.at("paper").dump());
-      a.rows.push_back(std::move(row));
-    }
-    out.push_back(std::move(a));
+    outcomes_table(t, metric, out);
   }
   return out;
 }
@@ -370,82 +390,61 @@ std::string mp4_sample_entry(const fs::path& file) {
   return entry;
 }
 
-void write_report(const fs::path& dir, const Registry& registry) {
-  const fs::path results_file = dir / "results.json";
-  if (!fs::exists(results_file)) throw std::runtime_error(results_file.string() + " does not exist: no complete run here");
-  const json results = json::parse(read_text(results_file));
-  if (!results.value("complete", false)) throw std::runtime_error(results_file.string() + " is not complete");
-  json prov = json::object();
-  if (fs::exists(dir / "provenance.json")) prov = json::parse(read_text(dir / "provenance.json"));
-  const Plan plan = Plan::from_json(results.at("plan"));
-  std::vector<const json*> all;
-  for (const auto& t : results.at("trials")) all.push_back(&t);
-  // The flat per-trial table beside results.json, rebuilt with the report.
-  write_atomically(dir / "trials.csv", trials_csv(results.at("trials")));
+namespace {
 
-  fs::create_directories(dir / "figures");
-  std::ostringstream md, ht;
-  md << "# " << plan.name << "\n\n";
-  if (!plan.description.empty()) md << plan.description << "\n\n";
-  md << all.size() << " trials in " << plan.experiments.size() << " experiment(s); every number below is computed from `results.json`.\n\n";
-  ht << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(plan.name)
-     << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n<h1>" << html_escape(plan.name) << "</h1>\n";
-  if (!plan.description.empty()) ht << "<p>" << html_escape(plan.description) << "</p>\n";
-  ht << "<p>" << all.size() << " trials in " << plan.experiments.size()
-     << " experiment(s); every number below is computed from <code>results.json</code>.</p>\n";
-
+// One experiment's section: its line, tables, figures, videos, replays and discussion (the
+// experiment's description when it is not the plan's).
+void write_experiment(const Experiment& e, const std::string& plan_description, const json& results,
+                      const std::vector<const json*>& trials, const fs::path& dir, const Registry& registry,
+                      std::ostringstream& md, std::ostringstream& ht) {
   const json& tables = results.at("tables");
-  for (const auto& e : plan.experiments) {
-    std::vector<const json*> trials;
-    for (const json* t : all) {
-      if (t->at("experiment") == e.name) trials.push_back(t);
+  md << "## " << e.name << "\n\n";
+  ht << "<section id=\"experiment-" << html_escape(e.name) << "\">\n<h2>" << html_escape(e.name) << "</h2>\n";
+  if (!e.description.empty() && e.description != plan_description) md << e.description << "\n\n", ht << "<p>" << html_escape(e.description) << "</p>\n";
+  std::string variants;
+  for (const auto& v : e.variants) variants += (variants.empty() ? "" : ", ") + v.name;
+  const std::string line = "Kind `" + e.kind + "`, file `" + e.file + "`, seed " + std::to_string(e.seed) + ", " +
+                           std::to_string(e.repetitions) + " trial(s) per variant; variants: " + variants + ".";
+  md << line << "\n\n";
+  ht << "<p>Kind <code>" << html_escape(e.kind) << "</code>, file <code>" << html_escape(e.file) << "</code>, seed " << e.seed << ", "
+     << e.repetitions << " trial(s) per variant; variants: " << html_escape(variants) << ".</p>\n";
+  for (const auto& t : tables) {
+    if (t.at("experiment") != e.name) continue;
+    const auto parts = text_tables(t);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      md << markdown(parts[i]);
+      ht << html(parts[i], t.at("id").get<std::string>() + (i == 0 ? "" : "-" + std::to_string(i)));
     }
-    md << "## " << e.name << "\n\n";
-    ht << "<section id=\"experiment-" << html_escape(e.name) << "\">\n<h2>" << html_escape(e.name) << "</h2>\n";
-    if (!e.description.empty() && e.description != plan.description) md << e.description << "\n\n", ht << "<p>" << html_escape(e.description) << "</p>\n";
-    std::string variants;
-    for (const auto& v : e.variants) variants += (variants.empty() ? "" : ", ") + v.name;
-    const std::string line = "Kind `" + e.kind + "`, file `" + e.file + "`, seed " + std::to_string(e.seed) + ", " +
-                             std::to_string(e.repetitions) + " trial(s) per variant; variants: " + variants + ".";
-    md << line << "\n\n";
-    ht << "<p>Kind <code>" << html_escape(e.kind) << "</code>, file <code>" << html_escape(e.file) << "</code>, seed " << e.seed << ", "
-       << e.repetitions << " trial(s) per variant; variants: " << html_escape(variants) << ".</p>\n";
-    for (const auto& t : tables) {
-      if (t.at("experiment") != e.name) continue;
-      const auto parts = text_tables(t);
-      for (std::size_t i = 0; i < parts.size(); ++i) {
-        md << markdown(parts[i]);
-        ht << html(parts[i], t.at("id").get<std::string>() + (i == 0 ? "" : "-" + std::to_string(i)));
-      }
-    }
-    for (const auto& f : e.figures) {
-      const fs::path png = dir / "figures" / (f.id + ".png");
-      std::string error;
-      try {
-        FigureInput input{f, results, trials, dir};
-        detail::draw_figure(f, input, registry, png);
-      } catch (const std::exception& ex) {
-        error = ex.what();
-      }
-      if (error.empty()) {
-        md << "![" << f.title << "](figures/" << f.id << ".png)\n\n*" << f.title << "* (`figures/" << f.id << ".png`)\n\n";
-        ht << "<figure id=\"figure-" << html_escape(f.id) << "\"><img src=\"data:image/png;base64," << base64(read_text(png))
-           << "\" alt=\"" << html_escape(f.title) << "\"><figcaption>" << html_escape(f.title) << "</figcaption></figure>\n";
-      } else {
-        md << "**Figure " << f.id << " could not be drawn:** " << error << "\n\n";
-        ht << "<p class=\"error\">Figure " << html_escape(f.id) << " could not be drawn: " << html_escape(error) << "</p>\n";
-      }
-    }
-    write_videos(dir, trials, md, ht);
-    write_replays(dir, trials, md, ht);
-    if (!e.discussion.empty()) {
-      md << "**Where ours differ from the paper, and why**\n\n" << e.discussion << (e.discussion.back() == '\n' ? "\n" : "\n\n");
-      ht << "<h3>Where ours differ from the paper, and why</h3>\n" << discussion_html(e.discussion);
-    }
-    ht << "</section>\n";
   }
+  for (const auto& f : e.figures) {
+    const fs::path png = dir / "figures" / (f.id + ".png");
+    std::string error;
+    try {
+      FigureInput input{f, results, trials, dir};
+      detail::draw_figure(f, input, registry, png);
+    } catch (const std::exception& ex) {
+      error = ex.what();
+    }
+    if (error.empty()) {
+      md << "![" << f.title << "](figures/" << f.id << ".png)\n\n*" << f.title << "* (`figures/" << f.id << ".png`)\n\n";
+      ht << "<figure id=\"figure-" << html_escape(f.id) << "\"><img src=\"data:image/png;base64," << base64(read_text(png))
+         << "\" alt=\"" << html_escape(f.title) << "\"><figcaption>" << html_escape(f.title) << "</figcaption></figure>\n";
+    } else {
+      md << "**Figure " << f.id << " could not be drawn:** " << error << "\n\n";
+      ht << "<p class=\"error\">Figure " << html_escape(f.id) << " could not be drawn: " << html_escape(error) << "</p>\n";
+    }
+  }
+  write_videos(dir, trials, md, ht);
+  write_replays(dir, trials, md, ht);
+  if (!e.discussion.empty()) {
+    md << "**Where ours differ from the paper, and why**\n\n" << e.discussion << (e.discussion.back() == '\n' ? "\n" : "\n\n");
+    ht << "<h3>Where ours differ from the paper, and why</h3>\n" << discussion_html(e.discussion);
+  }
+  ht << "</section>\n";
+}
 
-  // Provenance.
+// The provenance section (commit, command, files, seeds, versions, machine, wall time), and the page's end.
+void write_provenance(const Plan& plan, const json& prov, std::ostringstream& md, std::ostringstream& ht) {
   md << "## Provenance\n\n";
   ht << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl class=\"prov\">\n";
   auto item = [&](const std::string& key, const std::string& value) {
@@ -479,6 +478,43 @@ void write_report(const fs::path& dir, const Registry& registry) {
   if (prov.contains("started_utc")) item("started", prov.at("started_utc").get<std::string>());
   md << "\n";
   ht << "</dl>\n</section>\n</body>\n</html>\n";
+}
+
+}  // namespace
+
+void write_report(const fs::path& dir, const Registry& registry) {
+  const fs::path results_file = dir / "results.json";
+  if (!fs::exists(results_file)) throw std::runtime_error(results_file.string() + " does not exist: no complete run here");
+  const json results = json::parse(read_text(results_file));
+  if (!results.value("complete", false)) throw std::runtime_error(results_file.string() + " is not complete");
+  json prov = json::object();
+  if (fs::exists(dir / "provenance.json")) prov = json::parse(read_text(dir / "provenance.json"));
+  const Plan plan = Plan::from_json(results.at("plan"));
+  std::vector<const json*> all;
+  for (const auto& t : results.at("trials")) all.push_back(&t);
+  // The flat per-trial table beside results.json, rebuilt with the report.
+  write_atomically(dir / "trials.csv", trials_csv(results.at("trials")));
+
+  fs::create_directories(dir / "figures");
+  std::ostringstream md, ht;
+  md << "# " << plan.name << "\n\n";
+  if (!plan.description.empty()) md << plan.description << "\n\n";
+  md << all.size() << " trials in " << plan.experiments.size() << " experiment(s); every number below is computed from `results.json`.\n\n";
+  ht << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(plan.name)
+     << "</title>\n<style>" << kCss << "</style>\n</head>\n<body>\n<h1>" << html_escape(plan.name) << "</h1>\n";
+  if (!plan.description.empty()) ht << "<p>" << html_escape(plan.description) << "</p>\n";
+  ht << "<p>" << all.size() << " trials in " << plan.experiments.size()
+     << " experiment(s); every number below is computed from <code>results.json</code>.</p>\n";
+
+  for (const auto& e : plan.experiments) {
+    std::vector<const json*> trials;
+    for (const json* t : all) {
+      if (t->at("experiment") == e.name) trials.push_back(t);
+    }
+    write_experiment(e, plan.description, results, trials, dir, registry, md, ht);
+  }
+
+  write_provenance(plan, prov, md, ht);
   write_atomically(dir / "report.md", md.str());
   write_atomically(dir / "report.html", ht.str());
 }
