@@ -256,9 +256,11 @@ EffectLevel parse_effect_level(const std::string& text) {
   return level;
 }
 
-DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector<DatasetPose>& poses,
-                             const DatasetSpec& spec) {
-  const auto started = std::chrono::steady_clock::now();
+namespace {
+
+// write_dataset's checks of its spec and the output folder: refused before anything is written
+// (the folders it writes are emptied).
+void prepare(const DatasetSpec& spec) {
   if (spec.levels.empty()) throw std::invalid_argument("write_dataset: no effect level");
   for (std::size_t i = 0; i < spec.levels.size(); ++i) {
     if (!valid_level_name(spec.levels[i].name))
@@ -273,9 +275,111 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
   for (const char* sub : {"images", "labels", "depth", "previews"}) std::filesystem::remove_all(out / sub);
   std::filesystem::remove(out / "annotations.json");
   std::filesystem::create_directories(out);
+}
 
+// The camera's intrinsics, mount and pixel convention, as annotations.json's "camera".
+nlohmann::ordered_json camera_json(const DatasetSpec& spec) {
   const robot::CameraIntrinsics& intr = spec.intrinsics;
   const double focal = 0.5 * intr.width / std::tan(0.5 * intr.horizontal_fov);
+  nlohmann::ordered_json cam;
+  cam["width"] = intr.width;
+  cam["height"] = intr.height;
+  cam["horizontal_fov_deg"] = round6(intr.horizontal_fov * 180.0 / kPi);
+  cam["vertical_fov_deg"] = round6(2.0 * std::atan(0.5 * intr.height / focal) * 180.0 / kPi);
+  cam["fx"] = round6(focal);
+  cam["fy"] = round6(focal);
+  cam["cx"] = 0.5 * intr.width;
+  cam["cy"] = 0.5 * intr.height;
+  cam["K"] = {{round6(focal), 0.0, 0.5 * intr.width}, {0.0, round6(focal), 0.5 * intr.height}, {0.0, 0.0, 1.0}};
+  cam["near_m"] = intr.near_clip;
+  cam["far_m"] = intr.far_clip;
+  const Eigen::Vector3d t = spec.camera_mount.translation();
+  const Eigen::Vector3d axis = spec.camera_mount.linear().col(0);
+  cam["mount"] = {{"position_m", {round6(t.x()), round6(t.y()), round6(t.z())}},
+                  {"pitch_deg", round6(std::asin(std::clamp(axis.z(), -1.0, 1.0)) * 180.0 / kPi)}};
+  cam["convention"] =
+      "pinhole, square pixels; pixel (0,0) = top-left corner of the top-left pixel; u = cx - fx*Y/X, "
+      "v = cy - fy*Z/X for a point (X forward, Y left, Z up) in the camera frame (OpenCV K applies to "
+      "x_cv = -Y, y_cv = -Z, z_cv = X)";
+  return cam;
+}
+
+// One category per door colour (open), then one for every closed door (id: doors + 1).
+nlohmann::ordered_json categories_json(const world::OfficeModel& office, int closed_category) {
+  nlohmann::ordered_json cats = nlohmann::ordered_json::array();
+  for (std::size_t d = 0; d < office.doors.size(); ++d) {
+    const world::Door& door = office.doors[d];
+    const world::Room& room = office.rooms[static_cast<std::size_t>(door.room_index)];
+    cats.push_back({{"id", static_cast<int>(d) + 1},
+                    {"name", colour_name(room.colour) + " door"},
+                    {"supercategory", "door"},
+                    {"door", d},
+                    {"room", room.id},
+                    {"room_name", room.name},
+                    {"colour", {room.colour.r, room.colour.g, room.colour.b}},
+                    {"hue_deg", round6(hue_of(room.colour))},
+                    {"closed", false}});
+  }
+  cats.push_back({{"id", closed_category}, {"name", "closed door"}, {"supercategory", "door"}, {"door", -1},
+                  {"room", 0}, {"room_name", ""}, {"colour", {0.0, 0.0, 0.0}}, {"hue_deg", 0.0}, {"closed", true}});
+  return cats;
+}
+
+// Each door's geometry, written with every annotation of it: the doorway's centre (on the plan,
+// at half the frame's height) and its frame's height.
+struct DoorGeometry {
+  Eigen::Vector3d centre;
+  double frame_height = 0;
+};
+
+std::vector<DoorGeometry> door_geometry(const world::OfficeModel& office) {
+  std::vector<DoorGeometry> door_geometry_of;
+  for (std::size_t d = 0; d < office.doors.size(); ++d) {
+    DoorGeometry g{door_centre(office, static_cast<int>(d)), 0.0};
+    if (const int p = office.part_index(office.doors[d].frame_node); p >= 0) {
+      const auto& b = office.parts[static_cast<std::size_t>(p)].bounds;
+      g.frame_height = static_cast<double>(b.max().z()) - static_cast<double>(b.min().z());
+    }
+    door_geometry_of.push_back(g);
+  }
+  return door_geometry_of;
+}
+
+// One door seen in one image, as an annotation.
+nlohmann::ordered_json annotation_json(const DoorInView& d, int id, int image_id, int closed_category,
+                                       const world::OfficeModel& office, const DoorGeometry& g) {
+  nlohmann::ordered_json a;
+  a["id"] = id;
+  a["image_id"] = image_id;
+  a["category_id"] = d.open ? d.door + 1 : closed_category;
+  a["bbox"] = {d.box.x0, d.box.y0, d.box.width(), d.box.height()};
+  a["area"] = d.pixels;
+  a["iscrowd"] = 0;
+  a["door"] = d.door;
+  a["room"] = d.room;
+  a["open"] = d.open;
+  a["pixels"] = d.pixels;
+  a["unoccluded_pixels"] = d.unoccluded_pixels;
+  a["visible_fraction"] = round6(d.visible_fraction);
+  a["truncation"] = round6(d.truncation);
+  a["occlusion"] = round6(d.occlusion);
+  a["distance_m"] = round6(d.distance);
+  a["range_m"] = round6(d.range);
+  a["bearing_rad"] = round6(d.bearing);
+  a["viewing_angle_rad"] = round6(d.viewing_angle);
+  a["from_room"] = d.from_room;
+  const world::Door& door = office.doors[static_cast<std::size_t>(d.door)];
+  a["door_position_m"] = {round6(g.centre.x()), round6(g.centre.y()), round6(g.centre.z())};
+  a["door_normal"] = {round6(door.into_room.x()), round6(door.into_room.y()), 0.0};
+  a["frame_height_m"] = round6(g.frame_height);
+  a["door_width_m"] = round6(door.width);
+  return a;
+}
+
+// annotations.json up to its frames: the dataset (info), its lighting, camera, effect levels,
+// label classes and encodings, and the categories.
+nlohmann::ordered_json dataset_header(const world::OfficeModel& office, const std::vector<DatasetPose>& poses,
+                                      const DatasetSpec& spec, const Lighting& lighting, int closed_category) {
   nlohmann::ordered_json doc;
   {
     auto& info = doc["info"];
@@ -288,30 +392,8 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
     info["seed"] = spec.seed;
     info["closed_probability"] = spec.closed_probability;
   }
-  const Lighting lighting = spec.lighting ? *spec.lighting : office_lighting(office);
   doc["lighting"] = lighting_json(lighting);
-  {
-    auto& cam = doc["camera"];
-    cam["width"] = intr.width;
-    cam["height"] = intr.height;
-    cam["horizontal_fov_deg"] = round6(intr.horizontal_fov * 180.0 / kPi);
-    cam["vertical_fov_deg"] = round6(2.0 * std::atan(0.5 * intr.height / focal) * 180.0 / kPi);
-    cam["fx"] = round6(focal);
-    cam["fy"] = round6(focal);
-    cam["cx"] = 0.5 * intr.width;
-    cam["cy"] = 0.5 * intr.height;
-    cam["K"] = {{round6(focal), 0.0, 0.5 * intr.width}, {0.0, round6(focal), 0.5 * intr.height}, {0.0, 0.0, 1.0}};
-    cam["near_m"] = intr.near_clip;
-    cam["far_m"] = intr.far_clip;
-    const Eigen::Vector3d t = spec.camera_mount.translation();
-    const Eigen::Vector3d axis = spec.camera_mount.linear().col(0);
-    cam["mount"] = {{"position_m", {round6(t.x()), round6(t.y()), round6(t.z())}},
-                    {"pitch_deg", round6(std::asin(std::clamp(axis.z(), -1.0, 1.0)) * 180.0 / kPi)}};
-    cam["convention"] =
-        "pinhole, square pixels; pixel (0,0) = top-left corner of the top-left pixel; u = cx - fx*Y/X, "
-        "v = cy - fy*Z/X for a point (X forward, Y left, Z up) in the camera frame (OpenCV K applies to "
-        "x_cv = -Y, y_cv = -Z, z_cv = X)";
-  }
+  doc["camera"] = camera_json(spec);
   {
     auto& levels = doc["levels"];
     levels = nlohmann::ordered_json::array();
@@ -330,43 +412,57 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
     doc["label_encoding"] = "16-bit PNG, value = class * 1000 + instance";
     doc["depth_encoding"] = "16-bit PNG, millimetres along the optical axis (z-depth), 0 = nothing";
   }
-  const int closed_category = static_cast<int>(office.doors.size()) + 1;
-  {
-    auto& cats = doc["categories"];
-    cats = nlohmann::ordered_json::array();
-    for (std::size_t d = 0; d < office.doors.size(); ++d) {
-      const world::Door& door = office.doors[d];
-      const world::Room& room = office.rooms[static_cast<std::size_t>(door.room_index)];
-      cats.push_back({{"id", static_cast<int>(d) + 1},
-                      {"name", colour_name(room.colour) + " door"},
-                      {"supercategory", "door"},
-                      {"door", d},
-                      {"room", room.id},
-                      {"room_name", room.name},
-                      {"colour", {room.colour.r, room.colour.g, room.colour.b}},
-                      {"hue_deg", round6(hue_of(room.colour))},
-                      {"closed", false}});
-    }
-    cats.push_back({{"id", closed_category}, {"name", "closed door"}, {"supercategory", "door"}, {"door", -1},
-                    {"room", 0}, {"room_name", ""}, {"colour", {0.0, 0.0, 0.0}}, {"hue_deg", 0.0}, {"closed", true}});
-  }
+  doc["categories"] = categories_json(office, closed_category);
+  return doc;
+}
 
-  OsmesaCamera camera(office, lighting);
-  // Each door's geometry, written with every annotation of it: the doorway's centre (on the plan,
-  // at half the frame's height), its normal (into the room) and its frame's height and width.
-  struct DoorGeometry {
-    Eigen::Vector3d centre;
-    double frame_height = 0;
-  };
-  std::vector<DoorGeometry> door_geometry_of;
-  for (std::size_t d = 0; d < office.doors.size(); ++d) {
-    DoorGeometry g{door_centre(office, static_cast<int>(d)), 0.0};
-    if (const int p = office.part_index(office.doors[d].frame_node); p >= 0) {
-      const auto& b = office.parts[static_cast<std::size_t>(p)].bounds;
-      g.frame_height = static_cast<double>(b.max().z()) - static_cast<double>(b.min().z());
+// Frame i's images, one per effect level (its seeded camera effects over the clean colour), and
+// their annotations: a door in view is annotated in every image of its frame.
+void write_images(std::size_t i, const LabelledFrame& frame, const std::string& name, const DatasetSpec& spec,
+                  const world::OfficeModel& office, const std::vector<DoorGeometry>& door_geometry_of, int closed_category,
+                  Image& noisy, int& annotation_id, nlohmann::ordered_json& images_json,
+                  nlohmann::ordered_json& annotations_json, DatasetSummary& summary) {
+  const robot::CameraIntrinsics& intr = spec.intrinsics;
+  const std::filesystem::path& out = spec.out;
+  for (std::size_t l = 0; l < spec.levels.size(); ++l) {
+    const EffectLevel& level = spec.levels[l];
+    noisy = frame.colour;
+    Rng noise = effects_stream(spec.seed, i, level.name);
+    apply_effects(level.effects, noisy, noise);
+    const std::string file = "images/" + level.name + "/" + name;
+    write_png(noisy, out / file);
+    const int image_id = static_cast<int>(i * spec.levels.size() + l) + 1;
+    images_json.push_back({{"id", image_id},
+                           {"frame_id", i + 1},
+                           {"file_name", file},
+                           {"width", intr.width},
+                           {"height", intr.height},
+                           {"level", level.name},
+                           {"label_file", "labels/" + name},
+                           {"depth_file", "depth/" + name}});
+    ++summary.images;
+    for (const DoorInView& d : frame.doors) {
+      const DoorGeometry& g = door_geometry_of[static_cast<std::size_t>(d.door)];
+      nlohmann::ordered_json a = annotation_json(d, ++annotation_id, image_id, closed_category, office, g);
+      annotations_json.push_back(std::move(a));
+      ++summary.annotations;
     }
-    door_geometry_of.push_back(g);
   }
+}
+
+}  // namespace
+
+DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector<DatasetPose>& poses,
+                             const DatasetSpec& spec) {
+  const auto started = std::chrono::steady_clock::now();
+  prepare(spec);
+  const std::filesystem::path& out = spec.out;
+  const robot::CameraIntrinsics& intr = spec.intrinsics;
+  const Lighting lighting = spec.lighting ? *spec.lighting : office_lighting(office);
+  const int closed_category = static_cast<int>(office.doors.size()) + 1;
+  nlohmann::ordered_json doc = dataset_header(office, poses, spec, lighting, closed_category);
+  OsmesaCamera camera(office, lighting);
+  const std::vector<DoorGeometry> door_geometry_of = door_geometry(office);
   world::SceneState scene;
   scene.light_on.assign(office.lights.size(), true);
   scene.object_motion.assign(office.objects.size(), Eigen::Isometry3d::Identity());
@@ -407,54 +503,8 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
     f["depth_file"] = "depth/" + name;
     frames_json.push_back(std::move(f));
 
-    for (std::size_t l = 0; l < spec.levels.size(); ++l) {
-      const EffectLevel& level = spec.levels[l];
-      noisy = frame.colour;
-      Rng noise = effects_stream(spec.seed, i, level.name);
-      apply_effects(level.effects, noisy, noise);
-      const std::string file = "images/" + level.name + "/" + name;
-      write_png(noisy, out / file);
-      const int image_id = static_cast<int>(i * spec.levels.size() + l) + 1;
-      images_json.push_back({{"id", image_id},
-                             {"frame_id", i + 1},
-                             {"file_name", file},
-                             {"width", intr.width},
-                             {"height", intr.height},
-                             {"level", level.name},
-                             {"label_file", "labels/" + name},
-                             {"depth_file", "depth/" + name}});
-      ++summary.images;
-      for (const DoorInView& d : frame.doors) {
-        nlohmann::ordered_json a;
-        a["id"] = ++annotation_id;
-        a["image_id"] = image_id;
-        a["category_id"] = d.open ? d.door + 1 : closed_category;
-        a["bbox"] = {d.box.x0, d.box.y0, d.box.width(), d.box.height()};
-        a["area"] = d.pixels;
-        a["iscrowd"] = 0;
-        a["door"] = d.door;
-        a["room"] = d.room;
-        a["open"] = d.open;
-        a["pixels"] = d.pixels;
-        a["unoccluded_pixels"] = d.unoccluded_pixels;
-        a["visible_fraction"] = round6(d.visible_fraction);
-        a["truncation"] = round6(d.truncation);
-        a["occlusion"] = round6(d.occlusion);
-        a["distance_m"] = round6(d.distance);
-        a["range_m"] = round6(d.range);
-        a["bearing_rad"] = round6(d.bearing);
-        a["viewing_angle_rad"] = round6(d.viewing_angle);
-        a["from_room"] = d.from_room;
-        const world::Door& door = office.doors[static_cast<std::size_t>(d.door)];
-        const DoorGeometry& g = door_geometry_of[static_cast<std::size_t>(d.door)];
-        a["door_position_m"] = {round6(g.centre.x()), round6(g.centre.y()), round6(g.centre.z())};
-        a["door_normal"] = {round6(door.into_room.x()), round6(door.into_room.y()), 0.0};
-        a["frame_height_m"] = round6(g.frame_height);
-        a["door_width_m"] = round6(door.width);
-        annotations_json.push_back(std::move(a));
-        ++summary.annotations;
-      }
-    }
+    write_images(i, frame, name, spec, office, door_geometry_of, closed_category, noisy, annotation_id, images_json,
+                 annotations_json, summary);
     ++summary.frames;
     if (spec.progress) spec.progress(i + 1);
   }
