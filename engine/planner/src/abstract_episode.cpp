@@ -7,6 +7,51 @@
 
 namespace officebot::planner {
 
+namespace {
+
+// The running module's outcome: at `due`, report `event` and (go-to-room) arrive in `arrive`.
+struct Pending {
+  long due = -1;
+  PlannerEvent event;
+  int arrive = -1;
+  int take_from = -1;
+};
+
+// The outcome of module `m` started at `step` in `room`: go-to-room arrives after its travel cost,
+// or finds the door closed at the halfway step; find-objects delivers after deliver_steps and
+// fetches after fetch_steps where an object waits. A go-to-room that travels leaves the robot in
+// the corridor meanwhile (`room`).
+std::optional<Pending> module_outcome(const ModuleActivation& m, long step, int& room, const AbstractWorld& world,
+                                      const std::map<int, bool>& door_open, std::map<int, int>& objects,
+                                      const std::vector<ScheduledEvent>& timeline, std::size_t next) {
+  if (m.module == Module::GoToRoom) {
+    const long cost = world.travel.at(static_cast<std::size_t>(room)).at(static_cast<std::size_t>(m.room));
+    const auto door = door_open.find(m.room);
+    const bool closed_halfway = [&] {
+      // The door's state at the halfway step decides; scripted changes before then count.
+      bool open = door == door_open.end() || door->second;
+      for (std::size_t k = next; k < timeline.size() && timeline[k].step <= step + cost / 2; ++k) {
+        if (const auto* dc = std::get_if<DoorChange>(&timeline[k].event); dc && dc->room == m.room)
+          open = dc->open;
+      }
+      return !open;
+    }();
+    if (cost > 0) room = kCorridor;
+    if (closed_halfway) {
+      return Pending{step + std::max(1L, cost / 2), DoorFoundClosed{m.room}, kCorridor, -1};
+    } else {
+      return Pending{step + std::max(1L, cost), SubGoalAchieved{}, m.room, -1};
+    }
+  } else if (m.mode == FindMode::Deliver) {
+    return Pending{step + world.deliver_steps, SubGoalAchieved{}, -1, -1};
+  } else if (objects[m.room] > 0) {
+    return Pending{step + world.fetch_steps, SubGoalAchieved{}, -1, m.room};
+  }
+  return std::nullopt;  // never found: the planner's find-objects budget ends it
+}
+
+}  // namespace
+
 AbstractLog run_abstract_episode(Planner& planner, const TaskFile& tasks, const AbstractWorld& world) {
   AbstractLog log;
   const std::vector<ScheduledEvent> timeline = tasks.timeline();
@@ -15,13 +60,6 @@ AbstractLog run_abstract_episode(Planner& planner, const TaskFile& tasks, const 
   std::map<int, int> objects;     // objects to fetch per room
 
   int room = world.start_room;
-  // The running module's outcome: at `due`, report `event` and (go-to-room) arrive in `arrive`.
-  struct Pending {
-    long due = -1;
-    PlannerEvent event;
-    int arrive = -1;
-    int take_from = -1;
-  };
   std::optional<Pending> pending;
 
   for (long step = 0; step <= world.max_steps; ++step) {
@@ -58,29 +96,7 @@ AbstractLog run_abstract_episode(Planner& planner, const TaskFile& tasks, const 
         const TaskId task = *d.active_task;
         if (std::find(log.started.begin(), log.started.end(), task) == log.started.end()) log.started.push_back(task);
         log.activations.push_back(std::to_string(step) + " t" + std::to_string(task) + " " + to_string(m));
-        if (m.module == Module::GoToRoom) {
-          const long cost = world.travel.at(static_cast<std::size_t>(room)).at(static_cast<std::size_t>(m.room));
-          const auto door = door_open.find(m.room);
-          const bool closed_halfway = [&] {
-            // The door's state at the halfway step decides; scripted changes before then count.
-            bool open = door == door_open.end() || door->second;
-            for (std::size_t k = next; k < timeline.size() && timeline[k].step <= step + cost / 2; ++k) {
-              if (const auto* dc = std::get_if<DoorChange>(&timeline[k].event); dc && dc->room == m.room)
-                open = dc->open;
-            }
-            return !open;
-          }();
-          if (cost > 0) room = kCorridor;
-          if (closed_halfway) {
-            pending = Pending{step + std::max(1L, cost / 2), DoorFoundClosed{m.room}, kCorridor, -1};
-          } else {
-            pending = Pending{step + std::max(1L, cost), SubGoalAchieved{}, m.room, -1};
-          }
-        } else if (m.mode == FindMode::Deliver) {
-          pending = Pending{step + world.deliver_steps, SubGoalAchieved{}, -1, -1};
-        } else if (objects[m.room] > 0) {
-          pending = Pending{step + world.fetch_steps, SubGoalAchieved{}, -1, m.room};
-        }  // else: never found; the planner's find-objects budget ends it
+        pending = module_outcome(m, step, room, world, door_open, objects, timeline, next);
       }
     }
     if (planner.finished() && next >= timeline.size()) {

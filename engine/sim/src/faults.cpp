@@ -204,6 +204,33 @@ void Faults::place_people(const robot::Robot& robot) {
   }
 }
 
+namespace {
+
+// The way a person gives way along from `at`: back through the waypoints it passed (`behind`,
+// latest last), until `distance` is walked, then forward again the same way to `at`; empty when it
+// has nowhere to step back to.
+std::vector<Eigen::Vector2d> give_way_path(const Eigen::Vector2d& at, const std::vector<Eigen::Vector2d>& behind, double distance) {
+  std::vector<Eigen::Vector2d> back;
+  Eigen::Vector2d from = at;
+  double left = distance;
+  for (auto b = behind.rbegin(); b != behind.rend() && left > 1e-9; ++b) {
+    const double d = (*b - from).norm();
+    if (d < 1e-9) continue;
+    const double go = std::min(left, d);
+    from += go / d * (*b - from);
+    back.push_back(from);
+    left -= go;
+  }
+  if (back.empty()) return back;
+  // The way forward again starts where it turned back.
+  const std::vector<Eigen::Vector2d> out(back.rbegin() + 1, back.rend());
+  back.insert(back.end(), out.begin(), out.end());
+  back.push_back(at);
+  return back;
+}
+
+}  // namespace
+
 void Faults::walk(Person& p, const robot::Robot& robot) {
   const PeopleFaults& cfg = *config_.people;
   if (p.pause > 0) {
@@ -246,23 +273,8 @@ void Faults::walk(Person& p, const robot::Robot& robot) {
     // off its path, so never into a wall), and stands there before trying again (two who wait
     // for each other would wait for ever: the robot waits for nothing it cannot see move).
     if (cfg.give_way_steps > 0 && !p.giving_way && ++p.waited >= cfg.give_way_steps) {
-      // Back through the waypoints it passed, latest first, until give_way_distance is walked.
-      std::vector<Eigen::Vector2d> back;
-      Eigen::Vector2d from = p.at;
-      double left = cfg.give_way_distance;
-      for (auto b = p.behind.rbegin(); b != p.behind.rend() && left > 1e-9; ++b) {
-        const double d = (*b - from).norm();
-        if (d < 1e-9) continue;
-        const double go = std::min(left, d);
-        from += go / d * (*b - from);
-        back.push_back(from);
-        left -= go;
-      }
+      const std::vector<Eigen::Vector2d> back = give_way_path(p.at, p.behind, cfg.give_way_distance);
       if (!back.empty()) {
-        // The way forward again starts where it turned back.
-        const std::vector<Eigen::Vector2d> out(back.rbegin() + 1, back.rend());
-        back.insert(back.end(), out.begin(), out.end());
-        back.push_back(p.at);
         p.path.insert(p.path.begin(), back.begin(), back.end());
         p.giving_way = true;
         p.give_way_left = static_cast<long>(back.size() / 2);

@@ -231,6 +231,39 @@ double um(double v) {
 }
 Vector2d um(const Vector2d& v) { return {um(v.x()), um(v.y())}; }
 
+// Turns the layout by `quarter` quarter turns (0..3), then moves its bounds' corner to the origin,
+// rounding every position to micrometres and every start's heading to whole degrees.
+void turn_and_place(OfficeLayout& layout, int quarter) {
+  const Eigen::Rotation2Dd rot(quarter * std::numbers::pi / 2);
+  const auto turn_box = [&](const AlignedBox2d& b) {
+    AlignedBox2d out;
+    out.setEmpty();
+    out.extend(rot * b.min());
+    out.extend(rot * b.max());
+    return out;
+  };
+  layout.bounds.setEmpty();
+  for (auto& c : layout.corridor) layout.bounds.extend(c = turn_box(c));
+  for (auto& r : layout.rooms) layout.bounds.extend(r.region = turn_box(r.region));
+  const Vector2d shift = -layout.bounds.min();
+  const auto place_box = [&](AlignedBox2d& b) { b = AlignedBox2d(um(b.min() + shift), um(b.max() + shift)); };
+  for (auto& c : layout.corridor) place_box(c);
+  for (auto& r : layout.rooms) {
+    place_box(r.region);
+    r.door_centre = um(rot * r.door_centre + shift);
+    r.place = um(rot * r.place + shift);
+    r.into_room = um(rot * r.into_room);
+  }
+  for (auto& s : layout.starts) {
+    const Vector2d p = um(rot * s.pose.head<2>() + shift);
+    // Headings in whole degrees, as the YAML holds them.
+    double deg = std::round((s.pose.z() + quarter * std::numbers::pi / 2) * 180.0 / std::numbers::pi);
+    deg = std::fmod(deg + 540.0, 360.0) - 180.0;
+    s.pose = {p.x(), p.y(), deg * std::numbers::pi / 180.0};
+  }
+  place_box(layout.bounds);
+}
+
 }  // namespace
 
 OfficeLayout plan_office(const OfficeSpec& spec, const OfficeDimensions& dims) {
@@ -293,35 +326,7 @@ OfficeLayout plan_office(const OfficeSpec& spec, const OfficeDimensions& dims) {
 
   // Turn by the seed's quarter turns (0..3), then move the bounds' corner to the origin.
   Rng turn = rng.derive("office-rotation");
-  const int quarter = static_cast<int>(turn.next() % 4);
-  const Eigen::Rotation2Dd rot(quarter * std::numbers::pi / 2);
-  const auto turn_box = [&](const AlignedBox2d& b) {
-    AlignedBox2d out;
-    out.setEmpty();
-    out.extend(rot * b.min());
-    out.extend(rot * b.max());
-    return out;
-  };
-  layout.bounds.setEmpty();
-  for (auto& c : layout.corridor) layout.bounds.extend(c = turn_box(c));
-  for (auto& r : layout.rooms) layout.bounds.extend(r.region = turn_box(r.region));
-  const Vector2d shift = -layout.bounds.min();
-  const auto place_box = [&](AlignedBox2d& b) { b = AlignedBox2d(um(b.min() + shift), um(b.max() + shift)); };
-  for (auto& c : layout.corridor) place_box(c);
-  for (auto& r : layout.rooms) {
-    place_box(r.region);
-    r.door_centre = um(rot * r.door_centre + shift);
-    r.place = um(rot * r.place + shift);
-    r.into_room = um(rot * r.into_room);
-  }
-  for (auto& s : layout.starts) {
-    const Vector2d p = um(rot * s.pose.head<2>() + shift);
-    // Headings in whole degrees, as the YAML holds them.
-    double deg = std::round((s.pose.z() + quarter * std::numbers::pi / 2) * 180.0 / std::numbers::pi);
-    deg = std::fmod(deg + 540.0, 360.0) - 180.0;
-    s.pose = {p.x(), p.y(), deg * std::numbers::pi / 180.0};
-  }
-  place_box(layout.bounds);
+  turn_and_place(layout, static_cast<int>(turn.next() % 4));
   return layout;
 }
 
