@@ -123,6 +123,29 @@ std::uint16_t label_at(const std::uint8_t* rgba, std::size_t i) {
   return static_cast<std::uint16_t>(rgba[4 * i] | (rgba[4 * i + 1] << 8));
 }
 
+// Each door's box and pixel count in a label image (a door not in view: no pixels).
+std::vector<DoorInView> doors_in_labels(const std::vector<std::uint16_t>& labels, int w, int h, std::size_t doors) {
+  std::vector<DoorInView> found(doors);
+  for (std::size_t d = 0; d < doors; ++d) {
+    found[d].door = static_cast<int>(d);
+    found[d].box = {w, h, 0, 0};
+  }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint16_t l = labels[static_cast<std::size_t>(y) * w + x];
+      if (!is_door_label(l)) continue;
+      const auto d = static_cast<std::size_t>(label_instance(l));
+      if (d >= doors) continue;
+      DoorInView& v = found[d];
+      ++v.pixels;
+      v.box.x0 = std::min(v.box.x0, x);
+      v.box.y0 = std::min(v.box.y0, y);
+      v.box.x1 = std::max(v.box.x1, x + 1);
+      v.box.y1 = std::max(v.box.y1, y + 1);
+    }
+  return found;
+}
+
 }  // namespace
 
 void OsmesaCamera::capture_labelled(const world::SceneState& scene, const Eigen::Isometry3d& camera_to_world,
@@ -152,24 +175,7 @@ void OsmesaCamera::capture_labelled(const world::SceneState& scene, const Eigen:
 
   // Doors in view: boxes and pixel counts from the labels.
   const std::size_t doors = m.renderer.start_state().door_open.size();
-  std::vector<DoorInView> found(doors);
-  for (std::size_t d = 0; d < doors; ++d) {
-    found[d].door = static_cast<int>(d);
-    found[d].box = {w, h, 0, 0};
-  }
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const std::uint16_t l = out.labels[static_cast<std::size_t>(y) * w + x];
-      if (!is_door_label(l)) continue;
-      const auto d = static_cast<std::size_t>(label_instance(l));
-      if (d >= doors) continue;
-      DoorInView& v = found[d];
-      ++v.pixels;
-      v.box.x0 = std::min(v.box.x0, x);
-      v.box.y0 = std::min(v.box.y0, y);
-      v.box.x1 = std::max(v.box.x1, x + 1);
-      v.box.y1 = std::max(v.box.y1, y + 1);
-    }
+  std::vector<DoorInView> found = doors_in_labels(out.labels, w, h, doors);
   // Visibility: each door in view drawn alone on an image plane 3x as wide and high at the same
   // focal length (the camera's image is its centre third).
   robot::CameraIntrinsics wide = intrinsics;
