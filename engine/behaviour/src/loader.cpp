@@ -1,6 +1,7 @@
 #include "officebot/behaviour/loader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -61,20 +62,103 @@ std::vector<YAML::Node> optional_list(const YamlDoc& doc, const YAML::Node& map,
   return out;
 }
 
+// ---- parameter values ------------------------------------------------------------------------
+
+/// The value `node` gives declared parameter `param` of `owner` (a label's index, a number in its range).
+double parameter_value(const YamlDoc& doc, const YAML::Node& map, const std::string& key, const Parameter& param,
+                       const std::string& owner) {
+  const YAML::Node v = map[key];
+  if (param.type == ParameterType::Label) {
+    const std::string label = doc.as_string(v, key);
+    const auto it = std::find(param.labels.begin(), param.labels.end(), label);
+    if (it == param.labels.end()) {
+      doc.fail(v, "'" + key + "' of " + owner + " cannot be '" + label + "' (one of: " + join(param.labels) + ")");
+    }
+    return static_cast<double>(it - param.labels.begin());
+  }
+  const double x = doc.number_in(map, key, param.min, param.max);
+  if (param.type == ParameterType::Integer && x != std::round(x)) {
+    doc.fail(v, "'" + key + "' of " + owner + " must be a whole number");
+  }
+  return x;
+}
+
+/// The values of `params` that `map`'s keys give (the other keys of `map` are skipped: `skip`),
+/// declared defaults for the rest; an unknown key or a missing value without a default fails.
+std::vector<double> parameter_values(const YamlDoc& doc, const YAML::Node& map, const std::vector<Parameter>& params,
+                                     std::initializer_list<std::string_view> skip, const std::string& owner,
+                                     const std::string& missing) {
+  std::vector<double> out(params.size(), 0.0);
+  std::vector<bool> given(params.size(), false);
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
+    std::size_t k = 0;
+    while (k < params.size() && params[k].name != key) ++k;
+    if (k == params.size()) {
+      std::vector<std::string> names;
+      for (const auto& p : params) names.push_back(p.name);
+      doc.fail(kv.first, "unknown parameter '" + key + "' of " + owner + " (its parameters: " + join(names) + ")");
+    }
+    out[k] = parameter_value(doc, map, key, params[k], owner);
+    given[k] = true;
+  }
+  for (std::size_t k = 0; k < params.size(); ++k) {
+    if (given[k]) continue;
+    if (!params[k].fallback) {
+      doc.fail(map, missing + " must give parameter '" + params[k].name + "' of " + owner + " (it has no default)");
+    }
+    out[k] = *params[k].fallback;
+  }
+  return out;
+}
+
 // ---- vocabulary ------------------------------------------------------------------------------
 
-void read_propositions(const YamlDoc& doc, const YAML::Node& list, Propositions& out) {
+// A vocabulary entry either names a registered thing (a scalar, `- door-seen`, or for a
+// proposition with parameters a map of its name and their values) or declares one the catalog
+// lacks (a map with `doc`, `source`, `parameters`, `derived`: a network test's abstract
+// vocabulary, or a derived proposition). Registered things are declared once, in their
+// registration: a vocabulary file does not declare them again.
+
+std::string registered_note(const std::vector<std::string>& names) { return "registered: " + join(names); }
+
+void read_propositions(const YamlDoc& doc, const YAML::Node& list, Propositions& out, const Catalog& catalog) {
   doc.expect_sequence(list, "propositions");
   std::vector<int> lines;
   for (const auto& entry : list) {
-    doc.expect_map(entry, {"name", "source", "doc", "derived"});
-    const YAML::Node name_node = doc.child(entry, "name");
+    const YAML::Node name_node = entry.IsMap() ? doc.child(entry, "name") : YAML::Node(entry);
     Proposition p;
     p.name = read_name(doc, name_node, "proposition name");
     if (auto first = out.find(p.name)) {
       doc.fail(name_node, "duplicate proposition '" + p.name + "' (first declared at line " +
                               std::to_string(lines[*first]) + ")");
     }
+    const PropositionDeclaration* registered = catalog.proposition(p.name);
+    const bool declares = entry.IsMap() && (entry["doc"].IsDefined() || entry["source"].IsDefined() ||
+                                            entry["derived"].IsDefined());
+    if (registered != nullptr) {
+      if (declares) {
+        doc.fail(name_node, "'" + p.name + "' is a registered observed proposition: its source and doc come from its "
+                            "registration; list it by name (- " + p.name + ")");
+      }
+      p.source = registered->source;
+      p.doc = registered->doc;
+      const std::string owner = "proposition '" + p.name + "'";
+      std::vector<double> values =
+          parameter_values(doc, entry, registered->parameters,
+                           {"name"}, owner, "the entry of '" + p.name + "'");
+      out.add(std::move(p), std::move(values));
+      lines.push_back(doc.mark(name_node).line);
+      continue;
+    }
+    if (!entry.IsMap() || (!declares && entry.size() > 1)) {
+      doc.fail(name_node, "unknown proposition '" + p.name + "': no observed proposition of that name is registered (" +
+                              registered_note(catalog.proposition_names()) +
+                              "; a proposition no engine computes is declared with a doc: {name: " + p.name +
+                              ", doc: ...})");
+    }
+    doc.expect_map(entry, {"name", "source", "doc", "derived"});
     p.doc = doc.string_or(entry, "doc", "");
     const YAML::Node derived = entry["derived"];
     if (derived.IsDefined() && !derived.IsNull()) {
@@ -107,21 +191,36 @@ void read_propositions(const YamlDoc& doc, const YAML::Node& list, Propositions&
   }
 }
 
-void read_primitives(const YamlDoc& doc, const YAML::Node& list, Primitives& out) {
+void read_primitives(const YamlDoc& doc, const YAML::Node& list, Primitives& out, const Catalog& catalog) {
   doc.expect_sequence(list, "primitives");
   std::vector<int> lines;
   for (const auto& entry : list) {
-    doc.expect_map(entry, {"name", "doc", "parameters"});
-    const YAML::Node name_node = doc.child(entry, "name");
+    const YAML::Node name_node = entry.IsMap() ? doc.child(entry, "name") : YAML::Node(entry);
     Primitive prim;
     prim.name = read_name(doc, name_node, "primitive name");
     if (auto first = out.find(prim.name)) {
       doc.fail(name_node, "duplicate primitive '" + prim.name + "' (first declared at line " +
                               std::to_string(lines[*first]) + ")");
     }
+    if (const Primitive* registered = catalog.primitive(prim.name)) {
+      if (entry.IsMap()) {
+        doc.fail(name_node, "'" + prim.name + "' is a registered motor primitive: its parameters and doc come from its "
+                            "registration; list it by name (- " + prim.name + ")");
+      }
+      out.add(*registered);
+      lines.push_back(doc.mark(name_node).line);
+      continue;
+    }
+    if (!entry.IsMap()) {
+      doc.fail(name_node, "unknown motor primitive '" + prim.name + "': none of that name is registered (" +
+                              registered_note(catalog.primitive_names()) +
+                              "; a primitive no engine implements is declared with its parameters: {name: " +
+                              prim.name + ", doc: ..., parameters: [...]})");
+    }
+    doc.expect_map(entry, {"name", "doc", "parameters"});
     prim.doc = doc.string_or(entry, "doc", "");
     for (const auto& pn : optional_list(doc, entry, "parameters", "primitive parameters")) {
-      doc.expect_map(pn, {"name", "unit", "doc", "min", "max", "default", "values"});
+      doc.expect_map(pn, {"name", "unit", "doc", "min", "max", "default", "values", "type"});
       const YAML::Node pname = doc.child(pn, "name");
       PrimitiveParameter param;
       param.name = read_name(doc, pname, "parameter name");
@@ -134,6 +233,7 @@ void read_primitives(const YamlDoc& doc, const YAML::Node& list, Primitives& out
         if (pn["min"].IsDefined() || pn["max"].IsDefined()) doc.fail(pn, "a parameter has either 'values' or 'min'/'max'");
         for (const auto& v : values) param.labels.push_back(read_name(doc, v, "label"));
         if (param.labels.empty()) doc.fail(values, "'values' needs at least one label");
+        param.type = ParameterType::Label;
         param.min = 0;
         param.max = static_cast<double>(param.labels.size() - 1);
         const YAML::Node dflt = pn["default"];
@@ -144,6 +244,9 @@ void read_primitives(const YamlDoc& doc, const YAML::Node& list, Primitives& out
           param.fallback = static_cast<double>(it - param.labels.begin());
         }
       } else {
+        const std::string type = doc.string_or(pn, "type", "number");
+        if (type != "number" && type != "integer") doc.fail(pn["type"], "unknown type '" + type + "' (number or integer)");
+        param.type = type == "integer" ? ParameterType::Integer : ParameterType::Number;
         param.min = doc.number(pn, "min");
         param.max = doc.number(pn, "max");
         if (param.min > param.max) doc.fail(pn, "'min' is larger than 'max'");
@@ -158,21 +261,21 @@ void read_primitives(const YamlDoc& doc, const YAML::Node& list, Primitives& out
   }
 }
 
-Propositions propositions_from(const YamlDoc& doc) {
+Propositions propositions_from(const YamlDoc& doc, const Catalog& catalog) {
   expect_kind(doc, "propositions");
   doc.expect_map(doc.root(), {"format", "kind", "doc", "propositions"});
   Propositions out;
   out.origin = fs::path(doc.file()).filename().string();
-  read_propositions(doc, doc.child(doc.root(), "propositions"), out);
+  read_propositions(doc, doc.child(doc.root(), "propositions"), out, catalog);
   return out;
 }
 
-Primitives primitives_from(const YamlDoc& doc) {
+Primitives primitives_from(const YamlDoc& doc, const Catalog& catalog) {
   expect_kind(doc, "primitives");
   doc.expect_map(doc.root(), {"format", "kind", "doc", "primitives"});
   Primitives out;
   out.origin = fs::path(doc.file()).filename().string();
-  read_primitives(doc, doc.child(doc.root(), "primitives"), out);
+  read_primitives(doc, doc.child(doc.root(), "primitives"), out, catalog);
   return out;
 }
 
@@ -236,40 +339,8 @@ struct ModuleReader {
     }
     const Primitive& prim = prims[*index];
     out.primitive = *index;
-    out.parameters.assign(prim.parameters.size(), 0.0);
-    std::vector<bool> given(prim.parameters.size(), false);
-    for (const auto& kv : a) {
-      const std::string key = kv.first.as<std::string>();
-      if (key == "primitive") continue;
-      const auto k = prim.parameter(key);
-      if (!k) {
-        std::vector<std::string> names;
-        for (const auto& p : prim.parameters) names.push_back(p.name);
-        doc.fail(kv.first, "unknown parameter '" + key + "' of primitive '" + prim.name + "' (its parameters: " +
-                               join(names) + ")");
-      }
-      const PrimitiveParameter& param = prim.parameters[*k];
-      if (!param.labels.empty()) {
-        const std::string label = doc.as_string(kv.second, key);
-        const auto it = std::find(param.labels.begin(), param.labels.end(), label);
-        if (it == param.labels.end()) {
-          doc.fail(kv.second, "'" + key + "' of primitive '" + prim.name + "' cannot be '" + label +
-                                  "' (one of: " + join(param.labels) + ")");
-        }
-        out.parameters[*k] = static_cast<double>(it - param.labels.begin());
-      } else {
-        out.parameters[*k] = doc.number_in(a, key, param.min, param.max);
-      }
-      given[*k] = true;
-    }
-    for (std::size_t k = 0; k < prim.parameters.size(); ++k) {
-      if (given[k]) continue;
-      if (!prim.parameters[k].fallback) {
-        doc.fail(a, "the action of '" + owner + "' must give parameter '" + prim.parameters[k].name + "' of primitive '" +
-                        prim.name + "' (it has no default)");
-      }
-      out.parameters[k] = *prim.parameters[k].fallback;
-    }
+    out.parameters = parameter_values(doc, a, prim.parameters, {"primitive"}, "primitive '" + prim.name + "'",
+                                      "the action of '" + owner + "'");
     return out;
   }
 
@@ -477,26 +548,26 @@ RuleCondition read_condition(const YamlDoc& doc, const YAML::Node& rule) {
   doc.fail(w, "unknown condition '" + s + "' (expected selects, above-threshold, delegated or task-idle)");
 }
 
-std::shared_ptr<const Vocabulary> set_vocabulary(const YamlDoc& doc, const fs::path& folder) {
+std::shared_ptr<const Vocabulary> set_vocabulary(const YamlDoc& doc, const fs::path& folder, const Catalog& catalog) {
   auto vocab = std::make_shared<Vocabulary>();
   const YAML::Node p = doc.child(doc.root(), "propositions");
   if (p.IsSequence()) {
-    read_propositions(doc, p, vocab->propositions);
+    read_propositions(doc, p, vocab->propositions, catalog);
     vocab->propositions.origin = fs::path(doc.file()).filename().string();
   } else {
-    vocab->propositions = propositions_from(YamlDoc::load(folder / doc.as_string(p, "propositions file")));
+    vocab->propositions = propositions_from(YamlDoc::load(folder / doc.as_string(p, "propositions file")), catalog);
   }
   const YAML::Node q = doc.child(doc.root(), "primitives");
   if (q.IsSequence()) {
-    read_primitives(doc, q, vocab->primitives);
+    read_primitives(doc, q, vocab->primitives, catalog);
     vocab->primitives.origin = fs::path(doc.file()).filename().string();
   } else {
-    vocab->primitives = primitives_from(YamlDoc::load(folder / doc.as_string(q, "primitives file")));
+    vocab->primitives = primitives_from(YamlDoc::load(folder / doc.as_string(q, "primitives file")), catalog);
   }
   return vocab;
 }
 
-ModuleSet module_set_from(const YamlDoc& doc, const fs::path& folder, NetworkOverrides overrides) {
+ModuleSet module_set_from(const YamlDoc& doc, const fs::path& folder, NetworkOverrides overrides, const Catalog& catalog) {
   expect_kind(doc, "module-set");
   const YAML::Node& root = doc.root();
   doc.expect_map(root, {"format", "kind", "name", "doc", "variant", "propositions", "primitives", "modules", "arbitration"});
@@ -507,7 +578,7 @@ ModuleSet module_set_from(const YamlDoc& doc, const fs::path& folder, NetworkOve
     if (s != "paper" && s != "maes") doc.fail(v, "unknown variant '" + s + "' (expected paper or maes)");
     overrides.variant = s == "maes" ? Variant::Maes : Variant::Paper;
   }
-  const auto vocab = set_vocabulary(doc, folder);
+  const auto vocab = set_vocabulary(doc, folder, catalog);
 
   std::vector<Module> modules;
   std::vector<YAML::Node> entries;
@@ -585,23 +656,26 @@ ModuleSet module_set_from(const YamlDoc& doc, const fs::path& folder, NetworkOve
   }
 }
 
-std::shared_ptr<const Vocabulary> vocabulary_from(const YamlDoc& propositions, const YamlDoc& primitives) {
+std::shared_ptr<const Vocabulary> vocabulary_from(const YamlDoc& propositions, const YamlDoc& primitives,
+                                                  const Catalog& catalog) {
   auto vocab = std::make_shared<Vocabulary>();
-  vocab->propositions = propositions_from(propositions);
-  vocab->primitives = primitives_from(primitives);
+  vocab->propositions = propositions_from(propositions, catalog);
+  vocab->primitives = primitives_from(primitives, catalog);
   return vocab;
 }
 
 }  // namespace
 
-std::shared_ptr<const Vocabulary> load_vocabulary(const fs::path& propositions, const fs::path& primitives) {
-  return vocabulary_from(YamlDoc::load(propositions), YamlDoc::load(primitives));
+std::shared_ptr<const Vocabulary> load_vocabulary(const fs::path& propositions, const fs::path& primitives,
+                                                  const Catalog& catalog) {
+  return vocabulary_from(YamlDoc::load(propositions), YamlDoc::load(primitives), catalog);
 }
 
 std::shared_ptr<const Vocabulary> parse_vocabulary(const std::string& propositions_text, const std::string& primitives_text,
-                                                   const std::string& propositions_name, const std::string& primitives_name) {
+                                                   const std::string& propositions_name, const std::string& primitives_name,
+                                                   const Catalog& catalog) {
   return vocabulary_from(YamlDoc::parse(propositions_text, propositions_name),
-                         YamlDoc::parse(primitives_text, primitives_name));
+                         YamlDoc::parse(primitives_text, primitives_name), catalog);
 }
 
 const std::array<NetworkOverrides::Key, 6>& NetworkOverrides::keys() {
@@ -644,14 +718,14 @@ Module parse_module(const std::string& text, const std::string& name, std::share
   return ModuleReader{doc, vocabulary, folder, overrides}.module(doc.root(), true);
 }
 
-ModuleSet load_module_set(const fs::path& file, const NetworkOverrides& overrides) {
+ModuleSet load_module_set(const fs::path& file, const NetworkOverrides& overrides, const Catalog& catalog) {
   const YamlDoc doc = YamlDoc::load(file);
-  return module_set_from(doc, doc.folder(), overrides);
+  return module_set_from(doc, doc.folder(), overrides, catalog);
 }
 
 ModuleSet parse_module_set(const std::string& text, const std::string& name, const fs::path& folder,
-                           const NetworkOverrides& overrides) {
-  return module_set_from(YamlDoc::parse(text, name), folder, overrides);
+                           const NetworkOverrides& overrides, const Catalog& catalog) {
+  return module_set_from(YamlDoc::parse(text, name), folder, overrides, catalog);
 }
 
 }  // namespace officebot::behaviour

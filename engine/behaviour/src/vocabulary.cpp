@@ -26,7 +26,17 @@ PropositionId Propositions::add(Proposition proposition) {
       break;
   }
   all_.push_back(std::move(proposition));
+  parameters_.emplace_back();
   return static_cast<PropositionId>(all_.size() - 1);
+}
+
+PropositionId Propositions::add(Proposition proposition, std::vector<double> parameters) {
+  if (proposition.derivation != Derivation::None && !parameters.empty()) {
+    throw std::invalid_argument("derived proposition '" + proposition.name + "' takes no parameters");
+  }
+  const PropositionId id = add(std::move(proposition));
+  parameters_[id] = std::move(parameters);
+  return id;
 }
 
 std::optional<PropositionId> Propositions::find(std::string_view name) const {

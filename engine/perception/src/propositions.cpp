@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "officebot/core/yaml.hpp"
+#include "officebot/perception/registry.hpp"
 
 namespace officebot::perception {
 
@@ -27,14 +28,6 @@ std::optional<double> steady(std::optional<double> b, std::optional<double> prev
   }
   return b;
 }
-
-// The names of the propositions the Perceiver computes, in Perceiver::Id order.
-constexpr std::string_view kNames[] = {
-    "door-seen",  "door-centred", "door-near",      "door-closed",    "door-passed",   "in-corridor",   "in-room",
-    "at-goal-room", "light-seen", "light-ahead",    "under-light",    "object-near",   "object-held",   "arm-down",
-    "object-handled", "obstacle-front", "obstacle-left", "obstacle-right", "wall-left", "wall-right",
-    "stuck", "corridor-ahead", "person-ahead",
-};
 
 PerceptionConfig read_config(const YamlDoc& doc) {
   doc.expect_format("officebot-perception", 1);
@@ -159,23 +152,34 @@ PerceptionConfig parse_perception_config(const std::string& text, const std::str
 }
 
 Perceiver::Perceiver(const behaviour::Vocabulary& vocabulary, const robot::RobotModel& robot, PerceptionConfig config)
+    : Perceiver(vocabulary, robot, std::move(config), PropositionRegistry::builtin()) {}
+
+Perceiver::Perceiver(const behaviour::Vocabulary& vocabulary, const robot::RobotModel& robot, PerceptionConfig config,
+                     const PropositionRegistry& registry)
     : config_(std::move(config)), robot_(robot) {
   ambient_ = robot_.light_ambient;
   focal_ = 0.5 * robot_.camera.width / std::tan(0.5 * robot_.camera.horizontal_fov);
   const double strip = std::max(1, static_cast<int>(config_.detector.floor_strip * robot_.camera.height));
   if (auto p = view().floor_point(0.5, 1.0 - 0.5 * strip / robot_.camera.height)) look_ahead_ = *p;
 
+  // Every observed proposition of the vocabulary by its registered rule, in vocabulary order.
   const auto& props = vocabulary.propositions;
-  ids_.fill(-1);
-  for (std::size_t k = 0; k < ids_.size(); ++k) {
-    if (auto id = props.find(kNames[k])) ids_[k] = *id;
-  }
-  for (const auto& p : props.all()) {
+  for (std::size_t i = 0; i < props.size(); ++i) {
+    const auto id = static_cast<behaviour::PropositionId>(i);
+    const behaviour::Proposition& p = props[id];
     if (p.derivation != behaviour::Derivation::None) continue;
-    if (std::find(std::begin(kNames), std::end(kNames), p.name) == std::end(kNames)) {
-      throw std::invalid_argument("perception computes no proposition '" + p.name + "' (declared in " +
-                                  props.origin + ")");
+    const PropositionRegistry::Entry* entry = registry.find(p.name);
+    if (entry == nullptr) {
+      throw std::invalid_argument("perception computes no proposition '" + p.name + "' (declared in " + props.origin +
+                                  "; registered: " + behaviour::join_names(registry.names()) + ")");
     }
+    const auto values = props.parameters(id);
+    if (values.size() != entry->declaration.parameters.size()) {
+      throw std::invalid_argument("proposition '" + p.name + "' of " + props.origin + " has " +
+                                  std::to_string(values.size()) + " parameter values; its registration declares " +
+                                  std::to_string(entry->declaration.parameters.size()));
+    }
+    observed_.push_back({id, entry->implementation, std::vector<double>(values.begin(), values.end())});
   }
   table_ = behaviour::PropositionTable(props.size());
   floor_.reserve(static_cast<std::size_t>(config_.thresholds.floor_memory));
@@ -217,10 +221,7 @@ TrackView Perceiver::view() const {
   return v;
 }
 
-void Perceiver::set(Id id, bool value) {
-  const int k = ids_[static_cast<std::size_t>(id)];
-  if (k >= 0) table_.set(static_cast<behaviour::PropositionId>(k), value);
-}
+void Perceiver::set(Id id, bool value) { facts_.values[static_cast<std::size_t>(id)] = value; }
 
 void Perceiver::update_lamp(const SensorInput& in) {
   if (target_.kind != Target::Kind::FindObjects) return;
@@ -498,6 +499,8 @@ const behaviour::PropositionTable& Perceiver::update(const SensorInput& in) {
   update_ir(in, zone);
   update_gripper(in, in_room, lights.under, zone);
 
+  // The vocabulary's observed propositions, each by its registered rule.
+  for (const Observed& o : observed_) table_.set(o.id, o.rule(PropositionCall{in, percept_, facts_, target_, o.parameters}));
   first_update_ = false;
   return table_;
 }

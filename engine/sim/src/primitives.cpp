@@ -10,29 +10,6 @@
 
 namespace officebot::sim {
 
-namespace {
-
-struct Spec {
-  const char* name;
-  std::vector<const char*> parameters;
-};
-
-// The primitives this file implements and their parameters, in the order an Action holds them.
-const Spec kSpecs[] = {
-    {"stop", {}},
-    {"forward", {"speed", "centre"}},
-    {"turn", {"speed", "forward", "towards"}},
-    {"follow_wall", {"side", "distance", "speed", "gain", "lost"}},
-    {"approach_bearing", {"target", "speed", "gain", "centre"}},
-    {"follow_light", {"speed", "gain"}},
-    {"arm_down", {}},
-    {"arm_up", {}},
-    {"grip", {}},
-    {"release", {}},
-};
-
-}  // namespace
-
 void MotorCommand::apply(robot::Robot& robot) const {
   robot.set_wheels(left, right);
   if (grip_closed && *grip_closed) robot.set_grip(true);
@@ -40,24 +17,37 @@ void MotorCommand::apply(robot::Robot& robot) const {
   if (grip_closed && !*grip_closed) robot.set_grip(false);
 }
 
+const PrimitiveRegistry& PrimitiveRegistry::builtin() {
+  static const PrimitiveRegistry registry = [] {
+    PrimitiveRegistry r;
+    register_builtin_primitives(r);
+    return r;
+  }();
+  return registry;
+}
+
 MotorPrimitives::MotorPrimitives(const behaviour::Primitives& vocabulary, const robot::RobotModel& robot)
+    : MotorPrimitives(vocabulary, robot, PrimitiveRegistry::builtin()) {}
+
+MotorPrimitives::MotorPrimitives(const behaviour::Primitives& vocabulary, const robot::RobotModel& robot,
+                                 const PrimitiveRegistry& registry)
     : robot_(robot) {
   for (const auto& p : vocabulary.all()) {
-    std::size_t k = 0;
-    while (k < std::size(kSpecs) && p.name != kSpecs[k].name) ++k;
-    if (k == std::size(kSpecs)) {
+    const PrimitiveRegistry::Entry* entry = registry.find(p.name);
+    if (entry == nullptr) {
       throw std::invalid_argument("the simulator implements no motor primitive '" + p.name + "' (declared in " +
-                                  vocabulary.origin + ")");
+                                  vocabulary.origin + "; registered: " + behaviour::join_names(registry.names()) + ")");
     }
-    const auto& want = kSpecs[k].parameters;
+    const auto& want = entry->declaration.parameters;
     bool same = want.size() == p.parameters.size();
-    for (std::size_t i = 0; same && i < want.size(); ++i) same = p.parameters[i].name == want[i];
+    for (std::size_t i = 0; same && i < want.size(); ++i) same = p.parameters[i].name == want[i].name;
     if (!same) {
-      std::string list;
-      for (const char* n : want) list += (list.empty() ? "" : ", ") + std::string(n);
-      throw std::invalid_argument("motor primitive '" + p.name + "' must have the parameters [" + list + "] in this order");
+      std::vector<std::string> names;
+      for (const auto& w : want) names.push_back(w.name);
+      throw std::invalid_argument("motor primitive '" + p.name + "' must have the parameters [" +
+                                  behaviour::join_names(names) + "] in this order");
     }
-    kinds_.push_back(static_cast<Kind>(k));
+    laws_.push_back(entry->implementation);
   }
 }
 
@@ -75,36 +65,8 @@ double MotorPrimitives::ir_distance(double reading) const {
 }
 
 MotorCommand MotorPrimitives::execute(const behaviour::Action* action, const PrimitiveInput& in) const {
-  if (action == nullptr || action->delegates() || action->primitive >= kinds_.size()) return {};
-  const auto& p = action->parameters;
-  switch (kinds_[action->primitive]) {
-    case Kind::Stop:
-      return {};
-    case Kind::Forward: {
-      const double turn = centring(p[1], p[0], in);
-      return {p[0] - turn, p[0] + turn, {}, {}};
-    }
-    case Kind::Turn: {
-      // towards open: the turn's sign is the side perception says is open (Percept::open_side).
-      const double speed = p[2] > 0.5 ? std::abs(p[0]) * in.percept.open_side : p[0];
-      return {p[1] - speed, p[1] + speed, {}, {}};
-    }
-    case Kind::FollowWall:
-      return follow_wall(*action, in);
-    case Kind::ApproachBearing:
-      return approach(*action, in);
-    case Kind::FollowLight:
-      return follow_light(*action, in);
-    case Kind::ArmDown:
-      return {0, 0, true, false};
-    case Kind::ArmUp:
-      return {0, 0, false, {}};
-    case Kind::Grip:
-      return {0, 0, false, true};
-    case Kind::Release:
-      return {0, 0, true, false};
-  }
-  return {};
+  if (action == nullptr || action->delegates() || action->primitive >= laws_.size()) return {};
+  return laws_[action->primitive](PrimitiveCall{action->parameters, in, *this});
 }
 
 // The gap between the body and what the side (±90°) and diagonal (±45°) sensors of one side see,
@@ -141,15 +103,19 @@ double MotorPrimitives::centring(double centre, double speed, const PrimitiveInp
   return std::clamp(centre * error, -bound, bound);
 }
 
+namespace {
+
 // Keep the body `distance` from the wall on `side`: the gap is the smaller of the side (±90°)
 // and diagonal (±45°) sensors' perpendicular readings; the wheels differ by gain · error.
-MotorCommand MotorPrimitives::follow_wall(const behaviour::Action& a, const PrimitiveInput& in) const {
+MotorCommand follow_wall(const PrimitiveCall& c) {
+  const PrimitiveInput& in = c.in;
+  const auto& parameters = c.parameters;
   // side: 0 left, 1 right, 2 search (the side perception chose for this target's search).
-  const long side_label = std::lround(a.parameters[0]);
+  const long side_label = std::lround(parameters[0]);
   const bool right = side_label == 1 || (side_label == 2 && in.percept.search_side < 0);
-  const double want = a.parameters[1], speed = a.parameters[2], gain = a.parameters[3], lost = a.parameters[4];
+  const double want = parameters[1], speed = parameters[2], gain = parameters[3], lost = parameters[4];
   const std::size_t side = right ? 1 : 0;
-  const double gap = side_gap(right, in);
+  const double gap = c.motors.side_gap(right, in);
   // Positive: steer towards the wall side.
   double towards = 0;
   if (std::isfinite(gap)) {
@@ -173,9 +139,10 @@ MotorCommand MotorPrimitives::follow_wall(const behaviour::Action& a, const Prim
 }
 
 // Steer to a bearing: turn = gain · bearing (bounded), mean speed · max(0, cos bearing).
-MotorCommand MotorPrimitives::approach(const behaviour::Action& a, const PrimitiveInput& in) const {
-  const int target = static_cast<int>(std::lround(a.parameters[0]));
-  const double speed = a.parameters[1], gain = a.parameters[2];
+MotorCommand approach(const PrimitiveCall& c) {
+  const PrimitiveInput& in = c.in;
+  const int target = static_cast<int>(std::lround(c.parameters[0]));
+  const double speed = c.parameters[1], gain = c.parameters[2];
   const perception::Percept& pc = in.percept;
   std::optional<double> bearing;
   int side = 1;
@@ -192,18 +159,21 @@ MotorCommand MotorPrimitives::approach(const behaviour::Action& a, const Primiti
     return {-side * v, side * v, {}, {}};
   }
   const double forward = speed * std::max(0.0, std::cos(*bearing));
-  const double turn = std::clamp(gain * *bearing + centring(a.parameters[3], forward, in), -max_turn, max_turn);
+  const double turn =
+      std::clamp(gain * *bearing + c.motors.centring(c.parameters[3], forward, in), -c.motors.max_turn, c.motors.max_turn);
   return {forward - turn, forward + turn, {}, {}};
 }
 
 // Phototaxis: the wheels differ by gain · (L − R)/(L + R) of the left and right light readings
 // above ambient; the mean speed falls with cos of the light's bearing (turn first when it is behind).
-MotorCommand MotorPrimitives::follow_light(const behaviour::Action& a, const PrimitiveInput& in) const {
-  const double speed = a.parameters[0], gain = a.parameters[1];
+MotorCommand follow_light(const PrimitiveCall& c) {
+  const PrimitiveInput& in = c.in;
+  const robot::RobotModel& model = c.motors.robot();
+  const double speed = c.parameters[0], gain = c.parameters[1];
   double left = 0, right = 0;
   for (int i = 0; i < robot::kSensorCount; ++i) {
-    const double v = std::max(0.0, in.light[i] - robot_.light_ambient);
-    const double h = std::remainder(robot_.sensors[i].heading, 2 * std::numbers::pi);
+    const double v = std::max(0.0, in.light[i] - model.light_ambient);
+    const double h = std::remainder(model.sensors[i].heading, 2 * std::numbers::pi);
     (h > 0 ? left : right) += v;
   }
   const double total = left + right;
@@ -218,6 +188,52 @@ MotorCommand MotorPrimitives::follow_light(const behaviour::Action& a, const Pri
   }
   const double forward = in.percept.light ? speed * std::max(0.0, std::cos(*in.percept.light)) : 0.0;
   return {forward - diff, forward + diff, {}, {}};
+}
+
+MotorCommand stop(const PrimitiveCall&) { return {}; }
+
+MotorCommand forward(const PrimitiveCall& c) {
+  const auto& p = c.parameters;
+  const double turn = c.motors.centring(p[1], p[0], c.in);
+  return {p[0] - turn, p[0] + turn, {}, {}};
+}
+
+// towards open: the turn's sign is the side perception says is open (Percept::open_side).
+MotorCommand turn(const PrimitiveCall& c) {
+  const auto& p = c.parameters;
+  const double speed = p[2] > 0.5 ? std::abs(p[0]) * c.in.percept.open_side : p[0];
+  return {p[1] - speed, p[1] + speed, {}, {}};
+}
+
+MotorCommand arm_down(const PrimitiveCall&) { return {0, 0, true, false}; }
+MotorCommand arm_up(const PrimitiveCall&) { return {0, 0, false, {}}; }
+MotorCommand grip(const PrimitiveCall&) { return {0, 0, false, true}; }
+MotorCommand release(const PrimitiveCall&) { return {0, 0, true, false}; }
+
+struct BuiltinLaw {
+  const char* name;
+  MotorCommand (*law)(const PrimitiveCall&);
+};
+
+// The law of each built-in primitive (its declaration: behaviour::builtin_primitives()).
+constexpr BuiltinLaw kLaws[] = {
+    {"stop", stop},         {"forward", forward},       {"turn", turn}, {"follow_wall", follow_wall},
+    {"approach_bearing", approach}, {"follow_light", follow_light}, {"arm_down", arm_down}, {"arm_up", arm_up},
+    {"grip", grip},         {"release", release},
+};
+
+}  // namespace
+
+void register_builtin_primitives(PrimitiveRegistry& registry) {
+  const auto& declarations = behaviour::builtin_primitives();
+  if (declarations.size() != std::size(kLaws)) {
+    throw std::logic_error("the built-in primitive declarations and control laws differ in number");
+  }
+  for (const auto& d : declarations) {
+    const auto* it = std::find_if(std::begin(kLaws), std::end(kLaws), [&](const BuiltinLaw& l) { return d.name == l.name; });
+    if (it == std::end(kLaws)) throw std::logic_error("no control law for the built-in primitive '" + d.name + "'");
+    registry.add(d, it->law);
+  }
 }
 
 }  // namespace officebot::sim

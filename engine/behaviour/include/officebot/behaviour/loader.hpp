@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "officebot/behaviour/catalog.hpp"
 #include "officebot/behaviour/module_set.hpp"
 #include "officebot/behaviour/network.hpp"
 #include "officebot/behaviour/vocabulary.hpp"
@@ -17,14 +18,18 @@ namespace officebot::behaviour {
 inline constexpr const char* kNetworkFormat = "officebot-network";
 inline constexpr int kNetworkFormatVersion = 1;
 
-/// A propositions file (`kind: propositions`) and a primitives file (`kind: primitives`).
+/// A propositions file (`kind: propositions`) and a primitives file (`kind: primitives`). Names
+/// listed alone are looked up in `catalog` (the registered declarations; an unknown one throws
+/// LoadError naming it and the registered names); maps declare what the catalog lacks.
 [[nodiscard]] std::shared_ptr<const Vocabulary> load_vocabulary(const std::filesystem::path& propositions,
-                                                                const std::filesystem::path& primitives);
+                                                                const std::filesystem::path& primitives,
+                                                                const Catalog& catalog = Catalog::builtin());
 /// The same from text; the names stand for the files in messages.
 [[nodiscard]] std::shared_ptr<const Vocabulary> parse_vocabulary(const std::string& propositions_text,
                                                                  const std::string& primitives_text,
                                                                  const std::string& propositions_name = "propositions",
-                                                                 const std::string& primitives_name = "primitives");
+                                                                 const std::string& primitives_name = "primitives",
+                                                                 const Catalog& catalog = Catalog::builtin());
 
 /// What an experiment changes in every module it loads (the ablation and sensitivity studies):
 /// the activation form, the paper's weights of Eq. (1)-(2) and the selection threshold θ of the
@@ -68,11 +73,14 @@ struct NetworkOverrides {
                                   const NetworkOverrides& overrides = {});
 
 /// A module-set file (`kind: module-set`): its vocabulary, modules and arbitration rules.
-/// `overrides` apply to the set's and every module's parameters (for experiments).
-[[nodiscard]] ModuleSet load_module_set(const std::filesystem::path& file, const NetworkOverrides& overrides = {});
+/// `overrides` apply to the set's and every module's parameters (for experiments); its
+/// vocabulary's names are looked up in `catalog` (load_vocabulary).
+[[nodiscard]] ModuleSet load_module_set(const std::filesystem::path& file, const NetworkOverrides& overrides = {},
+                                        const Catalog& catalog = Catalog::builtin());
 /// From text; relative paths inside resolve against `folder`.
 [[nodiscard]] ModuleSet parse_module_set(const std::string& text, const std::string& name,
                                          const std::filesystem::path& folder = {},
-                                         const NetworkOverrides& overrides = {});
+                                         const NetworkOverrides& overrides = {},
+                                         const Catalog& catalog = Catalog::builtin());
 
 }  // namespace officebot::behaviour

@@ -48,6 +48,11 @@ class Propositions {
   /// on a duplicate name, a bad operand or a wrong operand count (the loader reports these with
   /// file and line before calling).
   PropositionId add(Proposition proposition);
+  /// An observed, registered proposition with the values of its declared parameters
+  /// (catalog.hpp), in declaration order.
+  PropositionId add(Proposition proposition, std::vector<double> parameters);
+  /// Those values (empty for the others).
+  [[nodiscard]] std::span<const double> parameters(PropositionId id) const { return parameters_[id]; }
 
   [[nodiscard]] std::size_t size() const { return all_.size(); }
   [[nodiscard]] const Proposition& operator[](PropositionId id) const { return all_[id]; }
@@ -68,6 +73,7 @@ class Propositions {
 
  private:
   std::vector<Proposition> all_;
+  std::vector<std::vector<double>> parameters_;  ///< per proposition (Propositions::parameters)
 };
 
 /// Truth values of a vocabulary's propositions at one step (indexed by PropositionId).
@@ -88,8 +94,16 @@ class PropositionTable {
   std::vector<std::uint8_t> values_;
 };
 
-/// One numeric parameter of a motor primitive.
-struct PrimitiveParameter {
+/// What a declared parameter's value is.
+enum class ParameterType : std::uint8_t {
+  Number,   ///< a real number in [min, max]
+  Integer,  ///< a whole number in [min, max]
+  Label,    ///< one of `labels`; the value held is its index
+};
+
+/// One declared parameter of a motor primitive or an observed proposition (BehaviorTree.CPP's
+/// port: name, type, range, default, doc). Values are held as doubles, in declaration order.
+struct Parameter {
   std::string name;                 ///< e.g. "speed"
   std::string unit;                 ///< e.g. "rad/s" (wheel angular speed), "m", "1" for a ratio
   std::string doc;
@@ -98,9 +112,25 @@ struct PrimitiveParameter {
   std::optional<double> fallback;   ///< the value used when a behaviour does not give it ("default:" in YAML)
   /// For a symbolic parameter: its labels. A behaviour writes a label; the action holds its index.
   std::vector<std::string> labels;
-};
+  ParameterType type = ParameterType::Number;
 
-/// A motor primitive the simulator implements (engine/sim), as behaviours name it.
+  /// A number in [min, max]; `fallback` is the value used when none is given (nullopt: required).
+  [[nodiscard]] static Parameter number(std::string name, std::string unit, double min, double max,
+                                        std::optional<double> fallback, std::string doc);
+  /// A whole number in [min, max].
+  [[nodiscard]] static Parameter integer(std::string name, std::string unit, long min, long max,
+                                         std::optional<long> fallback, std::string doc);
+  /// One of `labels`; `fallback` names one of them (nullopt: required). Throws std::invalid_argument
+  /// when it names none.
+  [[nodiscard]] static Parameter label(std::string name, std::vector<std::string> labels,
+                                       std::optional<std::string> fallback, std::string doc);
+  /// "speed: number in [-10, 10] rad/s, default 5", for messages and listings.
+  [[nodiscard]] std::string describe() const;
+};
+using PrimitiveParameter = Parameter;
+
+/// A motor primitive the simulator implements (engine/sim, registered by name: catalog.hpp), as
+/// behaviours name it.
 struct Primitive {
   std::string name;                 ///< e.g. "follow_wall"
   std::string doc;

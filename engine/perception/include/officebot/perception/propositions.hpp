@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -179,13 +180,41 @@ struct Percept {
   std::optional<Eigen::Vector2d> exit_waypoint;  ///< the stand-off point in front of the exit door
 };
 
+/// What the Perceiver finds each step: one truth value per built-in observed proposition (the
+/// rules register_builtin_propositions registers read them, registry.hpp; a downstream rule may
+/// too). kFactNames gives the proposition each one is registered as.
+enum class Fact : std::uint8_t {
+  DoorSeen, DoorCentred, DoorNear, DoorClosed, DoorPassed, InCorridor, InRoom, AtGoalRoom, LightSeen,
+  LightAhead, UnderLight, ObjectNear, ObjectHeld, ArmDown, ObjectHandled, ObstacleFront, ObstacleLeft,
+  ObstacleRight, WallLeft, WallRight, Stuck, CorridorAhead, PersonAhead, Count
+};
+/// The registered name of each Fact, in Fact order.
+inline constexpr std::array<const char*, static_cast<std::size_t>(Fact::Count)> kFactNames{
+    "door-seen",  "door-centred", "door-near",      "door-closed",    "door-passed",   "in-corridor",   "in-room",
+    "at-goal-room", "light-seen", "light-ahead",    "under-light",    "object-near",   "object-held",   "arm-down",
+    "object-handled", "obstacle-front", "obstacle-left", "obstacle-right", "wall-left", "wall-right",
+    "stuck", "corridor-ahead", "person-ahead",
+};
+
+struct Facts {
+  std::array<bool, static_cast<std::size_t>(Fact::Count)> values{};
+  [[nodiscard]] bool operator[](Fact f) const { return values[static_cast<std::size_t>(f)]; }
+};
+
+class PropositionRegistry;
+struct PropositionCall;
+
 /// The stateful perception of one robot. Construct once per episode; call set_target at every
 /// module change, update every step.
 class Perceiver {
  public:
-  /// Throws std::invalid_argument when the vocabulary has an observed proposition this class
-  /// does not compute (a new proposition needs code here) .
+  /// The observed propositions of the vocabulary are looked up in the engine's registry
+  /// (PropositionRegistry::builtin()). Throws std::invalid_argument when one is not registered.
   Perceiver(const behaviour::Vocabulary& vocabulary, const robot::RobotModel& robot, PerceptionConfig config = {});
+  /// The same with `registry` (a downstream project's, with its own propositions added); the
+  /// rules are copied, the registry need not outlive the Perceiver.
+  Perceiver(const behaviour::Vocabulary& vocabulary, const robot::RobotModel& robot, PerceptionConfig config,
+            const PropositionRegistry& registry);
 
   /// The active task module's binding changed: per-target memory is reset, the place belief stays.
   void set_target(const Target& target);
@@ -198,13 +227,11 @@ class Perceiver {
   [[nodiscard]] const behaviour::PropositionTable& propositions() const { return table_; }
   [[nodiscard]] const Percept& percept() const { return percept_; }
   [[nodiscard]] const PerceptionConfig& config() const { return config_; }
+  /// This step's findings (the built-in propositions' values, whether the vocabulary has them or not).
+  [[nodiscard]] const Facts& facts() const { return facts_; }
 
  private:
-  enum class Id : std::uint8_t {
-    DoorSeen, DoorCentred, DoorNear, DoorClosed, DoorPassed, InCorridor, InRoom, AtGoalRoom, LightSeen,
-    LightAhead, UnderLight, ObjectNear, ObjectHeld, ArmDown, ObjectHandled, ObstacleFront, ObstacleLeft,
-    ObstacleRight, WallLeft, WallRight, Stuck, CorridorAhead, PersonAhead, Count
-  };
+  using Id = Fact;
   void set(Id id, bool value);
   void update_place(const SensorInput& in);
   /// in-corridor, in-room, at-goal-room; true when in the target room.
@@ -234,8 +261,14 @@ class Perceiver {
   double focal_ = 1;                   ///< pixels
   double ambient_ = 5;
   Eigen::Vector2d look_ahead_{0.11, 0.0};
-  /// Vocabulary id of each proposition this class computes (or -1 when the vocabulary lacks it).
-  std::array<int, static_cast<std::size_t>(Id::Count)> ids_{};
+  /// One per observed proposition of the vocabulary: its id, its registered rule, its parameters.
+  struct Observed {
+    behaviour::PropositionId id = 0;
+    std::function<bool(const PropositionCall&)> rule;
+    std::vector<double> parameters;
+  };
+  std::vector<Observed> observed_;
+  Facts facts_;
   behaviour::PropositionTable table_;
   Percept percept_;
   Target target_;
