@@ -11,3 +11,8 @@ find_package(officebot 0.1 REQUIRED)
 
 add_executable(deliver deliver.cpp)
 target_link_libraries(deliver PRIVATE officebot::sim officebot::render officebot::lab)
+
+# A downstream project that registers a motor primitive and an observed proposition of its own
+# and runs a delivery with a module that uses them (docs/extending.md).
+add_executable(extend extend.cpp)
+target_link_libraries(extend PRIVATE officebot::sim officebot::render)

@@ -1,6 +1,7 @@
 # ctest Install.StagedDownstream (tests/CMakeLists.txt): `cmake --install` of the current build
 # tree into STAGE, then this folder's downstream project configured against it with
-# find_package(officebot), built (-j2) and run: a 300-step delivery in the installed office.
+# find_package(officebot), built (-j2) and run: a 300-step delivery in the installed office, and
+# a whole one with a primitive and a proposition the downstream project registers itself.
 # cmake -DBUILD=<build tree> -DSOURCE=<source tree> -DSTAGE=<prefix> -DWORK=<folder>
 #       -DCXX=<compiler> [-DLAUNCHER=<ccache>] -DBINDIR=.. -DLIBDIR=.. -DINCLUDEDIR=.. -DDATADIR=..
 #       -P staged_install_test.cmake   (the last four: the build's CMAKE_INSTALL_<dir>)
@@ -67,4 +68,18 @@ string(REGEX MATCH "path_length_m ([0-9.]+)" _ "${run_out}")
 set(path "${CMAKE_MATCH_1}")
 if(NOT rooms EQUAL 4 OR NOT steps EQUAL 300 OR NOT path GREATER 0.05)
   message(FATAL_ERROR "expected 4 rooms, 300 steps and more than 0.05 m driven; got ${rooms}, ${steps}, ${path}")
+endif()
+
+# extend registers a primitive (spin) and a proposition (front-near) of its own, runs a delivery
+# with its module caution.yaml and checks its own numbers (exit 1 otherwise): docs/extending.md.
+run("downstream extend" ${CMAKE_COMMAND} -E env LP_NUM_THREADS=0
+  "${WORK}/extend" "${STAGE}/${CMAKE_INSTALL_DATADIR}/officebot/assets" "${SOURCE}/tests/downstream" 12000)
+message("${run_out}")
+string(REGEX MATCH "spin_steps ([0-9]+)" _ "${run_out}")
+set(spin "${CMAKE_MATCH_1}")
+string(REGEX MATCH "rule_mismatches ([0-9]+)" _ "${run_out}")
+set(mismatches "${CMAKE_MATCH_1}")
+if(NOT spin GREATER 0 OR NOT mismatches EQUAL 0)
+  message(FATAL_ERROR "expected steps driven by the registered primitive and no step where the registered "
+    "proposition differs from its rule; got ${spin} and ${mismatches}")
 endif()
