@@ -125,5 +125,35 @@ TEST(CatalogLoader, ARegisteredPropositionTakesItsDeclaredParametersFromTheVocab
             "props.yaml:4:22: unknown parameter 'level' of proposition 'ir-close' (its parameters: reading)");
 }
 
+// A module of a set naming a primitive or proposition its vocabulary lacks: the message says
+// whether it is registered (then it only needs listing) and otherwise what is.
+TEST(CatalogLoader, AModuleOfASetNamingWhatItsVocabularyLacksIsToldWhatIsRegistered) {
+  Catalog c = own_catalog();
+  c.add(Primitive{"stop", "", {}});
+  const auto set = [&](const std::string& action, const std::string& precondition) -> std::string {
+    try {
+      (void)parse_module_set("format: officebot-network/1\nkind: module-set\nname: s\n"
+                             "propositions: [ir-close, {name: g, doc: goal}]\nprimitives: [stop]\n"
+                             "modules:\n  - role: common\n    module:\n      name: m\n      goal: [g]\n"
+                             "      behaviours:\n        - name: b\n          preconditions: [" + precondition + "]\n"
+                             "          add: [g]\n          action: {primitive: " + action + "}\n"
+                             "arbitration:\n  - {module: m}\n",
+                             "s.yaml", {}, {}, c);
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(set("creep", "ir-close"),
+            "s.yaml:15:31: unknown primitive 'creep' in the action of 'b' (s.yaml declares: stop; it is registered: "
+            "list it there)");
+  EXPECT_EQ(set("crawl", "ir-close"),
+            "s.yaml:15:31: unknown primitive 'crawl' in the action of 'b' (s.yaml declares: stop; registered: creep, stop)");
+  EXPECT_EQ(set("stop", "ir-far"),
+            "s.yaml:13:27: unknown proposition 'ir-far' in 'preconditions' of 'b' (not declared in s.yaml; registered: "
+            "ir-close)");
+  EXPECT_EQ(set("stop", "ir-close"), "");
+}
+
 }  // namespace
 }  // namespace officebot::behaviour

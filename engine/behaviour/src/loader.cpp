@@ -287,6 +287,15 @@ struct ModuleReader {
   fs::path folder;
   NetworkOverrides overrides;
   int depth = 0;
+  /// The set's catalog (a module-set file's modules): messages say what is registered.
+  const Catalog* catalog = nullptr;
+
+  /// For a name the vocabulary lacks: whether the catalog has it, or what it has.
+  [[nodiscard]] std::string registered_hint(bool registered, const std::vector<std::string>& names) const {
+    if (catalog == nullptr) return "";
+    if (registered) return "; it is registered: list it there";
+    return "; registered: " + join(names);
+  }
 
   [[nodiscard]] const Propositions& props() const { return vocabulary->propositions; }
 
@@ -298,7 +307,11 @@ struct ModuleReader {
       const auto id = props().find(name);
       if (!id) {
         doc.fail(item, "unknown proposition '" + name + "' in '" + std::string(key) + "' of '" + owner +
-                           "' (not declared in " + (props().origin.empty() ? "the vocabulary" : props().origin) + ")");
+                           "' (not declared in " + (props().origin.empty() ? "the vocabulary" : props().origin) +
+                           (catalog != nullptr ? registered_hint(catalog->proposition(name) != nullptr,
+                                                                 catalog->proposition_names())
+                                               : "") +
+                           ")");
       }
       const auto dup = std::find(out.begin(), out.end(), *id);
       if (dup != out.end()) {
@@ -335,7 +348,10 @@ struct ModuleReader {
       std::vector<std::string> names;
       for (const auto& p : prims.all()) names.push_back(p.name);
       doc.fail(pn, "unknown primitive '" + pname + "' in the action of '" + owner + "' (" +
-                       (prims.origin.empty() ? "the vocabulary" : prims.origin) + " declares: " + join(names) + ")");
+                       (prims.origin.empty() ? "the vocabulary" : prims.origin) + " declares: " + join(names) +
+                       (catalog != nullptr ? registered_hint(catalog->primitive(pname) != nullptr, catalog->primitive_names())
+                                           : "") +
+                       ")");
     }
     const Primitive& prim = prims[*index];
     out.primitive = *index;
@@ -456,7 +472,7 @@ struct ModuleReader {
       if (depth >= 8) doc.fail(item, "'merge' nests too deeply (a cycle?)");
       const fs::path path = folder / doc.as_string(item, "module file");
       const YamlDoc sub = YamlDoc::load(path);
-      ModuleReader reader{sub, vocabulary, sub.folder(), overrides, depth + 1};
+      ModuleReader reader{sub, vocabulary, sub.folder(), overrides, depth + 1, catalog};
       const Module merged = reader.module(sub.root(), true);
       for (std::size_t b = 0; b < merged.network.size(); ++b) {
         const Behaviour& beh = merged.network.behaviour(static_cast<BehaviourId>(b));
@@ -589,9 +605,9 @@ ModuleSet module_set_from(const YamlDoc& doc, const fs::path& folder, NetworkOve
     doc.expect_map(entry, {"module", "role"});
     const YAML::Node m = doc.child(entry, "module");
     Module mod = [&] {
-      if (m.IsMap()) return ModuleReader{doc, vocab, folder, overrides}.module(m, false);
+      if (m.IsMap()) return ModuleReader{doc, vocab, folder, overrides, 0, &catalog}.module(m, false);
       const YamlDoc sub = YamlDoc::load(folder / doc.as_string(m, "module file"));
-      return ModuleReader{sub, vocab, sub.folder(), overrides}.module(sub.root(), true);
+      return ModuleReader{sub, vocab, sub.folder(), overrides, 0, &catalog}.module(sub.root(), true);
     }();
     const YAML::Node role = doc.child(entry, "role");
     const std::string r = doc.as_string(role, "role");
