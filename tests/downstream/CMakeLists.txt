@@ -16,3 +16,7 @@ target_link_libraries(deliver PRIVATE officebot::sim officebot::render officebot
 # and runs a delivery with a module that uses them (docs/extending.md).
 add_executable(extend extend.cpp)
 target_link_libraries(extend PRIVATE officebot::sim officebot::render)
+
+# The lab's simulator-backed kinds from the installed engine, with media of the program's own.
+add_executable(trial trial.cpp)
+target_link_libraries(trial PRIVATE officebot::trials officebot::render_trials officebot::lab)
