@@ -119,7 +119,7 @@ EpisodeFigures run_episode(trials::Loaded& l, int width, int every, long max_ste
   const robot::Pose2 start = parse_pose("corridor", l.office);
   robot::Robot robot(model, world, start);
   perception::Perceiver perceiver(l.modules.vocabulary(), model, l.perception_config);
-  const perception::DoorDetector detector(l.office, model.camera, l.perception_config.detector);
+  const perception::DoorDetector detector(l.office, model, l.perception_config.detector);
   render::OsmesaCamera camera(l.office);
   behaviour::ModuleSet modules = l.modules;
   sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(2, 1);
@@ -158,7 +158,7 @@ FilmedFigures run_filmed(trials::Loaded& l, long steps, const fs::path& file, co
   world::World world(l.office);
   robot::Robot robot(l.model, world, parse_pose("corridor", l.office));
   perception::Perceiver perceiver(l.modules.vocabulary(), l.model, l.perception_config);
-  const perception::DoorDetector detector(l.office, l.model.camera, l.perception_config.detector);
+  const perception::DoorDetector detector(l.office, l.model, l.perception_config.detector);
   render::OsmesaCamera camera(l.office);
   behaviour::ModuleSet modules = l.modules;
   sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(2, 1);
@@ -405,7 +405,7 @@ double resident_mb() {
 // after 1, 10, 100, 1,000 ... episodes.
 std::vector<std::pair<int, double>> soak(trials::Loaded& l, int episodes) {
   render::OsmesaCamera camera(l.office);
-  const perception::DoorDetector detector(l.office, l.model.camera, l.perception_config.detector);
+  const perception::DoorDetector detector(l.office, l.model, l.perception_config.detector);
   std::vector<std::pair<int, double>> out;
   for (int i = 1; i <= episodes; ++i) {
     world::World world(l.office);

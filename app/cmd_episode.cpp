@@ -192,7 +192,7 @@ void run_episode_command(const EpisodeArgs& a) {
   const std::filesystem::path out = a.out;
   prepare_out_dir(out);
   render::OsmesaCamera camera(office);
-  const perception::DoorDetector detector(office, model.camera, perception_config.detector);
+  const perception::DoorDetector detector(office, model, perception_config.detector);
   sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(a.from, a.to);
   std::ostringstream trace_text;
   sim::DeliveryCsvTrace trace(trace_text);
@@ -291,7 +291,7 @@ void run_tasks_command(const EpisodeArgs& a) {
   const std::filesystem::path out = a.out;
   prepare_out_dir(out);
   render::OsmesaCamera camera(office);
-  const perception::DoorDetector detector(office, model.camera, perception_config.detector);
+  const perception::DoorDetector detector(office, model, perception_config.detector);
   sim::PlannerSubGoals goals(plan, tasks, world, robot);
   std::ostringstream trace_text;
   sim::DeliveryCsvTrace trace(trace_text);

@@ -123,7 +123,7 @@ Episode run_episode(long steps, int every, int camera_every) {
   world::World world(l.office);
   robot::Robot robot(l.model, world, {start->pose.x(), start->pose.y(), start->pose.z()});
   render::OsmesaCamera camera(l.office);
-  const perception::DoorDetector detector(l.office, l.model.camera, l.perception_config.detector);
+  const perception::DoorDetector detector(l.office, l.model, l.perception_config.detector);
   sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(2, 1);
   ReplayOptions o;
   o.every = every;

@@ -104,7 +104,7 @@ TEST(EpisodeVideo, EachFrameShowsTheCameraFrameOfItsStepTheTextAndTheRobotAtItsP
   world::World world(l.office);
   robot::Robot robot(l.model, world, {start->pose.x(), start->pose.y(), start->pose.z()});
   render::OsmesaCamera camera(l.office);
-  const perception::DoorDetector detector(l.office, l.model.camera, l.perception_config.detector);
+  const perception::DoorDetector detector(l.office, l.model, l.perception_config.detector);
   sim::FixedSubGoals goals = sim::FixedSubGoals::delivery(2, 1);
   VideoOptions o;
   o.every = 7;

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     ob::world::World world(office);
     ob::robot::Robot robot(khepera, world, {start->pose.x(), start->pose.y(), start->pose.z()});
     ob::render::OsmesaCamera camera(office);
-    ob::perception::DoorDetector detector(office, khepera.camera, perception.detector);
+    ob::perception::DoorDetector detector(office, khepera, perception.detector);
     ob::perception::Perceiver perceiver(modules.vocabulary(), khepera, perception);
     ob::sim::MotorPrimitives primitives(modules.vocabulary().primitives, khepera);
     ob::sim::FixedSubGoals goals = ob::sim::FixedSubGoals::delivery(2, 1);

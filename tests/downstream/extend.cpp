@@ -209,7 +209,7 @@ int main(int argc, char** argv) {
     ob::world::World world(office);
     ob::robot::Robot robot(khepera, world, {start->pose.x(), start->pose.y(), start->pose.z()});
     ob::render::OsmesaCamera camera(office);
-    ob::perception::DoorDetector detector(office, khepera.camera, perception.detector);
+    ob::perception::DoorDetector detector(office, khepera, perception.detector);
     ob::perception::Perceiver perceiver(vocabulary, khepera, perception, registry.propositions);
     ob::sim::MotorPrimitives primitives(vocabulary.primitives, khepera, registry.primitives);
     ob::sim::FixedSubGoals goals = ob::sim::FixedSubGoals::delivery(2, 1);

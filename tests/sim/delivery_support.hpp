@@ -34,7 +34,7 @@ struct Rig {
   world::World world{assets().office};
   robot::Robot robot;
   render::OsmesaCamera camera{assets().office};
-  perception::DoorDetector detector{assets().office, assets().khepera.camera, assets().perception.detector};
+  perception::DoorDetector detector{assets().office, assets().khepera, assets().perception.detector};
   perception::Perceiver perceiver{assets().modules.vocabulary(), assets().khepera, assets().perception};
   behaviour::ModuleSet modules = assets().modules;  // copies share the model, own their state
   MotorPrimitives primitives{modules.vocabulary().primitives, assets().khepera};

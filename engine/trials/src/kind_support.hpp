@@ -74,7 +74,7 @@ class SimContext final : public lab::WorkerContext {
     perception::DoorDetector detector;
     Setup(const EpisodeFiles& f, const CameraLight& light, const Media& media)
         : loaded(f), camera(media.camera(loaded.office, light)),
-          detector(loaded.office, loaded.model.camera, loaded.perception_config.detector) {}
+          detector(loaded.office, loaded.model, loaded.perception_config.detector) {}
   };
 
   explicit SimContext(const Media& media) : media_(media) {}
