@@ -416,14 +416,32 @@ nlohmann::ordered_json dataset_header(const world::OfficeModel& office, const st
   return doc;
 }
 
+// What every frame's images and annotations are written against.
+struct DatasetScene {
+  const DatasetSpec& spec;
+  const world::OfficeModel& office;
+  std::vector<DoorGeometry> doors;   ///< per door: door_geometry(office)
+  int closed_category = 0;           ///< the category of every closed door
+};
+
+// What write_dataset builds up frame by frame: the images and their annotations, their counts,
+// and the image the camera effects are applied in (reused).
+struct DatasetOutput {
+  nlohmann::ordered_json images = nlohmann::ordered_json::array();
+  nlohmann::ordered_json annotations = nlohmann::ordered_json::array();
+  DatasetSummary summary;
+  int annotation_id = 0;
+  Image noisy;
+};
+
 // Frame i's images, one per effect level (its seeded camera effects over the clean colour), and
 // their annotations: a door in view is annotated in every image of its frame.
-void write_images(std::size_t i, const LabelledFrame& frame, const std::string& name, const DatasetSpec& spec,
-                  const world::OfficeModel& office, const std::vector<DoorGeometry>& door_geometry_of, int closed_category,
-                  Image& noisy, int& annotation_id, nlohmann::ordered_json& images_json,
-                  nlohmann::ordered_json& annotations_json, DatasetSummary& summary) {
+void write_images(std::size_t i, const LabelledFrame& frame, const std::string& name, const DatasetScene& scene,
+                  DatasetOutput& o) {
+  const DatasetSpec& spec = scene.spec;
   const robot::CameraIntrinsics& intr = spec.intrinsics;
   const std::filesystem::path& out = spec.out;
+  Image& noisy = o.noisy;
   for (std::size_t l = 0; l < spec.levels.size(); ++l) {
     const EffectLevel& level = spec.levels[l];
     noisy = frame.colour;
@@ -432,20 +450,19 @@ void write_images(std::size_t i, const LabelledFrame& frame, const std::string& 
     const std::string file = "images/" + level.name + "/" + name;
     write_png(noisy, out / file);
     const int image_id = static_cast<int>(i * spec.levels.size() + l) + 1;
-    images_json.push_back({{"id", image_id},
-                           {"frame_id", i + 1},
-                           {"file_name", file},
-                           {"width", intr.width},
-                           {"height", intr.height},
-                           {"level", level.name},
-                           {"label_file", "labels/" + name},
-                           {"depth_file", "depth/" + name}});
-    ++summary.images;
+    o.images.push_back({{"id", image_id},
+                        {"frame_id", i + 1},
+                        {"file_name", file},
+                        {"width", intr.width},
+                        {"height", intr.height},
+                        {"level", level.name},
+                        {"label_file", "labels/" + name},
+                        {"depth_file", "depth/" + name}});
+    ++o.summary.images;
     for (const DoorInView& d : frame.doors) {
-      const DoorGeometry& g = door_geometry_of[static_cast<std::size_t>(d.door)];
-      nlohmann::ordered_json a = annotation_json(d, ++annotation_id, image_id, closed_category, office, g);
-      annotations_json.push_back(std::move(a));
-      ++summary.annotations;
+      const DoorGeometry& g = scene.doors[static_cast<std::size_t>(d.door)];
+      o.annotations.push_back(annotation_json(d, ++o.annotation_id, image_id, scene.closed_category, scene.office, g));
+      ++o.summary.annotations;
     }
   }
 }
@@ -462,20 +479,16 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
   const int closed_category = static_cast<int>(office.doors.size()) + 1;
   nlohmann::ordered_json doc = dataset_header(office, poses, spec, lighting, closed_category);
   OsmesaCamera camera(office, lighting);
-  const std::vector<DoorGeometry> door_geometry_of = door_geometry(office);
+  const DatasetScene dataset{spec, office, door_geometry(office), closed_category};
   world::SceneState scene;
   scene.light_on.assign(office.lights.size(), true);
   scene.object_motion.assign(office.objects.size(), Eigen::Isometry3d::Identity());
   LabelledFrame frame;
   std::vector<std::uint16_t> depth_mm;
-  Image noisy;
   // Filled separately: ordered_json keeps its keys in a vector, so references into `doc` would
   // not survive the insertion of the next key.
   nlohmann::ordered_json frames_json = nlohmann::ordered_json::array();
-  nlohmann::ordered_json images_json = nlohmann::ordered_json::array();
-  nlohmann::ordered_json annotations_json = nlohmann::ordered_json::array();
-  DatasetSummary summary;
-  int annotation_id = 0;
+  DatasetOutput o;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const DatasetPose& pose = poses[i];
     scene.door_open = pose.door_open;
@@ -503,14 +516,13 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
     f["depth_file"] = "depth/" + name;
     frames_json.push_back(std::move(f));
 
-    write_images(i, frame, name, spec, office, door_geometry_of, closed_category, noisy, annotation_id, images_json,
-                 annotations_json, summary);
-    ++summary.frames;
+    write_images(i, frame, name, dataset, o);
+    ++o.summary.frames;
     if (spec.progress) spec.progress(i + 1);
   }
   doc["frames"] = std::move(frames_json);
-  doc["images"] = std::move(images_json);
-  doc["annotations"] = std::move(annotations_json);
+  doc["images"] = std::move(o.images);
+  doc["annotations"] = std::move(o.annotations);
   // Last and atomic: a folder with annotations.json is a whole dataset.
   const std::string text = doc.dump(1) + "\n";
   const auto tmp = out / ".annotations.json.tmp";
@@ -520,8 +532,8 @@ DatasetSummary write_dataset(const world::OfficeModel& office, const std::vector
     if (!file.flush()) throw std::runtime_error("cannot write " + tmp.string());
   }
   std::filesystem::rename(tmp, out / "annotations.json");
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return summary;
+  o.summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return o.summary;
 }
 
 }  // namespace officebot::render

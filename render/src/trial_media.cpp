@@ -51,7 +51,7 @@ class ReplayRecorder final : public trials::Recorder {
 class OsmesaMedia final : public trials::Media {
  public:
   std::unique_ptr<robot::CameraPort> camera(const world::OfficeModel& office, const trials::CameraLight& light) const override {
-    if (light.preset.empty() && light.background.empty()) return std::make_unique<OsmesaCamera>(office);
+    // Empty preset and background: the office's own (choose_lighting is office_lighting then).
     return std::make_unique<OsmesaCamera>(office, choose_lighting(office, light.preset, light.background));
   }
   void check_light(const trials::CameraLight& light) const override {

@@ -62,6 +62,9 @@ std::string starts_text(const world::OfficeModel& office) {
   return s;
 }
 
+namespace {
+
+// A named or given start pose (validated at load).
 robot::Pose2 named_or_given_start(const json& p, const world::OfficeModel& office) {
   const json s = p.value("start", json("corridor"));
   if (s.is_array()) return {s.at(0).get<double>(), s.at(1).get<double>(), s.at(2).get<double>() * std::numbers::pi / 180.0};
@@ -69,6 +72,8 @@ robot::Pose2 named_or_given_start(const json& p, const world::OfficeModel& offic
   if (st == nullptr) throw std::invalid_argument("no start pose '" + s.get<std::string>() + "'");  // validated at load
   return {st->pose.x(), st->pose.y(), st->pose.z()};
 }
+
+}  // namespace
 
 robot::Pose2 start_pose(const json& p, const Loaded& l, const world::World& world, const Rng& trial) {
   sim::FreePoseOptions free;
@@ -153,7 +158,12 @@ void oracle_metrics(const sim::DeliveryYardstick& y, const sim::DeliveryResult& 
   m["steps_ratio"] = number(sim::ratio(static_cast<double>(r.steps), y.steps));
 }
 
+namespace {
+
+// "go-to-room 2" -> "go-to-room".
 std::string module_of(const std::string& label) { return label.substr(0, label.find(' ')); }
+
+}  // namespace
 
 void module_metrics(const sim::DeliveryResult& r, json& m, json& segments) {
   json seq = json::array();

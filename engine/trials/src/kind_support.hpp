@@ -353,8 +353,6 @@ struct ParamCheck {
 
 // --- trial helpers ----------------------------------------------------------------------------
 
-robot::Pose2 named_or_given_start(const json& p, const world::OfficeModel& office);
-
 // The start: named, given, or random free (stream "start"); then the jitter (stream "jitter"),
 // redrawn while the jittered pose is not free.
 robot::Pose2 start_pose(const json& p, const Loaded& l, const world::World& world, const Rng& trial);
@@ -543,8 +541,6 @@ sim::DeliveryConfig episode_config(const json& p, const lab::Trial& t, long max_
 // The path oracle's yardstick beside what the robot drove (docs/experiments.md, "The path
 // oracle"): null where the oracle found no path (a door closed at the start).
 void oracle_metrics(const sim::DeliveryYardstick& y, const sim::DeliveryResult& r, json& m);
-
-std::string module_of(const std::string& label);
 
 // module_sequence [[step, label], ...] and the timeline's segments [[start, end, lane, label], ...]:
 // each sub-goal lasts until the next one starts (the last until the episode's end).
